@@ -14,10 +14,10 @@ namespace motbench {
 namespace {
 
 bool is_dontcare(std::string_view type) {
-  std::string lower(type);
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return lower == "dontcare";
+  constexpr std::string_view kName = "dontcare";
+  return std::equal(type.begin(), type.end(), kName.begin(), kName.end(), [](char a, char b) {
+    return std::tolower(static_cast<unsigned char>(a)) == b;
+  });
 }
 
 constexpr std::string_view kColumns[] = {"frame", "id", "type", "truncated", "occluded",   "alpha",
@@ -45,10 +45,10 @@ std::string_view convention_name(FileConvention convention) {
   return convention == FileConvention::KittiCamera ? "kitti-camera" : "vod-radar";
 }
 
-void for_each_kitti_tracking_row(const std::string& path, std::string_view content,
-                                 const KittiTrackingReadOptions& options,
-                                 const std::function<void(const KittiTrackingRow&)>& row) {
-  TextTable t(path, content, ' ');
+namespace {
+
+void for_each_row(TextTable& t, const KittiTrackingReadOptions& options,
+                  const std::function<void(const KittiTrackingRow&)>& row) {
   int last_frame = -1;
   while (t.next()) {
     t.expect_columns(options.require_score ? 18 : 17, 18, kColumns);
@@ -75,13 +75,23 @@ void for_each_kitti_tracking_row(const std::string& path, std::string_view conte
     r.z = t.number(15, "z");
     r.rot = t.number(16, "rotation_y");
     if (t.columns() == 18) r.score = t.number(17, "score");
-    if (!options.allow_nonpositive_size || !is_dontcare(r.type)) {
+    const bool positive_size = r.h > 0 && r.w > 0 && r.l > 0;
+    if (!positive_size && !(options.allow_nonpositive_size && is_dontcare(r.type))) {
       if (!(r.h > 0)) t.fail("h", "box height is not positive");
       if (!(r.w > 0)) t.fail("w", "box width is not positive");
       if (!(r.l > 0)) t.fail("l", "box length is not positive");
     }
     row(r);
   }
+}
+
+}  // namespace
+
+void for_each_kitti_tracking_row(const std::string& path, std::string_view content,
+                                 const KittiTrackingReadOptions& options,
+                                 const std::function<void(const KittiTrackingRow&)>& row) {
+  TextTable t(path, content, ' ');
+  for_each_row(t, options, row);
 }
 
 std::vector<KittiTrackingRow> parse_kitti_tracking(const std::string& path,
@@ -97,7 +107,8 @@ std::vector<KittiTrackingRow> parse_kitti_tracking(const std::string& path,
 
 void read_each_kitti_tracking_row(const std::string& path, const KittiTrackingReadOptions& options,
                                   const std::function<void(const KittiTrackingRow&)>& row) {
-  for_each_kitti_tracking_row(path, read_text_file(path), options, row);
+  TextTable t = TextTable::from_file(path, ' ');
+  for_each_row(t, options, row);
 }
 
 std::vector<KittiTrackingRow> read_kitti_tracking_file(const std::string& path,

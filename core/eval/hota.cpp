@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <vector>
 
 namespace motbench {
 
@@ -35,6 +37,11 @@ Hota unmatched_result(double fn, double fp) {
 }
 
 using Matrix = Eigen::MatrixXd;
+
+struct PairMatch {
+  int gt = 0, tracker = 0;
+  double similarity = 0;
+};
 
 }  // namespace
 
@@ -73,7 +80,10 @@ Hota evaluate_hota(const ClassSequenceData& data) {
       alignment(i, j) = potential(i, j) / (gt_count[i] + tracker_count[j] - potential(i, j));
 
   Hota r;
-  std::vector<Matrix> matches(kNumAlphas, Matrix::Zero(ng, nt));
+  // Every match at the lowest alpha as (id pair, similarity): the per-alpha match counts of
+  // an id pair follow from them, and only pairs that matched at all are stored (19 dense
+  // ng x nt count matrices would be most of the evaluation's memory).
+  std::vector<PairMatch> matched;
   MinCostMatching solver;
   ScoreMatrix cost;
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
@@ -98,7 +108,7 @@ Hota evaluate_hota(const ClassSequenceData& data) {
         if (!(s >= alpha - kEps)) continue;
         num_matches += 1;
         loc_sum += s;
-        matches[a](gids[m.row], tids[m.col]) += 1;
+        if (a == 0) matched.push_back(PairMatch{gids[m.row], tids[m.col], s});
       }
       r.tp[a] += num_matches;
       r.fn[a] += n_gt - num_matches;
@@ -107,20 +117,32 @@ Hota evaluate_hota(const ClassSequenceData& data) {
     }
   }
 
+  // The association sums over id pairs in row-major order, as over the dense count matrices
+  // (pairs that never matched add zero).
+  std::sort(matched.begin(), matched.end(), [](const PairMatch& x, const PairMatch& y) {
+    return std::tie(x.gt, x.tracker) < std::tie(y.gt, y.tracker);
+  });
+  AlphaArray ass_a{}, ass_re{}, ass_pr{};
+  for (std::size_t begin = 0; begin < matched.size();) {
+    const int i = matched[begin].gt, j = matched[begin].tracker;
+    AlphaArray count{};
+    std::size_t end = begin;
+    for (; end < matched.size() && matched[end].gt == i && matched[end].tracker == j; ++end)
+      for (int a = 0; a < kNumAlphas; ++a)
+        if (matched[end].similarity >= hota_alpha(a) - kEps) count[a] += 1;
+    for (int a = 0; a < kNumAlphas; ++a) {
+      const double m = count[a];
+      ass_a[a] += m * (m / std::max(1.0, gt_count[i] + tracker_count[j] - m));
+      ass_re[a] += m * (m / std::max(1.0, gt_count[i]));
+      ass_pr[a] += m * (m / std::max(1.0, tracker_count[j]));
+    }
+    begin = end;
+  }
   for (int a = 0; a < kNumAlphas; ++a) {
-    const Matrix& mc = matches[a];
-    double ass_a = 0, ass_re = 0, ass_pr = 0;
-    for (int i = 0; i < ng; ++i)
-      for (int j = 0; j < nt; ++j) {
-        const double m = mc(i, j);
-        ass_a += m * (m / std::max(1.0, gt_count[i] + tracker_count[j] - m));
-        ass_re += m * (m / std::max(1.0, gt_count[i]));
-        ass_pr += m * (m / std::max(1.0, tracker_count[j]));
-      }
     const double tp = std::max(1.0, r.tp[a]);
-    r.ass_a[a] = ass_a / tp;
-    r.ass_re[a] = ass_re / tp;
-    r.ass_pr[a] = ass_pr / tp;
+    r.ass_a[a] = ass_a[a] / tp;
+    r.ass_re[a] = ass_re[a] / tp;
+    r.ass_pr[a] = ass_pr[a] / tp;
     r.loc_a[a] = std::max(1e-10, r.loc_a[a]) / std::max(1e-10, r.tp[a]);
   }
   finalise(r);

@@ -42,22 +42,22 @@ Identity evaluate_identity(const ClassSequenceData& data, double threshold) {
     for (int k : tids) tracker_count[k] += 1;
   }
   // Square problem over gt ids + tracker ids: rows are gt ids then dummies for tracker ids,
-  // columns tracker ids then dummies for gt ids.
+  // columns tracker ids then dummies for gt ids. Its fn and fp parts are computed where needed
+  // rather than stored: three (ng + nt)^2 matrices would be most of the evaluation's memory.
   const int n = ng + nt;
-  ScoreMatrix fn = ScoreMatrix::Zero(n, n), fp = ScoreMatrix::Zero(n, n);
-  fp.block(ng, 0, nt, nt).setConstant(kForbidden);
-  fn.block(0, nt, ng, ng).setConstant(kForbidden);
-  for (int g = 0; g < ng; ++g) {
-    fn.block(g, 0, 1, nt).setConstant(gt_count[g]);
-    fn(g, nt + g) = gt_count[g];
-  }
-  for (int k = 0; k < nt; ++k) {
-    fp.block(0, k, ng, 1).setConstant(tracker_count[k]);
-    fp(k + ng, k) = tracker_count[k];
-  }
-  fn.block(0, 0, ng, nt) -= potential;
-  fp.block(0, 0, ng, nt) -= potential;
-  const ScoreMatrix cost = fn + fp;
+  auto fn = [&](int row, int col) {
+    if (row >= ng) return 0.0;
+    if (col < nt) return gt_count[row] - potential(row, col);
+    return col == nt + row ? gt_count[row] : kForbidden;
+  };
+  auto fp = [&](int row, int col) {
+    if (col >= nt) return 0.0;
+    if (row < ng) return tracker_count[col] - potential(row, col);
+    return row == ng + col ? tracker_count[col] : kForbidden;
+  };
+  ScoreMatrix cost(n, n);
+  for (int row = 0; row < n; ++row)
+    for (int col = 0; col < n; ++col) cost(row, col) = fn(row, col) + fp(row, col);
   double idfn = 0, idfp = 0, total_gt = 0;
   MinCostMatching matching;
   for (const AssignedPair& m : matching.solve(cost)) {

@@ -1,8 +1,14 @@
 #include "core/io/text_table.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -49,13 +55,61 @@ void write_file_atomically(const std::string& path, std::string_view content) {
   fs::rename(tmp, target);
 }
 
+struct TextTable::FileSource {
+  int fd = -1;
+  std::vector<char> buffer;
+  bool at_end = false;
+  ~FileSource() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
 TextTable::TextTable(std::string path, std::string_view content, char separator)
     : path_(std::move(path)), content_(content), sep_(separator) {}
 
+TextTable::TextTable(TextTable&&) noexcept = default;
+TextTable& TextTable::operator=(TextTable&&) noexcept = default;
+TextTable::~TextTable() = default;
+
+TextTable TextTable::from_file(std::string path, char separator, std::size_t chunk_bytes) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, "", "", "is a directory, expected a file");
+  auto source = std::make_unique<FileSource>();
+  source->fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (source->fd < 0) throw InputError(path, "", "", "cannot be opened for reading");
+  source->buffer.resize(std::max<std::size_t>(chunk_bytes, 1));
+  TextTable t(std::move(path), {}, separator);
+  t.file_ = std::move(source);
+  return t;
+}
+
+bool TextTable::refill() {
+  if (!file_ || file_->at_end) return false;
+  std::vector<char>& b = file_->buffer;
+  const std::size_t start = std::min(pos_, content_.size());
+  const std::size_t tail = content_.size() - start;
+  if (tail > 0) std::memmove(b.data(), content_.data() + start, tail);
+  if (tail == b.size()) b.resize(2 * b.size());  // one line longer than the buffer
+  ssize_t n = 0;
+  do {
+    n = ::read(file_->fd, b.data() + tail, b.size() - tail);
+  } while (n < 0 && errno == EINTR);
+  if (n < 0) throw InputError(path_, "", "", std::string("read failed: ") + std::strerror(errno));
+  if (n == 0) file_->at_end = true;
+  content_ = std::string_view(b.data(), tail + static_cast<std::size_t>(n));
+  pos_ = 0;
+  return n > 0;
+}
+
 bool TextTable::next() {
-  while (pos_ < content_.size()) {
+  while (true) {
     std::size_t end = content_.find('\n', pos_);
-    if (end == std::string_view::npos) end = content_.size();
+    if (end == std::string_view::npos) {
+      if (refill()) continue;
+      if (pos_ >= content_.size()) return false;
+      end = content_.size();  // a last line without '\n'
+    }
     std::string_view line = content_.substr(pos_, end - pos_);
     pos_ = end + 1;
     ++line_no_;
@@ -85,7 +139,6 @@ bool TextTable::next() {
     }
     if (!fields_.empty()) return true;
   }
-  return false;
 }
 
 void TextTable::expect_columns(std::size_t n, std::size_t m,
@@ -107,11 +160,44 @@ void TextTable::fail(std::string_view name, const std::string& what) const {
   throw InputError(path_, std::to_string(line_no_), std::string(name), what);
 }
 
+namespace {
+
+// The plain decimals tracking files are made of ("-12.345678", at most 15 digits, no
+// exponent), read exactly: the digits as an integer below 2^53 divided by a power of ten
+// below 10^23 are two exact doubles, so their one rounded quotient is the correctly rounded
+// value from_chars gives, at a fraction of its cost. False for anything else.
+bool parse_plain_decimal(const char* p, const char* end, double& out) {
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  const bool negative = p < end && *p == '-';
+  if (negative) ++p;
+  std::uint64_t digits = 0;
+  int count = 0, fraction = -1;  // fraction: digits after the point, -1 before it
+  for (; p < end; ++p) {
+    if (*p >= '0' && *p <= '9') {
+      digits = digits * 10 + static_cast<std::uint64_t>(*p - '0');
+      ++count;
+      if (fraction >= 0) ++fraction;
+    } else if (*p == '.' && fraction < 0) {
+      fraction = 0;
+    } else {
+      return false;
+    }
+  }
+  if (count == 0 || count > 15) return false;
+  const double v = static_cast<double>(digits) / kPow10[fraction < 0 ? 0 : fraction];
+  out = negative ? -v : v;
+  return true;
+}
+
+}  // namespace
+
 double TextTable::number(std::size_t col, std::string_view name) const {
   std::string_view f = fields_.at(col);
   double v = 0;
   const char* begin = f.data();
   if (!f.empty() && f.front() == '+') ++begin;
+  if (parse_plain_decimal(begin, f.data() + f.size(), v)) return v;
   auto [ptr, ec] = std::from_chars(begin, f.data() + f.size(), v);
   if (ec != std::errc() || ptr != f.data() + f.size() || f.empty())
     fail(name, "'" + std::string(f) + "' is not a number");

@@ -3,6 +3,7 @@
 // columns as numbers with errors that name the file, the line and the column's name.
 
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -23,6 +24,14 @@ class TextTable {
  public:
   // `separator` is ',' for comma-separated files, ' ' for any run of blanks.
   TextTable(std::string path, std::string_view content, char separator);
+  // The file at `path`, read chunk by chunk into one buffer as lines are asked for: a large
+  // file is never held whole, and the buffer stays in cache. Throws InputError when the file
+  // cannot be opened or read. `chunk_bytes` is the buffer's starting size (it grows only for a
+  // longer line). Fields stay valid until the next call to next().
+  static TextTable from_file(std::string path, char separator, std::size_t chunk_bytes = 1 << 16);
+  TextTable(TextTable&&) noexcept;
+  TextTable& operator=(TextTable&&) noexcept;
+  ~TextTable();
 
   // Advances to the next non-empty line; false at the end.
   bool next();
@@ -41,12 +50,18 @@ class TextTable {
   const std::string& path() const { return path_; }
 
  private:
+  struct FileSource;
+  // Moves the unread tail to the buffer's front and reads more of the file after it; false
+  // when there is no file or nothing more to read.
+  bool refill();
+
   std::string path_;
   std::string_view content_;
   char sep_;
   std::size_t pos_ = 0;
   std::size_t line_no_ = 0;
   std::vector<std::string_view> fields_;
+  std::unique_ptr<FileSource> file_;  // only for from_file
 };
 
 }  // namespace motbench

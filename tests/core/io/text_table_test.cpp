@@ -1,0 +1,130 @@
+#include "core/io/text_table.hpp"
+
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "robustness/robustness_support.hpp"
+
+namespace motbench {
+namespace {
+
+struct Row {
+  std::size_t line;
+  std::vector<std::string> fields;
+  bool operator==(const Row&) const = default;
+};
+
+std::vector<Row> rows_of(TextTable& t) {
+  std::vector<Row> rows;
+  while (t.next()) {
+    Row r{t.line_number(), {}};
+    for (std::size_t c = 0; c < t.columns(); ++c) r.fields.emplace_back(t.text(c));
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+// Lines of 0 … 300 characters, blank lines, tabs, CRLF endings and a last line without '\n'.
+std::string awkward_content() {
+  std::mt19937 rng(7);
+  std::string s;
+  for (int line = 0; line < 400; ++line) {
+    const int n = static_cast<int>(rng() % 40);
+    for (int f = 0; f < n; ++f) {
+      s += std::to_string(rng() % 100000);
+      s += rng() % 5 == 0 ? "\t" : " ";
+    }
+    s += line % 17 == 0 ? "\r\n" : "\n";
+  }
+  return s + "9 8 7";
+}
+
+TEST(TextTable, FromFileReadsTheRowsOfTheWholeContentForEveryChunkSize) {
+  test::ScratchDir dir("text_table");
+  const std::string content = awkward_content();
+  const std::string path = dir.write("rows.txt", content);
+  TextTable whole(path, content, ' ');
+  const std::vector<Row> expected = rows_of(whole);
+  ASSERT_GT(expected.size(), 300u);
+  EXPECT_EQ(expected.back(), (Row{401, {"9", "8", "7"}}));
+  // Chunks of 1 and 7 bytes split every line and make the buffer grow for the long ones.
+  for (std::size_t chunk : {1u, 7u, 64u, 4096u, 1u << 16}) {
+    TextTable streamed = TextTable::from_file(path, ' ', chunk);
+    EXPECT_EQ(rows_of(streamed), expected) << "chunk " << chunk;
+  }
+}
+
+TEST(TextTable, FromFileOfAnEmptyFileHasNoRows) {
+  test::ScratchDir dir("text_table");
+  TextTable t = TextTable::from_file(dir.write("empty.txt", ""), ' ');
+  EXPECT_FALSE(t.next());
+  EXPECT_FALSE(t.next());
+}
+
+TEST(TextTable, FromFileNamesAMissingFileAndAFolder) {
+  test::ScratchDir dir("text_table");
+  test::expect_named_error([&] { (void)TextTable::from_file(dir.path("absent.txt"), ' '); },
+                           dir.path("absent.txt"), "", "", "cannot be opened");
+  test::expect_named_error([&] { (void)TextTable::from_file(dir.path(""), ' '); }, dir.path(""), "",
+                           "", "is a directory");
+}
+
+double from_chars_value(const std::string& s) {
+  double v = 0;
+  const char* begin = s.data() + (!s.empty() && s[0] == '+' ? 1 : 0);
+  const auto [ptr, ec] = std::from_chars(begin, s.data() + s.size(), v);
+  EXPECT_TRUE(ec == std::errc() && ptr == s.data() + s.size()) << s;
+  return v;
+}
+
+double table_value(const std::string& s) {
+  TextTable t("numbers.txt", s, ' ');
+  EXPECT_TRUE(t.next());
+  return t.number(0, "value");
+}
+
+void expect_same_bits(const std::string& s) {
+  const double a = table_value(s), b = from_chars_value(s);
+  std::uint64_t x = 0, y = 0;
+  std::memcpy(&x, &a, sizeof a);
+  std::memcpy(&y, &b, sizeof b);
+  EXPECT_EQ(x, y) << s << ": " << a << " vs " << b;
+}
+
+// number() takes a shortcut for plain decimals; it must give from_chars' double bit for bit.
+TEST(TextTable, NumberGivesFromCharsValueBitForBit) {
+  std::mt19937_64 rng(11);
+  for (int k = 0; k < 200000; ++k) {
+    const int digits = 1 + static_cast<int>(rng() % 17);  // 16 and 17 take the slow path
+    std::string s = rng() % 2 ? "-" : "";
+    const int point = static_cast<int>(rng() % (digits + 2)) - 1;  // -1: no point
+    for (int d = 0; d < digits; ++d) {
+      if (d == point) s += '.';
+      s += static_cast<char>('0' + rng() % 10);
+    }
+    if (point == digits) s += '.';
+    expect_same_bits(s);
+  }
+  for (const char* s : {"0", "-0", "-0.000000", "1.", ".5", "-.25", "+2.5", "0.1", "0.3",
+                        "776.295323", "-1.983535", "123456789012345", "999999999999999",
+                        "9007199254740993", "0.000000000000001", "1e3", "-2.5E-3", "1234.5e2"})
+    expect_same_bits(s);
+}
+
+TEST(TextTable, NumberStillRefusesWhatIsNotANumber) {
+  for (const char* s : {"1.2.3", "-", ".", "1-2", "--1", "1,5", "abc", "0x10", "inf", "nan"}) {
+    TextTable t("numbers.txt", s, ' ');
+    ASSERT_TRUE(t.next());
+    EXPECT_THROW((void)t.number(0, "value"), InputError) << s;
+  }
+}
+
+}  // namespace
+}  // namespace motbench
