@@ -2,12 +2,14 @@
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <exception>
 #include <filesystem>
 #include <iterator>
+#include <tuple>
 
 #include "core/data/kitti_tracking_file.hpp"
 #include "core/io/input_error.hpp"
@@ -39,53 +41,62 @@ void check_frame(const KittiTrackingRow& r, std::optional<std::size_t> num_frame
                                  r.frame, *num_frames - 1));
 }
 
-// Duplicate (frame, class, id) among evaluated rows: an error naming both lines. The keys seen
-// so far sit in one open-addressing table (a node per row, as in a std::map, would make this
-// check one of the reader's largest costs).
+// Duplicate (frame, class, id) among evaluated rows: an error naming both lines. Files list a
+// frame's rows together, so each run of rows of one frame is checked when it ends (a sort of a
+// few keys, no table of every key); a file whose frames go back is checked as a whole at its end.
 class DuplicateIdCheck {
  public:
-  explicit DuplicateIdCheck(std::string path) : path_(std::move(path)), slots_(1024) {}
+  explicit DuplicateIdCheck(std::string path) : path_(std::move(path)) {}
   void add(const KittiTrackingRow& r, Category c) {
     if (r.track_id < 0 || c == Category::DontCare || c == Category::Other) return;
-    if (2 * (used_ + 1) > slots_.size()) grow();
-    Slot& slot = find(r.frame, c, r.track_id);
-    if (slot.line != 0)
-      throw InputError(path_, line_of(r), "id",
-                       fmt::format("id {} occurs twice in frame {} for class {} (first on line {})",
-                                   r.track_id, r.frame, category_name(c), slot.line));
-    slot = Slot{r.frame, r.track_id, c, r.line};
-    ++used_;
+    if (r.frame != run_frame_) end_run(r.frame);
+    keys_.push_back(Key{r.frame, c, r.track_id, r.line});
+  }
+  // After the last row.
+  void finish() {
+    end_run(run_frame_);
+    if (frames_went_back_) check(0);
   }
 
  private:
-  struct Slot {
-    int frame = 0, id = 0;
+  struct Key {
+    int frame = 0;
     Category category = Category::Other;
-    std::size_t line = 0;  // 0: empty (line numbers start at 1)
+    int id = 0;
+    std::size_t line = 0;
+    auto rank() const { return std::tie(frame, category, id, line); }
+    bool same_object(const Key& k) const {
+      return frame == k.frame && category == k.category && id == k.id;
+    }
   };
 
-  // The key's slot, or the empty slot where it belongs (the table is never full).
-  Slot& find(int frame, Category c, int id) {
-    const std::uint64_t key =
-        (std::uint64_t{static_cast<std::uint32_t>(frame)} << 32) | static_cast<std::uint32_t>(id);
-    const std::size_t mask = slots_.size() - 1;
-    std::uint64_t h = (key ^ (static_cast<std::uint64_t>(c) << 56)) * 0x9E3779B97F4A7C15ull;
-    std::size_t k = static_cast<std::size_t>(h ^ (h >> 31));
-    for (;; ++k) {
-      Slot& s = slots_[k & mask];
-      if (s.line == 0 || (s.frame == frame && s.id == id && s.category == c)) return s;
-    }
+  void end_run(int next_frame) {
+    check(run_begin_);
+    run_begin_ = keys_.size();
+    frames_went_back_ = frames_went_back_ || next_frame < max_frame_;
+    max_frame_ = std::max(max_frame_, next_frame);
+    run_frame_ = next_frame;
   }
-  void grow() {
-    std::vector<Slot> old(slots_.size() * 2);
-    old.swap(slots_);
-    for (const Slot& s : old)
-      if (s.line != 0) find(s.frame, s.category, s.id) = s;
+  // Sorts keys_[begin …] and throws for the duplicate whose second row comes first in the file.
+  void check(std::size_t begin) {
+    const auto first = keys_.begin() + static_cast<std::ptrdiff_t>(begin);
+    std::sort(first, keys_.end(), [](const Key& a, const Key& b) { return a.rank() < b.rank(); });
+    const Key* earlier = nullptr;
+    const Key* later = nullptr;
+    for (auto k = first; k + 1 < keys_.end(); ++k)
+      if (k->same_object(k[1]) && (!later || k[1].line < later->line)) earlier = &*k, later = &k[1];
+    if (later)
+      throw InputError(
+          path_, std::to_string(later->line), "id",
+          fmt::format("id {} occurs twice in frame {} for class {} (first on line {})", later->id,
+                      later->frame, category_name(later->category), earlier->line));
   }
 
   std::string path_;
-  std::vector<Slot> slots_;  // size a power of two, at most half full
-  std::size_t used_ = 0;
+  std::vector<Key> keys_;
+  std::size_t run_begin_ = 0;
+  int run_frame_ = -1, max_frame_ = -1;
+  bool frames_went_back_ = false;
 };
 
 // Sorts objects into frames. A file's rows of one frame usually come together, so they are
@@ -159,6 +170,7 @@ PerFrame<Object> read_objects(const std::string& path, const Protocol& protocol,
     duplicates.add(r, category);
     frames.add(r.frame, make(r, category));
   });
+  duplicates.finish();
   return frames.finish();
 }
 
@@ -216,6 +228,31 @@ std::vector<SeqmapEntry> sequence_entries(const EvalInputs& in) {
   return entries;
 }
 
+std::string gt_file(const EvalInputs& in, const SeqmapEntry& e) {
+  return (fs::path(in.gt_dir) / (e.sequence + ".txt")).string();
+}
+std::string tracker_file(const EvalInputs& in, const SeqmapEntry& e) {
+  return (fs::path(in.tracks_dir) / (e.sequence + ".txt")).string();
+}
+
+// The sequences' indices, largest files first: started first, the longest task does not leave
+// the other threads idle at the end.
+std::vector<std::size_t> largest_first(const EvalInputs& in,
+                                       const std::vector<SeqmapEntry>& entries) {
+  std::vector<std::uintmax_t> bytes(entries.size(), 0);
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    for (const std::string& f : {gt_file(in, entries[i]), tracker_file(in, entries[i])}) {
+      std::error_code ec;
+      const std::uintmax_t b = fs::file_size(f, ec);
+      if (!ec) bytes[i] += b;
+    }
+  std::vector<std::size_t> order(entries.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return bytes[a] > bytes[b]; });
+  return order;
+}
+
 // One sequence's two files; `missing_tracks` is set when its tracker file does not exist.
 LoadedSequence load_sequence(const EvalInputs& in, const SeqmapEntry& e, const Protocol& protocol,
                              bool& missing_tracks) {
@@ -224,13 +261,21 @@ LoadedSequence load_sequence(const EvalInputs& in, const SeqmapEntry& e, const P
       known_frames ? std::optional<std::size_t>(e.num_frames) : std::nullopt;
   LoadedSequence s;
   s.name = e.sequence;
-  const std::string gt_path = (fs::path(in.gt_dir) / (e.sequence + ".txt")).string();
+  const std::string gt_path = gt_file(in, e), tr_path = tracker_file(in, e);
   if (!fs::is_regular_file(gt_path))
     throw InputError(gt_path, "", "", "ground-truth file not found");
-  s.ground_truth = read_ground_truth_file(gt_path, protocol, n);
-  const std::string tr_path = (fs::path(in.tracks_dir) / (e.sequence + ".txt")).string();
   missing_tracks = !fs::is_regular_file(tr_path);
-  if (!missing_tracks) s.tracks = read_tracker_file(tr_path, protocol, n);
+  // The two files are read side by side; the ground truth's error, if any, is the one thrown.
+  std::exception_ptr tracks_error;
+  tbb::parallel_invoke([&] { s.ground_truth = read_ground_truth_file(gt_path, protocol, n); },
+                       [&] {
+                         try {
+                           if (!missing_tracks) s.tracks = read_tracker_file(tr_path, protocol, n);
+                         } catch (...) {
+                           tracks_error = std::current_exception();
+                         }
+                       });
+  if (tracks_error) std::rethrow_exception(tracks_error);
   // Without a seqmap the sequence ends at the last frame either side shows.
   const std::size_t frames = std::max(s.ground_truth.size(), s.tracks.size());
   s.ground_truth.resize(n.value_or(frames));
@@ -247,7 +292,9 @@ void for_each_loaded_sequence(const EvalInputs& in, const Protocol& protocol,
                               std::vector<std::string>& warnings, Work work) {
   std::vector<std::exception_ptr> errors(entries.size());
   std::vector<char> missing_tracks(entries.size(), 0);
-  tbb::parallel_for(std::size_t{0}, entries.size(), [&](std::size_t i) {
+  const std::vector<std::size_t> order = largest_first(in, entries);
+  tbb::parallel_for(std::size_t{0}, order.size(), [&](std::size_t k) {
+    const std::size_t i = order[k];
     try {
       bool missing = false;
       work(i, load_sequence(in, entries[i], protocol, missing));
@@ -262,6 +309,16 @@ void for_each_loaded_sequence(const EvalInputs& in, const Protocol& protocol,
       warnings.push_back(fmt::format("no tracker file {}.txt in {}: sequence {} counted as empty",
                                      entries[i].sequence, in.tracks_dir, entries[i].sequence));
   }
+}
+
+// evaluate_sequence with its classes evaluated side by side (one slot each).
+SequenceMetrics evaluate_classes_in_parallel(const SequenceView& view, const EvalSettings& s) {
+  SequenceMetrics m{std::string(view.name), view.num_frames(), {}};
+  m.classes.resize(s.classes.size());
+  tbb::parallel_for(std::size_t{0}, s.classes.size(), [&](std::size_t c) {
+    m.classes[c] = evaluate_sequence_class(view, s.classes[c], s);
+  });
+  return m;
 }
 
 }  // namespace
@@ -290,7 +347,7 @@ FileEvaluation evaluate_files(const EvalInputs& inputs, const EvalSettings& sett
   std::vector<SequenceMetrics> metrics(entries.size());
   for_each_loaded_sequence(inputs, settings.protocol, entries, out.warnings,
                            [&](std::size_t i, const LoadedSequence& s) {
-                             metrics[i] = evaluate_sequence(s.view(), copies);
+                             metrics[i] = evaluate_classes_in_parallel(s.view(), copies);
                            });
   out.evaluation = combine_sequences(copies, std::move(metrics));
   out.evaluation.settings = settings;
