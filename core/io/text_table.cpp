@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <bit>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace motbench {
 
@@ -102,6 +104,64 @@ bool TextTable::refill() {
   return n > 0;
 }
 
+namespace {
+
+bool is_blank(char c) {
+  return c == ' ' || c == '\t';
+}
+
+// Bit 7 of byte k is set where byte k of `w` is ' ' or '\t' (exact: no carry crosses a byte).
+std::uint64_t blank_bytes(std::uint64_t w) {
+  constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7FULL;
+  auto zero_bytes = [](std::uint64_t x) { return ~(((x & kLow7) + kLow7) | x | kLow7); };
+  return zero_bytes(w ^ 0x2020202020202020ULL) | zero_bytes(w ^ 0x0909090909090909ULL);
+}
+
+// The first blank in [p, e), or e; eight bytes per step, since fields are several bytes long.
+const char* find_blank(const char* p, const char* e) {
+  if constexpr (std::endian::native == std::endian::little) {
+    for (; e - p >= 8; p += 8) {
+      std::uint64_t w = 0;
+      std::memcpy(&w, p, sizeof w);
+      if (const std::uint64_t m = blank_bytes(w)) return p + (std::countr_zero(m) >> 3);
+    }
+  }
+  while (p < e && !is_blank(*p)) ++p;
+  return p;
+}
+
+}  // namespace
+
+void TextTable::grow_fields() {
+  fields_.resize(2 * fields_.size() + 16);
+}
+
+void TextTable::split_on_blanks(std::string_view line) {
+  const char* p = line.data();
+  const char* const e = p + line.size();
+  while (true) {
+    while (p < e && is_blank(*p)) ++p;
+    if (p == e) return;
+    const char* q = find_blank(p, e);
+    add_field(std::string_view(p, static_cast<std::size_t>(q - p)));
+    p = q;
+  }
+}
+
+void TextTable::split_on_separator(std::string_view line) {
+  if (line.find_first_not_of(" \t") == std::string_view::npos) return;
+  std::size_t i = 0;
+  while (true) {
+    std::size_t j = line.find(sep_, i);
+    std::string_view f = line.substr(i, j == std::string_view::npos ? line.size() - i : j - i);
+    while (!f.empty() && is_blank(f.front())) f.remove_prefix(1);
+    while (!f.empty() && is_blank(f.back())) f.remove_suffix(1);
+    add_field(f);
+    if (j == std::string_view::npos) return;
+    i = j + 1;
+  }
+}
+
 bool TextTable::next() {
   while (true) {
     std::size_t end = content_.find('\n', pos_);
@@ -114,36 +174,18 @@ bool TextTable::next() {
     pos_ = end + 1;
     ++line_no_;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    fields_.clear();
-    if (sep_ == ' ') {
-      std::size_t i = 0;
-      while (i < line.size()) {
-        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-        std::size_t j = i;
-        while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
-        if (j > i) fields_.push_back(line.substr(i, j - i));
-        i = j;
-      }
-    } else {
-      if (line.find_first_not_of(" \t") == std::string_view::npos) continue;
-      std::size_t i = 0;
-      while (true) {
-        std::size_t j = line.find(sep_, i);
-        std::string_view f = line.substr(i, j == std::string_view::npos ? line.size() - i : j - i);
-        while (!f.empty() && (f.front() == ' ' || f.front() == '\t')) f.remove_prefix(1);
-        while (!f.empty() && (f.back() == ' ' || f.back() == '\t')) f.remove_suffix(1);
-        fields_.push_back(f);
-        if (j == std::string_view::npos) break;
-        i = j + 1;
-      }
-    }
-    if (!fields_.empty()) return true;
+    num_fields_ = 0;
+    if (sep_ == ' ')
+      split_on_blanks(line);
+    else
+      split_on_separator(line);
+    if (num_fields_ > 0) return true;
   }
 }
 
 void TextTable::expect_columns(std::size_t n, std::size_t m,
                                std::span<const std::string_view> names) const {
-  const std::size_t found = fields_.size();
+  const std::size_t found = num_fields_;
   if (found >= n && found <= m) return;
   std::string want = n == m ? std::to_string(n) : std::to_string(n) + " to " + std::to_string(m);
   const std::string counts = "expected " + want + " columns, found " + std::to_string(found);
@@ -153,7 +195,12 @@ void TextTable::expect_columns(std::size_t n, std::size_t m,
 }
 
 std::string_view TextTable::text(std::size_t col) const {
-  return fields_.at(col);
+  return field(col);
+}
+
+void TextTable::column_out_of_range(std::size_t col) const {
+  throw std::out_of_range("TextTable: column " + std::to_string(col) + " of " +
+                          std::to_string(num_fields_));
 }
 
 void TextTable::fail(std::string_view name, const std::string& what) const {
@@ -170,14 +217,15 @@ bool parse_plain_decimal(const char* p, const char* end, double& out) {
   static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                       1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
   const bool negative = p < end && *p == '-';
-  if (negative) ++p;
+  p += negative;
   std::uint64_t digits = 0;
   int count = 0, fraction = -1;  // fraction: digits after the point, -1 before it
   for (; p < end; ++p) {
-    if (*p >= '0' && *p <= '9') {
-      digits = digits * 10 + static_cast<std::uint64_t>(*p - '0');
+    const unsigned d = static_cast<unsigned char>(*p) - unsigned{'0'};
+    if (d < 10) {
+      digits = digits * 10 + d;
       ++count;
-      if (fraction >= 0) ++fraction;
+      fraction += fraction >= 0;
     } else if (*p == '.' && fraction < 0) {
       fraction = 0;
     } else {
@@ -193,7 +241,7 @@ bool parse_plain_decimal(const char* p, const char* end, double& out) {
 }  // namespace
 
 double TextTable::number(std::size_t col, std::string_view name) const {
-  std::string_view f = fields_.at(col);
+  std::string_view f = field(col);
   double v = 0;
   const char* begin = f.data();
   if (!f.empty() && f.front() == '+') ++begin;
@@ -206,7 +254,7 @@ double TextTable::number(std::size_t col, std::string_view name) const {
 }
 
 long TextTable::integer(std::size_t col, std::string_view name) const {
-  std::string_view f = fields_.at(col);
+  std::string_view f = field(col);
   long v = 0;
   auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
   if (ec != std::errc() || ptr != f.data() + f.size() || f.empty())

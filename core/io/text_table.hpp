@@ -36,7 +36,7 @@ class TextTable {
   // Advances to the next non-empty line; false at the end.
   bool next();
   std::size_t line_number() const { return line_no_; }
-  std::size_t columns() const { return fields_.size(); }
+  std::size_t columns() const { return num_fields_; }
   // Requires exactly `n` columns (or between n and m), else InputError. With the columns'
   // `names`, the error names the first missing column, or the first extra one ("column 19").
   void expect_columns(std::size_t n) const { expect_columns(n, n); }
@@ -54,13 +54,26 @@ class TextTable {
   // Moves the unread tail to the buffer's front and reads more of the file after it; false
   // when there is no file or nothing more to read.
   bool refill();
+  void split_on_blanks(std::string_view line);
+  void split_on_separator(std::string_view line);
+  void add_field(std::string_view f) {
+    if (num_fields_ == fields_.size()) grow_fields();
+    fields_[num_fields_++] = f;
+  }
+  void grow_fields();
+  std::string_view field(std::size_t col) const {  // std::out_of_range past the last column
+    if (col >= num_fields_) column_out_of_range(col);
+    return fields_[col];
+  }
+  [[noreturn]] void column_out_of_range(std::size_t col) const;
 
   std::string path_;
   std::string_view content_;
   char sep_;
   std::size_t pos_ = 0;
   std::size_t line_no_ = 0;
-  std::vector<std::string_view> fields_;
+  std::vector<std::string_view> fields_;  // the line's fields are the first num_fields_
+  std::size_t num_fields_ = 0;
   std::unique_ptr<FileSource> file_;  // only for from_file
 };
 
