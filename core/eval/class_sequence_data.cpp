@@ -70,7 +70,7 @@ void mark_removed_tracks(FrameBuffers& buf, const EvalSettings& s) {
     for (Eigen::Index k = 0; k < buf.matching.size(); ++k)
       if (buf.matching.data()[k] < kMatchThreshold - kEps) buf.matching.data()[k] = 0;
     const ScoreMatrix negated = -buf.matching;
-    for (const AssignedPair& m : buf.solver.solve(negated)) {
+    for (const AssignedPair& m : buf.solver.solve_nonzero(negated)) {
       if (!(buf.matching(m.row, m.col) > 0 + kEps)) continue;
       matched[m.col] = 1;
       const GroundTruthObject& g = *buf.gt[m.row];

@@ -75,7 +75,7 @@ Clear evaluate_clear(const ClassSequenceData& data, double threshold) {
       }
     matched_gt.clear(), matched_tr.clear();
     double sim_sum = 0;
-    for (const AssignedPair& m : solver.solve(cost)) {
+    for (const AssignedPair& m : solver.solve_nonzero(cost)) {
       if (!(-cost(m.row, m.col) > 0 + kEps)) continue;
       matched_gt.push_back(gids[m.row]);
       matched_tr.push_back(tids[m.col]);

@@ -14,7 +14,8 @@ ClassMetrics evaluate_sequence_class(const SequenceView& sequence, Category cls,
 SequenceMetrics evaluate_sequence(const SequenceView& sequence, const EvalSettings& settings) {
   SequenceMetrics out{std::string(sequence.name), sequence.num_frames(), {}};
   out.classes.reserve(settings.classes.size());
-  for (Category cls : settings.classes) out.classes.push_back(evaluate_sequence_class(sequence, cls, settings));
+  for (Category cls : settings.classes)
+    out.classes.push_back(evaluate_sequence_class(sequence, cls, settings));
   return out;
 }
 

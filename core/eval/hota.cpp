@@ -99,7 +99,7 @@ Hota evaluate_hota(const ClassSequenceData& data) {
     for (Eigen::Index i = 0; i < sim.rows(); ++i)
       for (Eigen::Index j = 0; j < sim.cols(); ++j)
         cost(i, j) = -(alignment(gids[i], tids[j]) * sim(i, j));
-    const std::vector<AssignedPair>& pairs = solver.solve(cost);
+    const std::vector<AssignedPair>& pairs = solver.solve_nonzero(cost);
     for (int a = 0; a < kNumAlphas; ++a) {
       const double alpha = hota_alpha(a);
       double num_matches = 0, loc_sum = 0;

@@ -90,7 +90,7 @@ double max_total_overlap(std::vector<Overlap> edges, int ng, int nt) {
       const Overlap& e = edges[order[k]];
       cost(index_of(rows, e.gt), index_of(cols, e.tracker)) = -e.frames;
     }
-    for (const AssignedPair& m : matching.solve(cost)) total -= cost(m.row, m.col);
+    for (const AssignedPair& m : matching.solve_nonzero(cost)) total -= cost(m.row, m.col);
     begin = end;
   }
   return total;

@@ -19,10 +19,10 @@ struct CurveField {
 
 // In the order of the reference files; OWTA's curve is extra (the state needs it).
 constexpr CurveField kCurves[] = {
-    {"HOTA", &Hota::hota},     {"DetA", &Hota::det_a},   {"AssA", &Hota::ass_a},
-    {"LocA", &Hota::loc_a},    {"DetRe", &Hota::det_re}, {"DetPr", &Hota::det_pr},
-    {"AssRe", &Hota::ass_re},  {"AssPr", &Hota::ass_pr}, {"HOTA_TP", &Hota::tp},
-    {"HOTA_FN", &Hota::fn},    {"HOTA_FP", &Hota::fp},   {"OWTA", &Hota::owta}};
+    {"HOTA", &Hota::hota},    {"DetA", &Hota::det_a},   {"AssA", &Hota::ass_a},
+    {"LocA", &Hota::loc_a},   {"DetRe", &Hota::det_re}, {"DetPr", &Hota::det_pr},
+    {"AssRe", &Hota::ass_re}, {"AssPr", &Hota::ass_pr}, {"HOTA_TP", &Hota::tp},
+    {"HOTA_FN", &Hota::fn},   {"HOTA_FP", &Hota::fp},   {"OWTA", &Hota::owta}};
 
 struct ClearField {
   const char* name;
@@ -30,18 +30,28 @@ struct ClearField {
   bool count;
 };
 
-constexpr ClearField kClearFields[] = {
-    {"MOTA", &Clear::mota, false},     {"MOTP", &Clear::motp, false},
-    {"MODA", &Clear::moda, false},     {"sMOTA", &Clear::smota, false},
-    {"CLR_Re", &Clear::recall, false}, {"CLR_Pr", &Clear::precision, false},
-    {"MTR", &Clear::mtr, false},       {"PTR", &Clear::ptr, false},
-    {"MLR", &Clear::mlr, false},       {"MOTAL", &Clear::motal, false},
-    {"CLR_F1", &Clear::f1, false},     {"IDSW", &Clear::idsw, true},
-    {"CLR_TP", &Clear::tp, true},      {"CLR_FN", &Clear::fn, true},
-    {"CLR_FP", &Clear::fp, true},      {"MT", &Clear::mt, true},
-    {"PT", &Clear::pt, true},          {"ML", &Clear::ml, true},
-    {"Frag", &Clear::frag, true},      {"MOTP_sum", &Clear::motp_sum, false},
-    {"CLR_Frames", &Clear::frames, true}, {"FP_per_frame", &Clear::fp_per_frame, false}};
+constexpr ClearField kClearFields[] = {{"MOTA", &Clear::mota, false},
+                                       {"MOTP", &Clear::motp, false},
+                                       {"MODA", &Clear::moda, false},
+                                       {"sMOTA", &Clear::smota, false},
+                                       {"CLR_Re", &Clear::recall, false},
+                                       {"CLR_Pr", &Clear::precision, false},
+                                       {"MTR", &Clear::mtr, false},
+                                       {"PTR", &Clear::ptr, false},
+                                       {"MLR", &Clear::mlr, false},
+                                       {"MOTAL", &Clear::motal, false},
+                                       {"CLR_F1", &Clear::f1, false},
+                                       {"IDSW", &Clear::idsw, true},
+                                       {"CLR_TP", &Clear::tp, true},
+                                       {"CLR_FN", &Clear::fn, true},
+                                       {"CLR_FP", &Clear::fp, true},
+                                       {"MT", &Clear::mt, true},
+                                       {"PT", &Clear::pt, true},
+                                       {"ML", &Clear::ml, true},
+                                       {"Frag", &Clear::frag, true},
+                                       {"MOTP_sum", &Clear::motp_sum, false},
+                                       {"CLR_Frames", &Clear::frames, true},
+                                       {"FP_per_frame", &Clear::fp_per_frame, false}};
 
 struct IdentityField {
   const char* name;
@@ -97,10 +107,12 @@ Json settings_json(const EvalSettings& s) {
   out["zero_distance"] = s.similarity.zero_distance;
   out["min_height"] = s.min_height;
   out["max_occlusion"] = s.protocol.max_occlusion;
-  out["max_truncation"] = s.protocol.max_truncation ? Json(*s.protocol.max_truncation) : Json(nullptr);
+  out["max_truncation"] =
+      s.protocol.max_truncation ? Json(*s.protocol.max_truncation) : Json(nullptr);
   out["distractors"] = s.protocol.has_distractors;
-  out["ignore_rule"] = s.protocol.ignore_rule == IgnoreRule::ImageRegion ? "dontcare image regions (IoA > 0.5)"
-                                                                          : "dontcare boxes within 1 m (h, w, l, x, y, z)";
+  out["ignore_rule"] = s.protocol.ignore_rule == IgnoreRule::ImageRegion
+                           ? "dontcare image regions (IoA > 0.5)"
+                           : "dontcare boxes within 1 m (h, w, l, x, y, z)";
   return out;
 }
 
@@ -121,18 +133,20 @@ double curve_mean(const AlphaArray& v) {
 Json class_metrics_to_json(const ClassMetrics& m) {
   Json j = Json::object();
   const Hota& h = m.hota;
-  for (const CurveField& f : {kCurves[0], kCurves[1], kCurves[2], kCurves[3], kCurves[4], kCurves[5],
-                              kCurves[6], kCurves[7], kCurves[11]})
+  for (const CurveField& f : {kCurves[0], kCurves[1], kCurves[2], kCurves[3], kCurves[4],
+                              kCurves[5], kCurves[6], kCurves[7], kCurves[11]})
     j[f.name] = curve_mean(h.*(f.member));
   for (const CurveField& f : kCurves) {
     const bool count = f.member == &Hota::tp || f.member == &Hota::fn || f.member == &Hota::fp;
-    if (f.member != &Hota::owta) j[std::string(f.name) + "_05"] = number((h.*(f.member))[kAlphaHalf], count);
+    if (f.member != &Hota::owta)
+      j[std::string(f.name) + "_05"] = number((h.*(f.member))[kAlphaHalf], count);
   }
   j["HOTA(0)"] = h.hota0;
   j["LocA(0)"] = h.loc_a0;
   j["HOTALocA(0)"] = h.hota_loc_a0;
   for (const ClearField& f : kClearFields) j[f.name] = number(m.clear.*(f.member), f.count);
-  for (const IdentityField& f : kIdentityFields) j[f.name] = number(m.identity.*(f.member), f.count);
+  for (const IdentityField& f : kIdentityFields)
+    j[f.name] = number(m.identity.*(f.member), f.count);
   for (const CountField& f : kCountFields) j[f.name] = m.count.*(f.member);
   Json curves = Json::object();
   for (const CurveField& f : kCurves) {
@@ -162,13 +176,15 @@ ClassMetrics class_metrics_from_json(const nlohmann::json& j, const std::string&
   m.hota.loc_a0 = read_number(j, "LocA(0)", source, "");
   m.hota.hota_loc_a0 = read_number(j, "HOTALocA(0)", source, "");
   for (const ClearField& f : kClearFields) m.clear.*(f.member) = read_number(j, f.name, source, "");
-  for (const IdentityField& f : kIdentityFields) m.identity.*(f.member) = read_number(j, f.name, source, "");
+  for (const IdentityField& f : kIdentityFields)
+    m.identity.*(f.member) = read_number(j, f.name, source, "");
   for (const CountField& f : kCountFields)
     m.count.*(f.member) = static_cast<long>(read_number(j, f.name, source, ""));
   return m;
 }
 
-Json evaluation_to_json(const Evaluation& e, const Json& inputs, std::span<const std::string> warnings) {
+Json evaluation_to_json(const Evaluation& e, const Json& inputs,
+                        std::span<const std::string> warnings) {
   Json out = settings_json(e.settings);
   out["inputs"] = inputs;
   out["warnings"] = Json(std::vector<std::string>(warnings.begin(), warnings.end()));
@@ -177,7 +193,8 @@ Json evaluation_to_json(const Evaluation& e, const Json& inputs, std::span<const
   for (std::size_t c = 0; c < e.settings.classes.size(); ++c) {
     Json cls = class_metrics_to_json(e.combined[c]);
     Json per_sequence = Json::object();
-    for (const SequenceMetrics& s : e.sequences) per_sequence[s.name] = class_metrics_to_json(s.classes[c]);
+    for (const SequenceMetrics& s : e.sequences)
+      per_sequence[s.name] = class_metrics_to_json(s.classes[c]);
     cls["per_sequence"] = std::move(per_sequence);
     classes[std::string(category_name(e.settings.classes[c]))] = std::move(cls);
   }

@@ -21,9 +21,10 @@ ClassMetrics class_metrics_from_json(const nlohmann::json& j, const std::string&
 // The whole result: protocol, similarity and rules used, `inputs` as given (folders, seqmap),
 // warnings, "sequences" (frame counts), "classes" {CLASS: {fields, curves, per_sequence}},
 // "class_averaged" and "detection_averaged".
-nlohmann::ordered_json evaluation_to_json(const Evaluation& evaluation,
-                                          const nlohmann::ordered_json& inputs = nlohmann::ordered_json::object(),
-                                          std::span<const std::string> warnings = {});
+nlohmann::ordered_json evaluation_to_json(
+    const Evaluation& evaluation,
+    const nlohmann::ordered_json& inputs = nlohmann::ordered_json::object(),
+    std::span<const std::string> warnings = {});
 
 // np.mean of a curve, summed pairwise the way numpy sums, so summaries match to the last bit.
 double curve_mean(const AlphaArray& values);

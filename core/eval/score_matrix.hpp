@@ -25,6 +25,12 @@ struct AssignedPair {
 // warm.
 class MinCostMatching {
  public:
+  // The pairs of a minimum-cost assignment whose cost is not zero, by row: all the metrics
+  // count. Costs must be finite. When no cost is positive and each row and each column holds
+  // at most one negative cost (most frames: every object overlaps one box at most), every
+  // optimal assignment takes exactly those cells, so they are the answer without a solve.
+  const std::vector<AssignedPair>& solve_nonzero(const ScoreMatrix& cost);
+
   // Minimises the total cost over min(rows, cols) pairs, listed by row. Costs must be finite.
   const std::vector<AssignedPair>& solve(const ScoreMatrix& cost) {
     pairs_.clear();
@@ -42,6 +48,7 @@ class MinCostMatching {
   AssignmentWorkspace workspace_;
   std::vector<int> row_to_col_;
   std::vector<AssignedPair> pairs_;
+  std::vector<char> column_taken_;
 };
 
 }  // namespace motbench
