@@ -1,7 +1,6 @@
 #include "core/data/category.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <span>
 #include <string>
 
@@ -49,11 +48,12 @@ std::string_view kitti_type_name(Category c) {
 
 namespace {
 
-std::string lower_case(std::string_view name) {
-  std::string lower(name);
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-  return lower;
+// Case-insensitive (ASCII) equality with a lower-case name, without building a copy: type
+// names are looked up once per file row.
+bool equals_lower_case(std::string_view lower, std::string_view name) {
+  return std::equal(lower.begin(), lower.end(), name.begin(), name.end(), [](char l, char c) {
+    return l == (c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c);
+  });
 }
 
 struct NamedCategory {
@@ -62,9 +62,8 @@ struct NamedCategory {
 };
 
 std::optional<Category> look_up(std::span<const NamedCategory> table, std::string_view name) {
-  const std::string lower = lower_case(name);
   for (const auto& entry : table)
-    if (entry.name == lower) return entry.category;
+    if (equals_lower_case(entry.name, name)) return entry.category;
   return std::nullopt;
 }
 

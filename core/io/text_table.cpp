@@ -117,17 +117,28 @@ std::uint64_t blank_bytes(std::uint64_t w) {
   return zero_bytes(w ^ 0x2020202020202020ULL) | zero_bytes(w ^ 0x0909090909090909ULL);
 }
 
-// The first blank in [p, e), or e; eight bytes per step, since fields are several bytes long.
-const char* find_blank(const char* p, const char* e) {
-  if constexpr (std::endian::native == std::endian::little) {
-    for (; e - p >= 8; p += 8) {
-      std::uint64_t w = 0;
-      std::memcpy(&w, p, sizeof w);
-      if (const std::uint64_t m = blank_bytes(w)) return p + (std::countr_zero(m) >> 3);
-    }
+// Bit k set where byte k of the 64 from `p` is a blank; of those only the first `n` are the
+// line's, the rest count as blanks. Eight bytes at a time: their blank bytes' top bits,
+// gathered into one byte by a multiplication. The 64 bytes are read in place when `readable`
+// of them are there (the text after the line), else from a padded copy.
+std::uint64_t blank_bits(const char* p, std::size_t n, std::size_t readable) {
+  char block[64];
+  if (readable < 64) {
+    std::memset(block, ' ', sizeof block);
+    std::memcpy(block, p, std::min(n, readable));
+    p = block;
   }
-  while (p < e && !is_blank(*p)) ++p;
-  return p;
+  std::uint64_t bits = 0;
+  if constexpr (std::endian::native == std::endian::little) {
+    for (int k = 0; k < 8; ++k) {
+      std::uint64_t w = 0;
+      std::memcpy(&w, p + 8 * k, sizeof w);
+      bits |= ((blank_bytes(w) * 0x0002040810204081ULL) >> 56) << (8 * k);
+    }
+  } else {
+    for (int k = 0; k < 64; ++k) bits |= std::uint64_t{is_blank(p[k])} << k;
+  }
+  return n < 64 ? bits | (~std::uint64_t{0} << n) : bits;
 }
 
 }  // namespace
@@ -137,15 +148,26 @@ void TextTable::grow_fields() {
 }
 
 void TextTable::split_on_blanks(std::string_view line) {
-  const char* p = line.data();
-  const char* const e = p + line.size();
-  while (true) {
-    while (p < e && is_blank(*p)) ++p;
-    if (p == e) return;
-    const char* q = find_blank(p, e);
-    add_field(std::string_view(p, static_cast<std::size_t>(q - p)));
-    p = q;
+  // Fields begin and end where blank and non-blank bytes meet: those edges are found 64 bytes
+  // at a time, so the loop has no branch on field lengths (which vary from field to field).
+  const char* const p = line.data();
+  const std::size_t n = line.size();
+  const auto readable = static_cast<std::size_t>(content_.data() + content_.size() - p);
+  bool in_field = false;
+  std::size_t start = 0;
+  std::uint64_t blank_before = 1;  // the byte before the line counts as blank
+  for (std::size_t base = 0; base < n; base += 64) {
+    const std::uint64_t blank = blank_bits(p + base, n - base, readable - base);
+    std::uint64_t edges = blank ^ ((blank << 1) | blank_before);
+    blank_before = blank >> 63;
+    for (; edges != 0; edges &= edges - 1) {
+      const std::size_t at = base + static_cast<std::size_t>(std::countr_zero(edges));
+      if (in_field) add_field(std::string_view(p + start, at - start));
+      start = at;
+      in_field = !in_field;
+    }
   }
+  if (in_field) add_field(std::string_view(p + start, n - start));
 }
 
 void TextTable::split_on_separator(std::string_view line) {

@@ -61,6 +61,51 @@ TEST(TextTable, FromFileReadsTheRowsOfTheWholeContentForEveryChunkSize) {
   }
 }
 
+// Fields as a plain scan finds them: runs of bytes other than ' ' and '\t'.
+std::vector<std::string> plain_split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string field;
+  for (char c : line + " ") {
+    if (c != ' ' && c != '\t') {
+      field += c;
+    } else if (!field.empty()) {
+      out.push_back(field);
+      field.clear();
+    }
+  }
+  return out;
+}
+
+TEST(TextTable, SplitsLikeAPlainScanOnRandomLines) {
+  // Lines of 0 … 200 bytes (across the splitter's 64-byte blocks, and exactly 64 and 128),
+  // with blank runs of any length, fields of one byte, blanks first and last.
+  std::mt19937 rng(13);
+  const char alphabet[] = {' ', ' ', '\t', 'a', '7', '.', '-', 'Z'};
+  std::string content;
+  std::vector<std::vector<std::string>> expected;
+  for (int line = 0; line < 3000; ++line) {
+    const std::size_t length = line % 50 == 0 ? 64 * (1 + line % 3) : rng() % 201;
+    std::string text;
+    for (std::size_t k = 0; k < length; ++k) text += alphabet[rng() % 8];
+    content += text + "\n";
+    if (!plain_split(text).empty()) expected.push_back(plain_split(text));
+  }
+  for (const bool from_file : {false, true}) {
+    test::ScratchDir dir("text_table");
+    const std::string path = dir.write("random.txt", content);
+    TextTable t = from_file ? TextTable::from_file(path, ' ', 100) : TextTable(path, content, ' ');
+    std::size_t k = 0;
+    while (t.next()) {
+      ASSERT_LT(k, expected.size());
+      std::vector<std::string> fields;
+      for (std::size_t c = 0; c < t.columns(); ++c) fields.emplace_back(t.text(c));
+      EXPECT_EQ(fields, expected[k]) << "row " << k << (from_file ? " (from file)" : "");
+      ++k;
+    }
+    EXPECT_EQ(k, expected.size());
+  }
+}
+
 TEST(TextTable, FromFileOfAnEmptyFileHasNoRows) {
   test::ScratchDir dir("text_table");
   TextTable t = TextTable::from_file(dir.write("empty.txt", ""), ' ');
