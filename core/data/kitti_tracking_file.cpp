@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <climits>
+#include <span>
 
 #include "core/geometry/frames.hpp"
 #include "core/io/text_table.hpp"
@@ -64,16 +65,11 @@ void for_each_row(TextTable& t, const KittiTrackingReadOptions& options,
     r.type = std::string(t.text(2));
     r.truncation = t.number(3, "truncated");
     r.occlusion = to_int(t, 4, "occluded");
-    r.alpha = t.number(5, "alpha");
-    r.image_box =
-        ImageBox{t.number(6, "x1"), t.number(7, "y1"), t.number(8, "x2"), t.number(9, "y2")};
-    r.h = t.number(10, "h");
-    r.w = t.number(11, "w");
-    r.l = t.number(12, "l");
-    r.x = t.number(13, "x");
-    r.y = t.number(14, "y");
-    r.z = t.number(15, "z");
-    r.rot = t.number(16, "rotation_y");
+    double v[12];  // alpha, x1 y1 x2 y2, h w l x y z rotation_y
+    t.numbers(5, v, std::span(kColumns).subspan(5, 12));
+    r.alpha = v[0];
+    r.image_box = ImageBox{v[1], v[2], v[3], v[4]};
+    r.h = v[5], r.w = v[6], r.l = v[7], r.x = v[8], r.y = v[9], r.z = v[10], r.rot = v[11];
     if (t.columns() == 18) r.score = t.number(17, "score");
     const bool positive_size = r.h > 0 && r.w > 0 && r.l > 0;
     if (!positive_size && !(options.allow_nonpositive_size && is_dontcare(r.type))) {

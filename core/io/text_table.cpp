@@ -110,11 +110,20 @@ bool is_blank(char c) {
   return c == ' ' || c == '\t';
 }
 
-// Bit 7 of byte k is set where byte k of `w` is ' ' or '\t' (exact: no carry crosses a byte).
-std::uint64_t blank_bytes(std::uint64_t w) {
+// Bit 7 of byte k is set where byte k of `x` is zero (exact: no carry crosses a byte).
+std::uint64_t zero_bytes(std::uint64_t x) {
   constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7FULL;
-  auto zero_bytes = [](std::uint64_t x) { return ~(((x & kLow7) + kLow7) | x | kLow7); };
-  return zero_bytes(w ^ 0x2020202020202020ULL) | zero_bytes(w ^ 0x0909090909090909ULL);
+  return ~(((x & kLow7) + kLow7) | x | kLow7);
+}
+
+// Bit 7 of byte k is set where byte k of `w` is `c`.
+std::uint64_t equal_bytes(std::uint64_t w, char c) {
+  return zero_bytes(w ^ (0x0101010101010101ULL * static_cast<unsigned char>(c)));
+}
+
+// Bit 7 of byte k is set where byte k of `w` is ' ' or '\t'.
+std::uint64_t blank_bytes(std::uint64_t w) {
+  return equal_bytes(w, ' ') | equal_bytes(w, '\t');
 }
 
 // Bit k set where byte k of the 64 from `p` is a blank; of those only the first `n` are the
@@ -256,7 +265,52 @@ bool parse_plain_decimal(const char* p, const char* end, double& out) {
   }
   if (count == 0 || count > 15) return false;
   const double v = static_cast<double>(digits) / kPow10[fraction < 0 ? 0 : fraction];
-  out = negative ? -v : v;
+  // The sign bit set without a branch: signs vary row by row, a branch would often mispredict.
+  out = std::bit_cast<double>(std::bit_cast<std::uint64_t>(v) |
+                              (static_cast<std::uint64_t>(negative) << 63));
+  return true;
+}
+
+// The value of the `n` (0 … 8) digits at `p`, with 8 bytes readable there; -1 when one of
+// them is not a digit. All eight at once (the multiplications of fast_float's
+// parse_eight_digits): the bytes past `n` are shifted out, leaving leading zeros.
+std::int64_t eight_digits(const char* p, int n) {
+  if (n == 0) return 0;
+  std::uint64_t x = 0;
+  std::memcpy(&x, p, sizeof x);
+  x = (x - 0x3030303030303030ULL) << (8 * (8 - n));
+  if ((((x + 0x7676767676767676ULL) | x) & 0x8080808080808080ULL) != 0) return -1;
+  x = x * 10 + (x >> 8);
+  x = (((x & 0x000000FF000000FFULL) * 0x000F424000000064ULL) +
+       (((x >> 16) & 0x000000FF000000FFULL) * 0x0000271000000001ULL)) >>
+      32;
+  return static_cast<std::int64_t>(x & 0xFFFFFFFFULL);
+}
+
+// parse_plain_decimal for the usual field, at most 8 digits either side of the point and 16
+// bytes readable from `p`: both parts read eight digits at a time. False when it does not
+// apply or the text is not a plain decimal.
+bool parse_short_decimal(const char* p, const char* end, std::size_t readable, double& out) {
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8};
+  if constexpr (std::endian::native != std::endian::little) return false;
+  if (readable < 17) return false;
+  const bool negative = *p == '-';
+  p += negative;
+  const long length = end - p;
+  if (length == 0 || length > 16) return false;
+  std::uint64_t w = 0;
+  std::memcpy(&w, p, sizeof w);
+  const std::uint64_t dots = equal_bytes(w, '.');
+  const long dot = dots ? std::countr_zero(dots) >> 3 : length;  // past the field: no point
+  const long whole = std::min(dot, length), fraction = dot < length ? length - dot - 1 : 0;
+  if (whole > 8 || fraction > 8 || whole + fraction == 0 || whole + fraction > 15) return false;
+  const std::int64_t a = eight_digits(p, static_cast<int>(whole));
+  const std::int64_t b = eight_digits(p + dot + 1, static_cast<int>(fraction));
+  if (a < 0 || b < 0) return false;
+  const double v =
+      static_cast<double>(a * static_cast<std::int64_t>(kPow10[fraction]) + b) / kPow10[fraction];
+  out = std::bit_cast<double>(std::bit_cast<std::uint64_t>(v) |
+                              (static_cast<std::uint64_t>(negative) << 63));
   return true;
 }
 
@@ -267,12 +321,19 @@ double TextTable::number(std::size_t col, std::string_view name) const {
   double v = 0;
   const char* begin = f.data();
   if (!f.empty() && f.front() == '+') ++begin;
+  const auto readable = static_cast<std::size_t>(content_.data() + content_.size() - begin);
+  if (parse_short_decimal(begin, f.data() + f.size(), readable, v)) return v;
   if (parse_plain_decimal(begin, f.data() + f.size(), v)) return v;
   auto [ptr, ec] = std::from_chars(begin, f.data() + f.size(), v);
   if (ec != std::errc() || ptr != f.data() + f.size() || f.empty())
     fail(name, "'" + std::string(f) + "' is not a number");
   if (!std::isfinite(v)) fail(name, "'" + std::string(f) + "' is not finite");
   return v;
+}
+
+void TextTable::numbers(std::size_t first, std::span<double> out,
+                        std::span<const std::string_view> names) const {
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = number(first + k, names[k]);
 }
 
 long TextTable::integer(std::size_t col, std::string_view name) const {

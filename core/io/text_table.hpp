@@ -45,6 +45,10 @@ class TextTable {
 
   std::string_view text(std::size_t col) const;
   double number(std::size_t col, std::string_view name) const;  // finite double
+  // Columns first … first + out.size() - 1 as numbers (names[k] names column first + k): one
+  // call per row rather than per column, so the conversions overlap.
+  void numbers(std::size_t first, std::span<double> out,
+               std::span<const std::string_view> names) const;
   long integer(std::size_t col, std::string_view name) const;
   [[noreturn]] void fail(std::string_view name, const std::string& what) const;
   const std::string& path() const { return path_; }

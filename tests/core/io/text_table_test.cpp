@@ -129,24 +129,31 @@ double from_chars_value(const std::string& s) {
   return v;
 }
 
-double table_value(const std::string& s) {
-  TextTable t("numbers.txt", s, ' ');
+// The field read as the first of a line followed by `after`: with 16 bytes or more after it
+// number() reads eight bytes at a time past the field's end, so what follows must not matter.
+double table_value(const std::string& s, const std::string& after) {
+  const std::string line = s + after;
+  TextTable t("numbers.txt", line, ' ');
   EXPECT_TRUE(t.next());
   return t.number(0, "value");
 }
 
 void expect_same_bits(const std::string& s) {
-  const double a = table_value(s), b = from_chars_value(s);
-  std::uint64_t x = 0, y = 0;
-  std::memcpy(&x, &a, sizeof a);
-  std::memcpy(&y, &b, sizeof b);
-  EXPECT_EQ(x, y) << s << ": " << a << " vs " << b;
+  const double b = from_chars_value(s);
+  for (const char* after : {"", "\n", " 3.25 1.5 7 8 9 10 11 12", " ........ 12345678901234",
+                            "\t1234567890.123456789"}) {
+    const double a = table_value(s, after);
+    std::uint64_t x = 0, y = 0;
+    std::memcpy(&x, &a, sizeof a);
+    std::memcpy(&y, &b, sizeof b);
+    EXPECT_EQ(x, y) << s << "|" << after << ": " << a << " vs " << b;
+  }
 }
 
 // number() takes a shortcut for plain decimals; it must give from_chars' double bit for bit.
 TEST(TextTable, NumberGivesFromCharsValueBitForBit) {
   std::mt19937_64 rng(11);
-  for (int k = 0; k < 200000; ++k) {
+  for (int k = 0; k < 60000; ++k) {
     const int digits = 1 + static_cast<int>(rng() % 17);  // 16 and 17 take the slow path
     std::string s = rng() % 2 ? "-" : "";
     const int point = static_cast<int>(rng() % (digits + 2)) - 1;  // -1: no point
@@ -157,15 +164,40 @@ TEST(TextTable, NumberGivesFromCharsValueBitForBit) {
     if (point == digits) s += '.';
     expect_same_bits(s);
   }
-  for (const char* s : {"0", "-0", "-0.000000", "1.", ".5", "-.25", "+2.5", "0.1", "0.3",
-                        "776.295323", "-1.983535", "123456789012345", "999999999999999",
-                        "9007199254740993", "0.000000000000001", "1e3", "-2.5E-3", "1234.5e2"})
+  for (const char* s : {"0",
+                        "-0",
+                        "-0.000000",
+                        "1.",
+                        ".5",
+                        "-.25",
+                        "+2.5",
+                        "0.1",
+                        "0.3",
+                        "776.295323",
+                        "-1.983535",
+                        "123456789012345",
+                        "999999999999999",
+                        "9007199254740993",
+                        "0.000000000000001",
+                        "1e3",
+                        "-2.5E-3",
+                        "1234.5e2",
+                        "12345678",
+                        "123456789",
+                        "1234567890",
+                        "12345678.12345678",
+                        "1234567.123456789",
+                        "-0.12345678",
+                        "99999999.9999999",
+                        ".12345678"})
     expect_same_bits(s);
 }
 
 TEST(TextTable, NumberStillRefusesWhatIsNotANumber) {
-  for (const char* s : {"1.2.3", "-", ".", "1-2", "--1", "1,5", "abc", "0x10", "inf", "nan"}) {
-    TextTable t("numbers.txt", s, ' ');
+  for (const char* s : {"1.2.3", "-", ".", "1-2", "--1", "1,5", "abc", "0x10", "inf", "nan",
+                        "12.3a", "1.-5", "-.", "1..5", "12345678.1.2"}) {
+    const std::string line = std::string(s) + " 1234567890.1234567890";
+    TextTable t("numbers.txt", line, ' ');
     ASSERT_TRUE(t.next());
     EXPECT_THROW((void)t.number(0, "value"), InputError) << s;
   }
