@@ -103,9 +103,29 @@ void round_boxes(FrameBuffers& buf, int decimals) {
   redirect(buf.regions, regions);
 }
 
-// Relabels ids to 0 … n-1 in ascending order; returns n.
+// Relabels ids (all >= 0) to 0 … n-1 in ascending order; returns n. Track ids are mostly small
+// numbers, so a table over 0 … max id replaces sorting every occurrence; sparse ids are sorted.
 int relabel(std::vector<std::vector<int>>& ids_per_frame) {
+  std::size_t occurrences = 0;
+  int max_id = -1;
+  for (const auto& ids : ids_per_frame) {
+    occurrences += ids.size();
+    for (int id : ids) max_id = std::max(max_id, id);
+  }
+  const auto range = static_cast<std::size_t>(max_id) + 1;
+  if (range <= 4 * occurrences + 1024) {
+    std::vector<int> label(range, -1);
+    for (const auto& ids : ids_per_frame)
+      for (int id : ids) label[static_cast<std::size_t>(id)] = 0;
+    int n = 0;
+    for (int& l : label)
+      if (l == 0) l = n++;
+    for (auto& ids : ids_per_frame)
+      for (int& id : ids) id = label[static_cast<std::size_t>(id)];
+    return n;
+  }
   std::vector<int> unique;
+  unique.reserve(occurrences);
   for (const auto& ids : ids_per_frame) unique.insert(unique.end(), ids.begin(), ids.end());
   std::sort(unique.begin(), unique.end());
   unique.erase(std::unique(unique.begin(), unique.end()), unique.end());

@@ -53,6 +53,7 @@ Clear evaluate_clear(const ClassSequenceData& data, double threshold) {
   MinCostMatching solver;
   ScoreMatrix cost;
   std::vector<int> matched_gt, matched_tr;
+  std::vector<char> was_tracked(ng);
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
     const auto& gids = data.gt_ids[t];
     const auto& tids = data.tracker_ids[t];
@@ -87,7 +88,6 @@ Clear evaluate_clear(const ClassSequenceData& data, double threshold) {
     }
     for (int g : gids) gt_count[g] += 1;
     for (int g : matched_gt) gt_matched[g] += 1;
-    std::vector<char> was_tracked(ng);
     for (int g = 0; g < ng; ++g) was_tracked[g] = prev_frame_tracker[g] != kNone;
     std::fill(prev_frame_tracker.begin(), prev_frame_tracker.end(), kNone);
     for (std::size_t k = 0; k < matched_gt.size(); ++k) {

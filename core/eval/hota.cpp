@@ -38,6 +38,13 @@ Hota unmatched_result(double fn, double fp) {
 
 using Matrix = Eigen::MatrixXd;
 
+// The similarity a match needs at each alpha (alpha - eps, as TrackEval compares).
+const AlphaArray kAlphaThresholds = [] {
+  AlphaArray t{};
+  for (int a = 0; a < kNumAlphas; ++a) t[a] = hota_alpha(a) - kEps;
+  return t;
+}();
+
 struct PairMatch {
   int gt = 0, tracker = 0;
   double similarity = 0;
@@ -101,11 +108,10 @@ Hota evaluate_hota(const ClassSequenceData& data) {
         cost(i, j) = -(alignment(gids[i], tids[j]) * sim(i, j));
     const std::vector<AssignedPair>& pairs = solver.solve_nonzero(cost);
     for (int a = 0; a < kNumAlphas; ++a) {
-      const double alpha = hota_alpha(a);
       double num_matches = 0, loc_sum = 0;
       for (const AssignedPair& m : pairs) {
         const double s = sim(m.row, m.col);
-        if (!(s >= alpha - kEps)) continue;
+        if (!(s >= kAlphaThresholds[a])) continue;
         num_matches += 1;
         loc_sum += s;
         if (a == 0) matched.push_back(PairMatch{gids[m.row], tids[m.col], s});
@@ -129,7 +135,7 @@ Hota evaluate_hota(const ClassSequenceData& data) {
     std::size_t end = begin;
     for (; end < matched.size() && matched[end].gt == i && matched[end].tracker == j; ++end)
       for (int a = 0; a < kNumAlphas; ++a)
-        if (matched[end].similarity >= hota_alpha(a) - kEps) count[a] += 1;
+        if (matched[end].similarity >= kAlphaThresholds[a]) count[a] += 1;
     for (int a = 0; a < kNumAlphas; ++a) {
       const double m = count[a];
       ass_a[a] += m * (m / std::max(1.0, gt_count[i] + tracker_count[j] - m));

@@ -114,5 +114,23 @@ TEST(SmallCases, EmptyTrackerIsAllFalseNegatives) {
   EXPECT_EQ(field(j, "num_tracker_dets"), 0);
 }
 
+TEST(SmallCases, OnlyTheOrderOfIdsMatters) {
+  // The same tracks under ids 1, 2, 9 and under far-apart ids in the same order (which the
+  // relabelling sorts rather than tabulates): every field the same.
+  auto tracker = [](int a, int b, int c, int d) {
+    Case k;
+    for (int t = 0; t < kFrames; ++t) {
+      k.gt[t] = {gt_at(1, 10), gt_at(2, 30)};
+      k.tracks[t] = {track_at(t < 2 ? a : b, 10), track_at(c, 30.2)};
+    }
+    k.tracks[1].push_back(track_at(d, 100));
+    return k.evaluate();
+  };
+  const auto small = tracker(1, 2, 5, 9);
+  EXPECT_EQ(small, tracker(1, 500000000, 1500000000, 2000000000));
+  EXPECT_EQ(field(small, "IDSW"), 1);
+  EXPECT_EQ(field(small, "num_tracker_ids"), 4);
+}
+
 }  // namespace
 }  // namespace motbench
