@@ -25,7 +25,9 @@ struct FrameBuffers {
   std::vector<GroundTruthObject> rounded_gt;  // copies with rounded boxes (camera_frame_decimals)
   std::vector<TrackedObject> rounded_tracks;
   std::vector<GroundTruthObject> rounded_regions;
-  std::vector<char> gt_is_distractor, remove_track;
+  std::vector<char> gt_is_distractor, remove_track, matched;
+  std::vector<Eigen::Index> keep_rows, keep_cols;
+  std::vector<int> sorted_ids;
   ScoreMatrix sim, matching;
   MinCostMatching solver;
 };
@@ -64,14 +66,17 @@ bool in_ignore_region(const TrackedObject& t, const std::vector<const GroundTrut
 void mark_removed_tracks(FrameBuffers& buf, const EvalSettings& s) {
   const Eigen::Index ng = buf.sim.rows(), nt = buf.sim.cols();
   buf.remove_track.assign(static_cast<std::size_t>(nt), 0);
-  std::vector<char> matched(static_cast<std::size_t>(nt), 0);
+  std::vector<char>& matched = buf.matched;
+  matched.assign(static_cast<std::size_t>(nt), 0);
   if (ng > 0 && nt > 0) {
-    buf.matching = buf.sim;
-    for (Eigen::Index k = 0; k < buf.matching.size(); ++k)
-      if (buf.matching.data()[k] < kMatchThreshold - kEps) buf.matching.data()[k] = 0;
-    const ScoreMatrix negated = -buf.matching;
-    for (const AssignedPair& m : buf.solver.solve_nonzero(negated)) {
-      if (!(buf.matching(m.row, m.col) > 0 + kEps)) continue;
+    // The solver minimises: the similarities below the threshold zeroed, negated.
+    buf.matching.resize(ng, nt);
+    for (Eigen::Index k = 0; k < buf.matching.size(); ++k) {
+      const double v = buf.sim.data()[k];
+      buf.matching.data()[k] = -(v < kMatchThreshold - kEps ? 0.0 : v);
+    }
+    for (const AssignedPair& m : buf.solver.solve_nonzero(buf.matching)) {
+      if (!(-buf.matching(m.row, m.col) > 0 + kEps)) continue;
       matched[m.col] = 1;
       const GroundTruthObject& g = *buf.gt[m.row];
       if (buf.gt_is_distractor[m.row] || too_hidden(g, s.protocol)) buf.remove_track[m.col] = 1;
@@ -135,9 +140,9 @@ int relabel(std::vector<std::vector<int>>& ids_per_frame) {
   return static_cast<int>(unique.size());
 }
 
-void check_unique(const std::vector<int>& ids, std::string_view sequence, std::size_t frame,
-                  const char* side) {
-  std::vector<int> sorted = ids;
+void check_unique(const std::vector<int>& ids, std::vector<int>& sorted, std::string_view sequence,
+                  std::size_t frame, const char* side) {
+  sorted.assign(ids.begin(), ids.end());
   std::sort(sorted.begin(), sorted.end());
   const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
   if (dup != sorted.end())
@@ -174,7 +179,9 @@ ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSe
     fill_similarity(s.similarity, buf.gt, buf.tracks, buf.sim);
     mark_removed_tracks(buf, s);
 
-    std::vector<Eigen::Index> keep_rows, keep_cols;
+    std::vector<Eigen::Index>& keep_rows = buf.keep_rows;
+    std::vector<Eigen::Index>& keep_cols = buf.keep_cols;
+    keep_rows.clear(), keep_cols.clear();
     for (std::size_t i = 0; i < buf.gt.size(); ++i) {
       const GroundTruthObject& g = *buf.gt[i];
       if (!buf.gt_is_distractor[i] && !too_hidden(g, s.protocol)) {
@@ -194,8 +201,8 @@ ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSe
       for (std::size_t j = 0; j < keep_cols.size(); ++j)
         out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
             buf.sim(keep_rows[i], keep_cols[j]);
-    check_unique(data.tracker_ids[t], seq.name, t, "tracker");
-    check_unique(data.gt_ids[t], seq.name, t, "ground-truth");
+    check_unique(data.tracker_ids[t], buf.sorted_ids, seq.name, t, "tracker");
+    check_unique(data.gt_ids[t], buf.sorted_ids, seq.name, t, "ground-truth");
     data.num_gt_dets += static_cast<long>(data.gt_ids[t].size());
     data.num_tracker_dets += static_cast<long>(data.tracker_ids[t].size());
   }
