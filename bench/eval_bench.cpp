@@ -1,6 +1,7 @@
 // Evaluation of one sequence, all three classes, HOTA + CLEAR + Identity (+ Count), as the
 // leaderboard and every study run it: on a real KITTI reference case (when ../shared is there)
-// and on a synthetic sequence with a seeded imperfect tracker. Files are read outside the loop.
+// and on a synthetic sequence with a seeded imperfect tracker. Files are read outside the loop;
+// reading them is its own benchmark (the larger part of a `motbench eval` run).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -63,6 +64,22 @@ const LoadedSequence& synthetic_sequence() {
   return seq;
 }
 
+// Reading one KITTI ground-truth file as `motbench eval` reads it (parsing, checks, objects by
+// frame): val sequence 0019, 11,192 rows, 1.6 MB.
+void BM_ReadTrackingFile(benchmark::State& state, const std::string& path) {
+  const Protocol protocol = kitti_protocol();
+  std::size_t rows = 0;
+  for (auto _ : state) {
+    const PerFrame<GroundTruthObject> frames = read_ground_truth_file(path, protocol, 1059);
+    rows = 0;
+    for (const auto& f : frames) rows += f.size();
+    benchmark::DoNotOptimize(rows);
+  }
+  state.counters["rows"] = static_cast<double>(rows);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(rows));
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(fs::file_size(path)));
+}
+
 EvalSettings with(const Protocol& p, SimilarityKind kind, double min_height) {
   EvalSettings s = default_settings(p);
   s.similarity.kind = kind;
@@ -80,6 +97,13 @@ EvalSettings with(const Protocol& p, SimilarityKind kind, double min_height) {
           ->Unit(benchmark::kMillisecond);
     }
   }
+  const std::string gt_0019 =
+      std::string(MOTBENCH_SOURCE_DIR) + "/../shared/data/kitti/label_02/0019.txt";
+  if (fs::is_regular_file(gt_0019))
+    benchmark::RegisterBenchmark("BM_ReadTrackingFile/kitti_label_0019", [gt_0019](
+                                                                             benchmark::State& st) {
+      BM_ReadTrackingFile(st, gt_0019);
+    })->Unit(benchmark::kMillisecond);
   for (SimilarityKind k : {SimilarityKind::CenterDistance, SimilarityKind::Iou3d}) {
     const EvalSettings s = with(vod_protocol(), k, -1);
     benchmark::RegisterBenchmark(
