@@ -5,13 +5,16 @@
 #include <exception>
 
 #include "cli/commands.hpp"
+#include "cli/huge_page_heap.hpp"
 #include "core/io/input_error.hpp"
 #include "core/version.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"motbench: 3D multi-object tracking by detection on imaging radar and lidar.\n"
-               "Tunes trackers, produces per-class HOTA leaderboards, tracks latency.",
-               "motbench"};
+  motbench::cli::use_huge_pages_for_heap();
+  CLI::App app{
+      "motbench: 3D multi-object tracking by detection on imaging radar and lidar.\n"
+      "Tunes trackers, produces per-class HOTA leaderboards, tracks latency.",
+      "motbench"};
   app.set_version_flag("--version", motbench::kVersion);
   app.require_subcommand(1);
   motbench::cli::add_data_command(app);
