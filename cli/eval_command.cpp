@@ -14,6 +14,8 @@
 #include "core/eval/tracking_file_evaluation.hpp"
 #include "core/io/input_error.hpp"
 #include "core/io/text_table.hpp"
+#include "results/leaderboard.hpp"
+#include "results/table.hpp"
 
 namespace motbench::cli {
 
@@ -69,20 +71,19 @@ EvalSettings settings_of(const EvalOptions& o, const std::string& protocol_name)
   return s;
 }
 
-std::string percent(double v) {
-  return fmt::format("{:.2f}", 100 * v);
-}
-
+// The leaderboard's eight columns, formatted as its tables format them.
 std::string table(const Evaluation& e) {
-  std::string out = fmt::format("{:<12}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>7}{:>8}\n", "class", "HOTA",
-                                "DetA", "AssA", "LocA", "MOTA", "MOTP", "IDSW", "IDF1");
-  auto row = [&out](std::string_view name, const ClassMetrics& m) {
-    const nlohmann::ordered_json j = class_metrics_to_json(m);
-    out += fmt::format("{:<12}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>7}{:>8}\n", name,
-                       percent(j["HOTA"].get<double>()), percent(j["DetA"].get<double>()),
-                       percent(j["AssA"].get<double>()), percent(j["LocA"].get<double>()),
-                       percent(m.clear.mota), percent(m.clear.motp),
-                       static_cast<long long>(m.clear.idsw), percent(m.identity.idf1));
+  const std::vector<Column> columns = leaderboard_columns();
+  auto line = [&columns](std::string_view name, auto cell) {
+    std::string out = fmt::format("{:<12}", name);
+    for (std::size_t k = 0; k < columns.size(); ++k)
+      out += fmt::format("{:>{}}", cell(k), columns[k].percent ? 8 : 7);
+    return out + "\n";
+  };
+  std::string out = line("class", [&](std::size_t k) { return columns[k].name; });
+  auto row = [&](std::string_view name, const ClassMetrics& m) {
+    const auto values = leaderboard_values(m);
+    out += line(name, [&](std::size_t k) { return format_cell(columns[k], values[k]); });
   };
   for (std::size_t c = 0; c < e.settings.classes.size(); ++c)
     row(category_name(e.settings.classes[c]), e.combined[c]);
@@ -134,8 +135,9 @@ void add_eval_command(CLI::App& app) {
       "eval",
       "Evaluate tracker output (KITTI tracking results: TRACKER/SEQ.txt, 18 columns, score last)\n"
       "against ground truth with TrackEval's HOTA, CLEAR and Identity metrics, per class.\n"
-      "Prints HOTA DetA AssA LocA MOTA MOTP IDSW IDF1 (percent) per class; --out writes every\n"
-      "field (TrackEval's names, fractions), combined, per sequence and the 19 per-alpha curves.\n"
+      "Prints HOTA DetA AssA LocA MOTA MOTP IDSW IDF1 per class (percent; IDSW a count); --out\n"
+      "writes every field (TrackEval's names, fractions), combined, per sequence and the 19\n"
+      "per-alpha curves.\n"
       "A missing tracker file counts as an empty one (warning). Bad input: one line naming\n"
       "file, line and field, exit code 2.\n"
       "Example: motbench eval --dataset kitti --split val --tracker out/ab3dmot --sim 3d-iou "

@@ -80,8 +80,9 @@ void add_leaderboard_command(CLI::App& app) {
       "(configurations, data, protocol, version, threads, wall time). Sources: synthetic "
       "labels/lidar/radar; kitti labels/pointrcnn; vod labels/smurf. Presets use the parameter "
       "set of their source's score units (kitti-pointrcnn for PointRCNN logits, vod-smurf for "
-      "scores in [0, 1]: SMURF, synthetic, labels). Each dataset is evaluated with its "
-      "default protocol (kitti: 2D IoU; vod and synthetic: BEV centre distance, d0 = 4 m).");
+      "scores in [0, 1]: SMURF, synthetic, labels). Each dataset is evaluated under its "
+      "protocol: kitti with 2D IoU and with 3D IoU without the height rule, vod with BEV "
+      "centre distance (d0 = 4 m), synthetic with 3D IoU and with BEV centre distance.");
   cmd->add_option("--datasets", o->datasets,
                   "comma-separated: synthetic, kitti, vod or KITTI-layout folders; 'all' = every "
                   "built-in dataset whose data is present")

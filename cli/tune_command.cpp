@@ -28,7 +28,6 @@
 #include "optim/tuning_report.hpp"
 #include "results/leaderboard_run.hpp"
 #include "results/svg_chart.hpp"
-#include "trackers/config/preset_catalog.hpp"
 #include "trackers/config/tracker_config.hpp"
 
 namespace motbench::cli {
@@ -71,10 +70,6 @@ std::vector<std::string> resolve_sequences(const Dataset& dataset, const std::st
           option, "", option,
           fmt::format("'{}' is neither a split of {} nor one of its sequences", n, dataset.name()));
   return names;
-}
-
-bool is_file_path(const std::string& s) {
-  return s.ends_with(".json") || s.find('/') != std::string::npos;
 }
 
 // The classes to tune: --class (repeatable) or every class the configuration tracks.
@@ -141,11 +136,8 @@ void run(const TuneOptions& o) {
         "--detections", "", "detections",
         fmt::format("dataset {} has no detection source '{}'", dataset->name(), source));
 
-  std::string params = o.params;
-  if (params == "auto") {
-    params = default_params(dataset->name(), source);
-    if (!params.empty() && !params_json(params, o.preset)) params.clear();
-  }
+  const std::string params =
+      o.params == "auto" ? params_for(o.preset, dataset->name(), source) : o.params;
   const TrackerConfig config = load_tracker_config(o.preset, params);
   const nlohmann::json base = config.resolved();
   const std::vector<Category> classes = tuned_classes(o, config);
@@ -154,7 +146,7 @@ void run(const TuneOptions& o) {
   if (!o.space.empty())
     space = ParameterSpace::load(o.space);
   else
-    space = default_space(o.preset, is_file_path(params) ? "" : params);
+    space = default_space(o.preset, params);
   if (!space)
     throw InputError("--space", "", "space",
                      "preset " + o.preset + " ships no parameter space: give --space FILE");
@@ -297,7 +289,8 @@ void add_tune_command(CLI::App& app) {
       "Tune a preset per class: search the parameter space (thresholds, gates, life-cycle counts, "
       "noise) for the point maximising the metric of the class on the training sequences, then "
       "score defaults and tuned point on the held-out split (or by k-fold cross-validation). "
-      "Every study is compared with a SOBOL search of the same budget. Writes to --out: "
+      "Every study is compared with a SOBOL search of the same budget (unless "
+      "--no-baseline). Writes to --out: "
       "study.json (space, algorithm, budget, data, evaluations, wall time, best parameters, "
       "train.default/train.tuned/holdout.default/holdout.tuned scores), params.json (a complete "
       "parameter file: `motbench track --preset P --params params.json`), journal-<class>.jsonl "
@@ -306,8 +299,9 @@ void add_tune_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--params", o->params,
                   "parameter set (catalogue name or .json file) layered on the preset; 'auto' = "
-                  "the set of the dataset and source (kitti-pointrcnn, vod-smurf for VoD and the "
-                  "synthetic radar); '' = none")
+                  "the set of the source's score units when the preset has one (kitti-pointrcnn "
+                  "for pointrcnn, vod-smurf for scores in [0, 1]: smurf, radar, lidar, labels); "
+                  "'' = none")
       ->capture_default_str();
   cmd->add_option("--dataset", o->dataset, "synthetic, kitti, vod or a KITTI-layout folder")
       ->capture_default_str();

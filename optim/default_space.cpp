@@ -1,6 +1,7 @@
 #include "optim/default_space.hpp"
 
 #include "core/io/input_error.hpp"
+#include "core/io/json_document.hpp"
 
 namespace motbench {
 
@@ -12,26 +13,26 @@ std::optional<std::string_view> find(const std::string& path) {
   return std::nullopt;
 }
 
+ParameterSpace parse_embedded(const std::string& path, std::string_view text) {
+  const std::string origin = "optim/spaces/" + path;
+  return ParameterSpace::parse(parse_json_document(origin, text), origin);
+}
+
 }  // namespace
 
 ParameterSpace embedded_space(const std::string& path) {
   const auto text = find(path);
   if (!text) throw InputError("optim/spaces/" + path, "", "space", "no such embedded space");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(*text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError("optim/spaces/" + path, "", "", std::string("not valid JSON: ") + e.what());
-  }
-  return ParameterSpace::parse(j, "optim/spaces/" + path);
+  return parse_embedded(path, *text);
 }
 
 std::optional<ParameterSpace> default_space(const std::string& preset, const std::string& params) {
   if (!params.empty()) {
     const std::string specific = params + "/" + preset + ".json";
-    if (find(specific)) return embedded_space(specific);
+    if (const auto text = find(specific)) return parse_embedded(specific, *text);
   }
-  if (find(preset + ".json")) return embedded_space(preset + ".json");
+  const std::string own = preset + ".json";
+  if (const auto text = find(own)) return parse_embedded(own, *text);
   return std::nullopt;
 }
 

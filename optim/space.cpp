@@ -8,6 +8,7 @@
 
 #include "core/data/category.hpp"
 #include "core/io/input_error.hpp"
+#include "core/io/json_document.hpp"
 #include "core/io/text_table.hpp"
 
 namespace motbench {
@@ -191,14 +192,7 @@ ParameterSpace ParameterSpace::parse(const nlohmann::json& j, const std::string&
 }
 
 ParameterSpace ParameterSpace::load(const std::string& path) {
-  const std::string text = read_text_file(path);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {  // syntax, or a number beyond double (1e999)
-    throw InputError(path, "", "", std::string("not valid JSON: ") + e.what());
-  }
-  return parse(j, path);
+  return parse(parse_json_document(path, read_text_file(path)), path);
 }
 
 ParameterSpace ParameterSpace::for_class(const std::string& cls) const {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/eval/protocol.hpp"
@@ -28,6 +29,12 @@ std::string default_params(const std::string& dataset, const std::string& source
   if (source == "smurf" || source == "radar" || source == "lidar" || source == "labels")
     return "vod-smurf";
   return "";
+}
+
+std::string params_for(const std::string& preset, const std::string& dataset,
+                       const std::string& source) {
+  const std::string params = default_params(dataset, source);
+  return !params.empty() && params_json(params, preset) ? params : "";
 }
 
 std::vector<std::string> leaderboard_presets(const std::vector<std::string>& names) {
@@ -60,13 +67,12 @@ std::vector<std::string> available_datasets(const std::vector<std::string>& name
 
 namespace {
 
-const std::vector<Category> kTrackedClasses{Category::Car, Category::Pedestrian, Category::Cyclist};
+const std::vector<Category> kTrackedClasses(std::begin(kTrackedCategories),
+                                            std::end(kTrackedCategories));
 
 TrackerConfig preset_config(const std::string& preset, const std::string& dataset,
                             const std::string& source) {
-  const std::string params = default_params(dataset, source);
-  const bool has_params = !params.empty() && params_json(params, preset).has_value();
-  return load_tracker_config(preset, has_params ? params : "");
+  return load_tracker_config(preset, params_for(preset, dataset, source));
 }
 
 struct NamedEvaluation {

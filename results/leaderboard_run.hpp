@@ -30,6 +30,10 @@ std::vector<std::string> leaderboard_sources(const Dataset& dataset);
 // "kitti-pointrcnn" for PointRCNN logits, "vod-smurf" for scores in [0, 1] (SMURF, the
 // synthetic sensors, labels as detections), none for an unknown detector.
 std::string default_params(const std::string& dataset, const std::string& source);
+// The parameter set `preset` runs with on that (dataset, source): default_params when the
+// preset has that set, else none ("").
+std::string params_for(const std::string& preset, const std::string& dataset,
+                       const std::string& source);
 
 // `names` in the seed paper's order (ab3dmot, ab3dmot-mh, ab3dmot-all, castrack, simpletrack,
 // centerpoint), then the others in their order.

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 #include <climits>
 #include <span>
 
@@ -15,10 +14,7 @@ namespace motbench {
 namespace {
 
 bool is_dontcare(std::string_view type) {
-  constexpr std::string_view kName = "dontcare";
-  return std::equal(type.begin(), type.end(), kName.begin(), kName.end(), [](char a, char b) {
-    return std::tolower(static_cast<unsigned char>(a)) == b;
-  });
+  return parse_category(type) == Category::DontCare;
 }
 
 constexpr std::string_view kColumns[] = {"frame", "id", "type", "truncated", "occluded",   "alpha",
@@ -48,8 +44,9 @@ std::string_view convention_name(FileConvention convention) {
 
 namespace {
 
-void for_each_row(TextTable& t, const KittiTrackingReadOptions& options,
-                  const std::function<void(const KittiTrackingRow&)>& row) {
+// Reads and checks each row of `t`, handing it to `row` (which may move from it).
+template <class Row>
+void for_each_row(TextTable& t, const KittiTrackingReadOptions& options, Row&& row) {
   int last_frame = -1;
   while (t.next()) {
     t.expect_columns(options.require_score ? 18 : 17, 18, kColumns);
@@ -83,21 +80,14 @@ void for_each_row(TextTable& t, const KittiTrackingReadOptions& options,
 
 }  // namespace
 
-void for_each_kitti_tracking_row(const std::string& path, std::string_view content,
-                                 const KittiTrackingReadOptions& options,
-                                 const std::function<void(const KittiTrackingRow&)>& row) {
-  TextTable t(path, content, ' ');
-  for_each_row(t, options, row);
-}
-
 std::vector<KittiTrackingRow> parse_kitti_tracking(const std::string& path,
                                                    std::string_view content,
                                                    const KittiTrackingReadOptions& options) {
   std::vector<KittiTrackingRow> rows;
   // One row per line: reserving up front spares the moves of a growing vector.
   rows.reserve(static_cast<std::size_t>(std::count(content.begin(), content.end(), '\n')) + 1);
-  for_each_kitti_tracking_row(path, content, options,
-                              [&](const KittiTrackingRow& r) { rows.push_back(r); });
+  TextTable t(path, content, ' ');
+  for_each_row(t, options, [&](KittiTrackingRow& r) { rows.push_back(std::move(r)); });
   return rows;
 }
 

@@ -54,11 +54,9 @@ std::vector<KittiTrackingRow> read_kitti_tracking_file(
 std::vector<KittiTrackingRow> parse_kitti_tracking(const std::string& path,
                                                    std::string_view content,
                                                    const KittiTrackingReadOptions& options = {});
-// The same checks, handing each row to `row` in file order instead of collecting them: readers
-// that convert rows into their own objects need not hold the whole file twice.
-void for_each_kitti_tracking_row(const std::string& path, std::string_view content,
-                                 const KittiTrackingReadOptions& options,
-                                 const std::function<void(const KittiTrackingRow&)>& row);
+// The same checks on the file at `path`, read in chunks, handing each row to `row` in file
+// order instead of collecting them: readers that convert rows into their own objects need not
+// hold the whole file, nor its rows, at once.
 void read_each_kitti_tracking_row(const std::string& path, const KittiTrackingReadOptions& options,
                                   const std::function<void(const KittiTrackingRow&)>& row);
 

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/io/input_error.hpp"
+#include "core/io/json_document.hpp"
 #include "core/io/text_table.hpp"
 
 namespace motbench {
@@ -172,12 +173,7 @@ std::vector<double> relative_timestamps(const JsonReader& in, const json& root, 
 SmurfDetections parse_smurf_detections(const std::string& path, std::string_view content,
                                        std::size_t num_frames) {
   const JsonReader in(path);
-  json root;
-  try {
-    root = json::parse(content);
-  } catch (const json::exception& e) {  // a syntax error, or a number beyond double (1e999)
-    throw InputError(path, "", "", fmt::format("invalid JSON: {}", e.what()));
-  }
+  const json root = parse_json_document(path, content);
   in.object(root, "", "document");
   const json& frames = in.array(in.member(root, "", "ordered_frame_info"), "/ordered_frame_info",
                                 "ordered_frame_info");

@@ -21,9 +21,9 @@ struct SmurfDetections {
 // z the centre and yaw counter-clockwise about +z (the tracking frame). Per detection the
 // radar summary counts the points its `bbox_mask` row selects, with their mean
 // `velocity_r_compensated` and mean `RCS` (mask rows: car, pedestrian, cyclist boxes
-// concatenated). Throws InputError naming file, JSON path and field: invalid JSON, a missing
-// key, a frame count different from `num_frames`, an unknown class, a box without 7 numbers or
-// with a size <= 0, scores or mask rows that do not match the boxes.
+// concatenated). Throws InputError naming file, JSON path and field: not valid JSON (at its byte),
+// a missing key, a frame count different from `num_frames`, an unknown class, a box without 7
+// numbers or with a size <= 0, scores or mask rows that do not match the boxes.
 SmurfDetections read_smurf_detection_file(const std::string& path, std::size_t num_frames);
 SmurfDetections parse_smurf_detections(const std::string& path, std::string_view content,
                                        std::size_t num_frames);

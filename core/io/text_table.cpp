@@ -240,13 +240,21 @@ void TextTable::fail(std::string_view name, const std::string& what) const {
 
 namespace {
 
+constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                             1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+
+// `v` (>= 0) with its sign bit set when `negative`, without a branch: signs vary row by row, a
+// branch would often mispredict.
+double with_sign(double v, bool negative) {
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(v) |
+                               (static_cast<std::uint64_t>(negative) << 63));
+}
+
 // The plain decimals tracking files are made of ("-12.345678", at most 15 digits, no
 // exponent), read exactly: the digits as an integer below 2^53 divided by a power of ten
 // below 10^23 are two exact doubles, so their one rounded quotient is the correctly rounded
 // value from_chars gives, at a fraction of its cost. False for anything else.
 bool parse_plain_decimal(const char* p, const char* end, double& out) {
-  static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                      1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
   const bool negative = p < end && *p == '-';
   p += negative;
   std::uint64_t digits = 0;
@@ -264,10 +272,7 @@ bool parse_plain_decimal(const char* p, const char* end, double& out) {
     }
   }
   if (count == 0 || count > 15) return false;
-  const double v = static_cast<double>(digits) / kPow10[fraction < 0 ? 0 : fraction];
-  // The sign bit set without a branch: signs vary row by row, a branch would often mispredict.
-  out = std::bit_cast<double>(std::bit_cast<std::uint64_t>(v) |
-                              (static_cast<std::uint64_t>(negative) << 63));
+  out = with_sign(static_cast<double>(digits) / kPow10[fraction < 0 ? 0 : fraction], negative);
   return true;
 }
 
@@ -291,7 +296,6 @@ std::int64_t eight_digits(const char* p, int n) {
 // bytes readable from `p`: both parts read eight digits at a time. False when it does not
 // apply or the text is not a plain decimal.
 bool parse_short_decimal(const char* p, const char* end, std::size_t readable, double& out) {
-  static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8};
   if constexpr (std::endian::native != std::endian::little) return false;
   if (readable < 17) return false;
   const bool negative = *p == '-';
@@ -307,10 +311,8 @@ bool parse_short_decimal(const char* p, const char* end, std::size_t readable, d
   const std::int64_t a = eight_digits(p, static_cast<int>(whole));
   const std::int64_t b = eight_digits(p + dot + 1, static_cast<int>(fraction));
   if (a < 0 || b < 0) return false;
-  const double v =
-      static_cast<double>(a * static_cast<std::int64_t>(kPow10[fraction]) + b) / kPow10[fraction];
-  out = std::bit_cast<double>(std::bit_cast<std::uint64_t>(v) |
-                              (static_cast<std::uint64_t>(negative) << 63));
+  const auto scale = static_cast<std::int64_t>(kPow10[fraction]);
+  out = with_sign(static_cast<double>(a * scale + b) / kPow10[fraction], negative);
   return true;
 }
 

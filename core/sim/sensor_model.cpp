@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/input_error.hpp"
+#include "core/io/json_document.hpp"
 #include "core/io/text_table.hpp"
 
 namespace motbench::sim {
@@ -377,15 +378,7 @@ nlohmann::json sensor_model_to_json(const SensorModel& m) {
 
 SensorModel read_sensor_model_file(const std::string& path) {
   const std::string content = read_text_file(path);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(content);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path, fmt::format("byte {}", e.byte), "", "not valid JSON");
-  } catch (const nlohmann::json::exception& e) {  // a number beyond double (1e999)
-    throw InputError(path, "", "", std::string("not valid JSON: ") + e.what());
-  }
-  return sensor_model_from_json(j, path);
+  return sensor_model_from_json(parse_json_document(path, content), path);
 }
 
 SensorModel load_sensor_model(const std::string& preset_or_path) {

@@ -33,8 +33,8 @@ inline CommandResult run_motbench(const std::string& arguments) {
   static int calls = 0;
   const fs::path base = fs::temp_directory_path() / ("motbench_cli_" + std::to_string(::getpid()) +
                                                      "_" + std::to_string(calls++));
-  const std::string command =
-      motbench_exe() + " " + arguments + " >" + base.string() + ".out 2>" + base.string() + ".err";
+  const std::string command = "'" + motbench_exe() + "' " + arguments + " >" + base.string() +
+                              ".out 2>" + base.string() + ".err";
   const int status = std::system(command.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

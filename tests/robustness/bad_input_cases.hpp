@@ -47,6 +47,12 @@ inline std::string replaced(std::string s, const std::string& from, const std::s
   return s.replace(at, from.size(), to);
 }
 
+// Where a JSON syntax error is reported: "byte N", N the 1-based position of the offending
+// character; `offset` (0-based) equal to the length means the document was cut off.
+inline std::string byte_at(std::size_t offset) {
+  return "byte " + std::to_string(offset + 1);
+}
+
 // Row `row` with column `col` (0-based, blank-separated) set to `value`.
 inline std::string with_column(const std::string& row, std::size_t col, const std::string& value) {
   std::vector<std::string> cols;

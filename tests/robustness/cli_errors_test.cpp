@@ -1,38 +1,13 @@
 // The command line on bad input: exit code 2 and exactly one line on stderr, naming the file,
 // the line (or JSON path) and the field — for `motbench eval` and `motbench track`.
-#include <sys/wait.h>
-
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
-
 #include "bad_input_cases.hpp"
-#include "support/paths.hpp"
+#include "cli/run_motbench.hpp"
 
 namespace motbench {
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string err;
-};
-
-CliRun run_motbench(const test::ScratchDir& dir, const std::string& args) {
-  const std::string err = dir.path("stderr.txt");
-  const std::string cmd =
-      "'" + test::motbench_exe() + "' " + args + " >" + dir.path("stdout.txt") + " 2>" + err;
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-  std::ifstream in(err);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.err = ss.str();
-  return r;
-}
-
 // Exit 2, one line, naming `parts` (file:line, field, ...).
-void expect_one_line_error(const CliRun& r, const std::vector<std::string>& parts) {
+void expect_one_line_error(const test::CommandResult& r, const std::vector<std::string>& parts) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   ASSERT_FALSE(r.err.empty());
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
@@ -52,9 +27,9 @@ TEST(CliErrors, EvalOfATrackerFileWithNaN) {
   std::filesystem::create_directories(dir.path("tracks"));
   const std::string tracks =
       dir.write("tracks/0000.txt", test::with_column(test::kLabelRow + " 0.9", 10, "nan") + "\n");
-  const CliRun r = run_motbench(dir, "eval --gt " + dir.path("data/label_02") + " --seqmap " +
-                                         dir.path("data/evaluate_tracking.seqmap") + " --tracker " +
-                                         dir.path("tracks"));
+  const test::CommandResult r = test::run_motbench(
+      "eval --gt " + dir.path("data/label_02") + " --seqmap " +
+      dir.path("data/evaluate_tracking.seqmap") + " --tracker " + dir.path("tracks"));
   expect_one_line_error(r, {tracks + ":1", "field 'h'", "not finite"});
 }
 
@@ -64,16 +39,16 @@ TEST(CliErrors, EvalOfADuplicateTrackId) {
   std::filesystem::create_directories(dir.path("tracks"));
   const std::string row = test::kLabelRow + " 0.9\n";
   const std::string tracks = dir.write("tracks/0000.txt", row + row);
-  const CliRun r = run_motbench(dir, "eval --gt " + dir.path("data/label_02") + " --seqmap " +
-                                         dir.path("data/evaluate_tracking.seqmap") + " --tracker " +
-                                         dir.path("tracks"));
+  const test::CommandResult r = test::run_motbench(
+      "eval --gt " + dir.path("data/label_02") + " --seqmap " +
+      dir.path("data/evaluate_tracking.seqmap") + " --tracker " + dir.path("tracks"));
   expect_one_line_error(r, {tracks + ":2", "field 'id'"});
 }
 
 TEST(CliErrors, EvalOfAGroundTruthFolderThatIsAFile) {
   test::ScratchDir dir("cli");
   const std::string file = dir.write("not_a_folder", "");
-  const CliRun r = run_motbench(dir, "eval --gt " + file + " --tracker " + file);
+  const test::CommandResult r = test::run_motbench("eval --gt " + file + " --tracker " + file);
   expect_one_line_error(r, {file});
 }
 
@@ -82,10 +57,11 @@ TEST(CliErrors, TrackWithAConfigOfTheWrongType) {
   write_dataset(dir);
   const std::string config =
       dir.write("config.json", R"({"classes": {"car": {"life": {"min_hits": "three"}}}})");
-  const CliRun r = run_motbench(dir, "track --dataset " + dir.path("data") +
-                                         " --detections labels --split all --preset ab3dmot "
-                                         "--config " +
-                                         config + " --out " + dir.path("out"));
+  const test::CommandResult r =
+      test::run_motbench("track --dataset " + dir.path("data") +
+                         " --detections labels --split all --preset ab3dmot "
+                         "--config " +
+                         config + " --out " + dir.path("out"));
   expect_one_line_error(r, {config + " at /classes/car/life/min_hits", "field 'min_hits'"});
 }
 
@@ -94,9 +70,9 @@ TEST(CliErrors, TrackOfABadLabelFile) {
   write_dataset(dir);
   const std::string labels =
       dir.write("data/label_02/0000.txt", test::with_column(test::kLabelRow, 11, "-1.6") + "\n");
-  const CliRun r = run_motbench(
-      dir, "track --dataset " + dir.path("data") +
-               " --detections labels --split all --preset ab3dmot --out " + dir.path("out"));
+  const test::CommandResult r = test::run_motbench(
+      "track --dataset " + dir.path("data") +
+      " --detections labels --split all --preset ab3dmot --out " + dir.path("out"));
   expect_one_line_error(r, {labels + ":1", "field 'w'", "not positive"});
 }
 

@@ -26,6 +26,7 @@ namespace motbench {
 namespace {
 
 using test::BadInput;
+using test::byte_at;
 using test::kLabelRow;
 using test::Reader;
 using test::replaced;
@@ -128,10 +129,14 @@ std::vector<BadInput> csv_cases() {
 std::vector<BadInput> smurf_cases() {
   const std::string n = "SmurfJson";
   const std::string box = "/ground_truth_bboxes_hwlxyza/00100/car/0";
+  const std::string truncated = kSmurf.substr(0, kSmurf.size() / 2);
+  // The root's closing brace, where the array opened by "[{" expects "]" or ",".
+  const std::string wrong_type =
+      replaced(kSmurf, R"("bboxes_score": {)", R"("bboxes_score": [{)") + "]";
+  const std::string nan = replaced(kSmurf, "[[1.5,", "[[NaN,");
   return {
-      {n, "Truncated", kSmurf.substr(0, kSmurf.size() / 2), "", "", "invalid JSON"},
-      {n, "WrongJsonType", replaced(kSmurf, R"("bboxes_score": {)", R"("bboxes_score": [{)") + "]",
-       "", "", "invalid JSON"},
+      {n, "Truncated", truncated, byte_at(truncated.size()), "", "not valid JSON"},
+      {n, "WrongJsonType", wrong_type, byte_at(wrong_type.size() - 2), "", "not valid JSON"},
       {n, "WrongMemberType", replaced(kSmurf, R"({"00100": {"car": [0.9]}})", R"([0.9])"),
        "/bboxes_score", "bboxes_score", "is not an object"},
       {n, "MissingColumn", replaced(kSmurf, "10.0, 2.0, -1.0, 0.1", "10.0, 2.0, -1.0"), box, "box",
@@ -140,7 +145,7 @@ std::vector<BadInput> smurf_cases() {
        "has 8 numbers, expected 7"},
       {n, "NonNumeric", replaced(kSmurf, "[[1.5,", R"([["1.5",)"), box + "/0", "h",
        "is not a number"},
-      {n, "NaN", replaced(kSmurf, "[[1.5,", "[[NaN,"), "", "", "invalid JSON"},
+      {n, "NaN", nan, byte_at(nan.find("NaN")), "", "not valid JSON"},
       {n, "Inf", replaced(kSmurf, "[[1.5,", "[[1e999,"), "", "", "number overflow"},
       {n, "NegativeSize", replaced(kSmurf, "1.6, 3.9", "-1.6, 3.9"), box + "/1", "w",
        "box size -1.6 is not positive"},
@@ -243,6 +248,7 @@ std::vector<BadInput> space_cases() {
   };
   const std::string ok =
       R"({"path": "/classes/{class}/life/min_hits", "type": "integer", "bounds": [1, 5]})";
+  const std::string nan = space(replaced(ok, "[1, 5]", "[NaN, 5]"));
   return {
       {n, "WrongJsonType", R"({"parameters": {}})", "/parameters", "parameters",
        "not a non-empty array"},
@@ -263,9 +269,9 @@ std::vector<BadInput> space_cases() {
       {n, "DuplicateName", space(ok + ", " + ok), "/parameters/1", "name", "already used"},
       {n, "BadPointer", space(replaced(ok, "/classes/{class}/life/min_hits", "classes")),
        "/parameters/0/path", "path", "not a JSON pointer"},
-      {n, "NaN", space(replaced(ok, "[1, 5]", "[NaN, 5]")), "", "", "not valid JSON"},
+      {n, "NaN", nan, byte_at(nan.find("NaN")), "", "not valid JSON"},
       {n, "Inf", space(replaced(ok, "[1, 5]", "[1, 1e999]")), "", "", "number overflow"},
-      {n, "Empty", "", "", "", "not valid JSON"},
+      {n, "Empty", "", byte_at(0), "", "not valid JSON"},
   };
 }
 
@@ -411,8 +417,8 @@ TEST(EmptyFile, SeqmapListsNothing) {
 TEST(EmptyFile, SmurfJsonIsAnError) {
   ScratchDir dir("empty");
   const std::string path = dir.write("smurf.json", "");
-  test::expect_named_error([&] { (void)read_smurf_detection_file(path, 2); }, path, "", "",
-                           "invalid JSON");
+  test::expect_named_error([&] { (void)read_smurf_detection_file(path, 2); }, path, byte_at(0), "",
+                           "not valid JSON");
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #pragma once
-// Test support for the fidelity tests against the reference tracker outputs: reads the KITTI
-// PointRCNN detections of one class and sequence, and compares a tracker's rows with a
-// reference file (same boxes per frame to a tolerance, same grouping into tracks).
+// Test support for the fidelity tests against the reference tracker outputs: compares a
+// tracker's rows with a reference file (same boxes per frame to a tolerance, same grouping into
+// tracks).
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "core/data/ab3dmot_detection_file.hpp"
 #include "core/data/sequence.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/geometry/frames.hpp"
@@ -28,24 +27,6 @@ inline const std::vector<std::string>& kitti_training_split() {
   static const std::vector<std::string> names = {"0000", "0002", "0003", "0004", "0005",
                                                  "0007", "0009", "0011", "0017", "0020"};
   return names;
-}
-
-// Frame count of a sequence from KITTI's seqmap file (`SEQ empty 000000 NFRAMES`).
-inline std::size_t kitti_frame_count(const std::string& seqmap_path, const std::string& seq) {
-  const std::string content = read_text_file(seqmap_path);
-  TextTable t(seqmap_path, content, ' ');
-  while (t.next())
-    if (t.text(0) == seq) return static_cast<std::size_t>(t.integer(3, "frames"));
-  t.fail("sequence", "no sequence " + seq);
-}
-
-// The PointRCNN detections of one class (core/data's AB3DMOT CSV reader), in file order.
-inline PerFrame<Detection> read_pointrcnn_detections(const std::string& path, Category category,
-                                                     std::size_t num_frames) {
-  PerFrame<Detection> frames = read_ab3dmot_detection_file(path, num_frames);
-  for (auto& frame : frames)
-    std::erase_if(frame, [&](const Detection& d) { return d.category != category; });
-  return frames;
 }
 
 // One output row in the KITTI camera frame: id and box (h w l x y z rotation_y).

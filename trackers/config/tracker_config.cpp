@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/io/input_error.hpp"
+#include "core/io/json_document.hpp"
 #include "core/io/text_table.hpp"
 #include "trackers/config/preset_catalog.hpp"
 
@@ -52,13 +53,7 @@ std::string joined(const std::vector<std::string>& names) {
 }
 
 ConfigLayer parse_layer(const std::string& origin, std::string_view text) {
-  try {
-    return ConfigLayer{origin, json::parse(text)};
-  } catch (const json::parse_error& e) {
-    throw InputError(origin, "byte " + std::to_string(e.byte), "", "not valid JSON");
-  } catch (const json::exception& e) {  // a number beyond double (1e999)
-    throw InputError(origin, "", "", std::string("not valid JSON: ") + e.what());
-  }
+  return ConfigLayer{origin, parse_json_document(origin, text)};
 }
 
 }  // namespace
