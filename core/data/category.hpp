@@ -31,7 +31,8 @@ std::optional<Category> parse_tracked_category(std::string_view name);
 std::optional<Category> parse_category(std::string_view name);
 
 // A KITTI type (Car, Van, Truck, Pedestrian, Person_sitting or Person as the tracking labels
-// write it, Cyclist, Tram, Misc, DontCare; any case); Truck, Tram and Misc are Other. Nothing when the name is not a KITTI type.
+// write it, Cyclist, Tram, Misc, DontCare; any case); Truck, Tram and Misc are Other. Nothing when
+// the name is not a KITTI type.
 std::optional<Category> parse_kitti_type(std::string_view type);
 
 // A View-of-Delft type: car, pedestrian, cyclist and dontcare map to themselves; rider (the

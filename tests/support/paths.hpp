@@ -11,14 +11,18 @@
 
 namespace motbench::test {
 
-inline std::string shared_dir() { return std::string(MOTBENCH_SOURCE_DIR) + "/../shared"; }
+inline std::string shared_dir() {
+  return std::string(MOTBENCH_SOURCE_DIR) + "/../shared";
+}
 
 inline std::string data_dir() {
   if (const char* env = std::getenv("MOTBENCH_DATA"); env && *env) return env;
   return shared_dir() + "/data";
 }
 
-inline std::string reference_dir() { return shared_dir() + "/reference"; }
+inline std::string reference_dir() {
+  return shared_dir() + "/reference";
+}
 
 // The motbench executable, for end-to-end tests of the command line.
 inline std::string motbench_exe() {
@@ -28,9 +32,9 @@ inline std::string motbench_exe() {
 
 }  // namespace motbench::test
 
-#define MOTBENCH_REQUIRE_DIR(path)                                                  \
-  do {                                                                              \
-    if (!std::filesystem::is_directory(path))                                       \
+#define MOTBENCH_REQUIRE_DIR(path)                                                 \
+  do {                                                                             \
+    if (!std::filesystem::is_directory(path))                                      \
       GTEST_SKIP() << "skipped: " << (path) << " is absent (set MOTBENCH_DATA or " \
-                   << "place the shared data beside the source tree)";              \
+                   << "place the shared data beside the source tree)";             \
   } while (0)
