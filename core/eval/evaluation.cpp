@@ -11,11 +11,18 @@ ClassMetrics evaluate_sequence_class(const SequenceView& sequence, Category cls,
   return evaluate_class_metrics(preprocess(sequence, cls, settings));
 }
 
-SequenceMetrics evaluate_sequence(const SequenceView& sequence, const EvalSettings& settings) {
+SequenceMetrics evaluate_sequence(const SequenceView& sequence, const EvalSettings& settings,
+                                  ClassOrder order) {
   SequenceMetrics out{std::string(sequence.name), sequence.num_frames(), {}};
-  out.classes.reserve(settings.classes.size());
-  for (Category cls : settings.classes)
-    out.classes.push_back(evaluate_sequence_class(sequence, cls, settings));
+  const std::size_t nc = settings.classes.size();
+  out.classes.resize(nc);
+  const auto one = [&](std::size_t c) {
+    out.classes[c] = evaluate_sequence_class(sequence, settings.classes[c], settings);
+  };
+  if (order == ClassOrder::Parallel)
+    tbb::parallel_for(std::size_t{0}, nc, one);
+  else
+    for (std::size_t c = 0; c < nc; ++c) one(c);
   return out;
 }
 

@@ -23,7 +23,12 @@ struct SequenceMetrics {
   std::vector<ClassMetrics> classes;  // parallel to EvalSettings::classes
 };
 
-SequenceMetrics evaluate_sequence(const SequenceView& sequence, const EvalSettings& settings);
+// Classes one after another (the unit a benchmark or a worker thread measures), or side by
+// side (oneTBB; each class fills its own slot, so the result is the same).
+enum class ClassOrder { Serial, Parallel };
+
+SequenceMetrics evaluate_sequence(const SequenceView& sequence, const EvalSettings& settings,
+                                  ClassOrder order = ClassOrder::Serial);
 
 struct Evaluation {
   EvalSettings settings;

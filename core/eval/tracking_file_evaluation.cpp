@@ -311,16 +311,6 @@ void for_each_loaded_sequence(const EvalInputs& in, const Protocol& protocol,
   }
 }
 
-// evaluate_sequence with its classes evaluated side by side (one slot each).
-SequenceMetrics evaluate_classes_in_parallel(const SequenceView& view, const EvalSettings& s) {
-  SequenceMetrics m{std::string(view.name), view.num_frames(), {}};
-  m.classes.resize(s.classes.size());
-  tbb::parallel_for(std::size_t{0}, s.classes.size(), [&](std::size_t c) {
-    m.classes[c] = evaluate_sequence_class(view, s.classes[c], s);
-  });
-  return m;
-}
-
 }  // namespace
 
 std::vector<LoadedSequence> load_sequences(const EvalInputs& in, const Protocol& protocol,
@@ -347,7 +337,7 @@ FileEvaluation evaluate_files(const EvalInputs& inputs, const EvalSettings& sett
   std::vector<SequenceMetrics> metrics(entries.size());
   for_each_loaded_sequence(inputs, settings.protocol, entries, out.warnings,
                            [&](std::size_t i, const LoadedSequence& s) {
-                             metrics[i] = evaluate_classes_in_parallel(s.view(), copies);
+                             metrics[i] = evaluate_sequence(s.view(), copies, ClassOrder::Parallel);
                            });
   out.evaluation = combine_sequences(copies, std::move(metrics));
   out.evaluation.settings = settings;
