@@ -150,14 +150,10 @@ void run(const TuneOptions& o) {
   if (!space)
     throw InputError("--space", "", "space",
                      "preset " + o.preset + " ships no parameter space: give --space FILE");
-  for (Category c : classes) {
-    const std::string cls(category_name(c));
-    const ParameterSpace s = space->for_class(cls);
-    if (s.size() == 0)
-      throw InputError(space->source(), "/parameters", "classes",
-                       "no parameter of the space applies to class " + cls);
-    s.validate(base, "preset " + o.preset + (params.empty() ? "" : " with params " + params));
-  }
+  // Every class checked before any study starts (a study takes minutes).
+  for (Category c : classes)
+    (void)class_space(*space, std::string(category_name(c)), base,
+                      "preset " + o.preset + (params.empty() ? "" : " with params " + params));
 
   const std::vector<std::string> train = resolve_sequences(*dataset, o.train, "--train");
   std::vector<std::string> holdout;

@@ -121,13 +121,21 @@ nlohmann::json tuning_identity(const TuningTask& task) {
           {"folds", task.folds}};
 }
 
+ParameterSpace class_space(const ParameterSpace& space, const std::string& cls,
+                           const nlohmann::json& config, const std::string& origin) {
+  ParameterSpace s = space.for_class(cls);
+  if (s.size() == 0)
+    throw InputError(space.source(), "/parameters", "classes",
+                     "no parameter of the space applies to class " + cls);
+  s.validate(config, origin);
+  return s;
+}
+
 TuningOutcome run_tuning(const TuningTask& task, const Objective& objective) {
   const auto started = std::chrono::steady_clock::now();
-  const ParameterSpace space = task.space.for_class(task.cls);
-  if (space.size() == 0)
-    throw InputError(task.space.source(), "/parameters", "classes",
-                     "no parameter of the space applies to class " + task.cls);
-  space.validate(task.config, task.preset.empty() ? "configuration" : "preset " + task.preset);
+  const ParameterSpace space =
+      class_space(task.space, task.cls, task.config,
+                  task.preset.empty() ? "configuration" : "preset " + task.preset);
   if (task.train.empty()) throw InputError("--train", "", "train", "the training split is empty");
   if (!task.holdout.empty())
     check_split(task.train, task.holdout);

@@ -67,8 +67,13 @@ struct TuningOutcome {
 // What the scores of a task depend on; a journal is only resumed by a task with the same.
 nlohmann::json tuning_identity(const TuningTask& task);
 
-// Validates the space against the configuration, then runs the job. Throws InputError for a
-// bad space, split or journal.
+// The space's parameters for class `cls`, checked against `config` (every path present, of the
+// right type); InputError naming `origin` when none applies to the class or one does not fit.
+ParameterSpace class_space(const ParameterSpace& space, const std::string& cls,
+                           const nlohmann::json& config, const std::string& origin);
+
+// Validates the space against the configuration (class_space), then runs the job. Throws InputError
+// for a bad space, split or journal.
 TuningOutcome run_tuning(const TuningTask& task, const Objective& objective);
 
 // The tasks as parallel studies (oneTBB), each isolated so that its nested parallel work
