@@ -1,7 +1,9 @@
-// Validation splits: k folds by sequence, and checks against tuning on the held-out sequences.
+// Validation splits: k folds by sequence, and checks against tuning on the held-out sequences;
+// a class's part of a space, checked against the configuration before a study starts.
 #include <gtest/gtest.h>
 
 #include "core/io/input_error.hpp"
+#include "optim/tuning.hpp"
 #include "optim/validation.hpp"
 
 namespace motbench {
@@ -39,6 +41,46 @@ TEST(CheckSplit, RefusesOverlapAndEmptySplits) {
   }
   EXPECT_THROW(check_split({}, {"0001"}), InputError);
   EXPECT_THROW(check_split({"0000"}, {}), InputError);
+}
+
+// One parameter, for cars only, over a configuration that has a gate for car and pedestrian.
+ParameterSpace car_gate_space() {
+  return ParameterSpace::parse(nlohmann::json::parse(R"({"preset": "demo", "parameters": [
+      {"name": "gate", "path": "/classes/{class}/gate", "type": "real", "bounds": [0, 1],
+       "classes": ["car"]}]})"),
+                               "space.json");
+}
+
+const nlohmann::json kGates =
+    nlohmann::json::parse(R"({"classes": {"car": {"gate": 0.5}, "pedestrian": {"gate": 0.5}}})");
+
+TEST(ClassSpace, KeepsTheParametersOfTheClass) {
+  const ParameterSpace s = class_space(car_gate_space(), "car", kGates, "preset demo");
+  EXPECT_EQ(s.size(), 1u);
+}
+
+TEST(ClassSpace, RefusesAClassNoParameterAppliesTo) {
+  try {
+    (void)class_space(car_gate_space(), "pedestrian", kGates, "preset demo");
+    ADD_FAILURE() << "accepted a class without parameters";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "space.json");
+    EXPECT_EQ(e.where(), "/parameters");
+    EXPECT_EQ(e.field(), "classes");
+    EXPECT_NE(std::string(e.what()).find("class pedestrian"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ClassSpace, RefusesAPathTheConfigurationLacks) {
+  const auto no_car_gate = nlohmann::json::parse(R"({"classes": {"car": {"noise": 1}}})");
+  try {
+    (void)class_space(car_gate_space(), "car", no_car_gate, "preset demo");
+    ADD_FAILURE() << "accepted a path the configuration lacks";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "preset demo");
+    EXPECT_EQ(e.where(), "/classes/car/gate");
+    EXPECT_EQ(e.field(), "gate");
+  }
 }
 
 }  // namespace
