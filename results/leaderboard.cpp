@@ -62,6 +62,19 @@ std::string class_label(const Evaluation& e, std::size_t i) {
   return std::string(category_name(e.settings.classes[i]));
 }
 
+// A table of HOTA values as a bar chart: columns are the groups, rows the series (an empty
+// cell is drawn as 0).
+BarChart hota_bar_chart(const Table& t, std::string title) {
+  BarChart bars{std::move(title), "HOTA", {}, {}, 1.0};
+  for (const Column& c : t.columns) bars.categories.push_back(c.name);
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    Series bar{t.rows[r], {}};
+    for (const auto& v : t.values[r]) bar.values.push_back(v.value_or(0.0));
+    bars.series.push_back(std::move(bar));
+  }
+  return bars;
+}
+
 }  // namespace
 
 std::vector<std::optional<double>> leaderboard_values(const ClassMetrics& m) {
@@ -277,23 +290,16 @@ std::string leaderboard_html(const Leaderboard& lb, const nlohmann::ordered_json
     for (const auto& t : per_class_tables(lb, key.dataset, key.source, key.evaluation))
       s += html_table(t);
     // HOTA per tracker and class, and HOTA over alpha (class average).
-    BarChart bars{"HOTA per tracker and class — " + title_of(key), "HOTA", {}, {}, 1.0};
+    s += to_svg(
+        hota_bar_chart(class_hota_table(lb, key), "HOTA per tracker and class — " + title_of(key)));
     LineChart lines{
         "HOTA over alpha (class average) — " + title_of(key), "alpha", "HOTA", {}, {}, 0.0, 1.0};
-    const Evaluation& first = cells.front()->result;
-    for (std::size_t k = 0; k < first.settings.classes.size(); ++k)
-      bars.categories.push_back(class_label(first, k));
-    bars.categories.push_back("average");
     for (int a = 0; a < kNumAlphas; ++a) lines.x.push_back(hota_alpha(a));
     for (const auto* c : cells) {
-      Series bar{c->tracker, {}};
-      for (const auto& m : c->result.combined) bar.values.push_back(curve_mean(m.hota.hota));
-      bar.values.push_back(curve_mean(c->result.class_averaged.hota.hota));
-      bars.series.push_back(std::move(bar));
       const auto& curve = c->result.class_averaged.hota.hota;
       lines.series.push_back(Series{c->tracker, std::vector<double>(curve.begin(), curve.end())});
     }
-    s += to_svg(bars) + to_svg(lines);
+    s += to_svg(lines);
     const std::pair<std::string, std::string> de{key.dataset, key.evaluation};
     if (std::find(paper.begin(), paper.end(), de) == paper.end()) paper.push_back(de);
   }
