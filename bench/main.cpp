@@ -2,6 +2,8 @@
 // latency regression gate:
 //   --latency-check=FILE      run with repetitions, compare medians / calibration with FILE
 //   --latency-update          with --latency-check: rewrite FILE from this run instead
+//   --latency-widen           with --latency-check: keep in FILE, per benchmark, the slower
+//                             of its ratio and this run's (a baseline valid on both machines)
 //   --latency-tolerance=X     failing factor (default 1.5)
 #include <benchmark/benchmark.h>
 #include <fmt/core.h>
@@ -58,7 +60,7 @@ bool take_flag(std::string_view arg, std::string_view name, std::string& value) 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string check_file, update, tolerance_text = "1.5";
+  std::string check_file, update, widen, tolerance_text = "1.5";
   std::vector<char*> args;
   std::vector<std::string> extra = {"--benchmark_repetitions=7", "--benchmark_min_time=0.05",
                                     "--benchmark_enable_random_interleaving=true",
@@ -66,6 +68,7 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) {
     const std::string_view a = argv[i];
     if (take_flag(a, "--latency-check", check_file) || take_flag(a, "--latency-update", update) ||
+        take_flag(a, "--latency-widen", widen) ||
         take_flag(a, "--latency-tolerance", tolerance_text))
       continue;
     args.push_back(argv[i]);
@@ -96,21 +99,27 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
   try {
     const double tolerance = std::stod(tolerance_text);
-    if (!update.empty()) {
+    const auto read_baseline = [&] {
+      return motbench::baseline_from_json(
+          nlohmann::json::parse(motbench::read_text_file(check_file)), check_file);
+    };
+    if (!update.empty() || !widen.empty()) {
       if (!reporter.errors.empty()) {
         for (const std::string& e : reporter.errors) fmt::print("benchmark error: {}\n", e);
         fmt::print("latency baseline NOT written: {} benchmark(s) failed\n",
                    reporter.errors.size());
         return 1;
       }
+      const motbench::Timings written =
+          update.empty() ? motbench::widen_baseline(read_baseline(), reporter.timings)
+                         : reporter.timings;
       motbench::write_file_atomically(check_file,
-                                      motbench::baseline_to_json(reporter.timings).dump(2) + "\n");
-      fmt::print("latency baseline written to {} ({} benchmarks)\n", check_file,
-                 reporter.timings.size());
+                                      motbench::baseline_to_json(written).dump(2) + "\n");
+      fmt::print("latency baseline {} {} ({} benchmarks)\n",
+                 update.empty() ? "widened in" : "written to", check_file, written.size());
       return 0;
     }
-    const auto baseline = motbench::baseline_from_json(
-        nlohmann::json::parse(motbench::read_text_file(check_file)), check_file);
+    const auto baseline = read_baseline();
     const auto report = motbench::compare_latency(baseline, reporter.timings, tolerance);
     fmt::print("\n{}", motbench::format_latency_report(report, tolerance));
     for (const std::string& e : reporter.errors) fmt::print("benchmark error: {}\n", e);

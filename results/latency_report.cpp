@@ -41,6 +41,29 @@ LatencyReport compare_latency(const Timings& baseline, const Timings& current, d
   return report;
 }
 
+namespace {
+
+double calibration_of(const Timings& t, const char* side) {
+  const auto it = t.find(kCalibrationBenchmark);
+  if (it == t.end() || !(it->second > 0))
+    throw std::invalid_argument(std::string("no calibration timing in the ") + side);
+  return it->second;
+}
+
+}  // namespace
+
+Timings widen_baseline(const Timings& baseline, const Timings& current) {
+  const double base_cal = calibration_of(baseline, "baseline");
+  const double scale = base_cal / calibration_of(current, "current run");
+  Timings out = baseline;
+  for (const auto& [name, ns] : current) {
+    if (name == kCalibrationBenchmark) continue;
+    double& kept = out.try_emplace(name, 0.0).first->second;
+    kept = std::max(kept, ns * scale);
+  }
+  return out;
+}
+
 nlohmann::json baseline_to_json(const Timings& t) {
   nlohmann::json bench = nlohmann::json::object();
   for (const auto& [name, ns] : t) bench[name] = ns;

@@ -33,6 +33,12 @@ struct LatencyReport {
 // Throws std::invalid_argument when `current` has no calibration timing.
 LatencyReport compare_latency(const Timings& baseline, const Timings& current, double tolerance);
 
+// The baseline widened by a run on another machine (or a slower run on this one): per benchmark
+// the larger of its baseline ratio and the run's ratio, in the baseline's calibration units, so
+// a machine whose kernels are not uniformly slower than the calibration's passes too. Benchmarks
+// new in the run are added; throws std::invalid_argument when either side lacks a calibration.
+Timings widen_baseline(const Timings& baseline, const Timings& current);
+
 nlohmann::json baseline_to_json(const Timings& t);
 Timings baseline_from_json(const nlohmann::json& j, const std::string& path);
 

@@ -51,6 +51,28 @@ TEST(LatencyReport, NewMissingAndFasterBenchmarksPassAndTheToleranceIsInclusive)
   EXPECT_EQ(tight.rows[1].status, "ok");
 }
 
+TEST(LatencyReport, WideningKeepsTheSlowerRatioOfEachBenchmark) {
+  // Another machine: calibration 200 ns; BM_A's ratio 0.75 (> 0.5), BM_B's 1.0 (< 2.0), BM_New
+  // 0.1. In the baseline's units (calibration 100): A 75, B stays 200, New 10, Gone kept.
+  const Timings other = {
+      {"BM_Calibration", 200.0}, {"BM_A", 150.0}, {"BM_B", 200.0}, {"BM_New", 20.0}};
+  const Timings w = widen_baseline(kBaseline, other);
+  const Timings expected = {{"BM_Calibration", 100.0},
+                            {"BM_A", 75.0},
+                            {"BM_B", 200.0},
+                            {"BM_Gone", 10.0},
+                            {"BM_New", 10.0}};
+  ASSERT_EQ(w.size(), expected.size());
+  for (const auto& [name, ns] : expected) EXPECT_NEAR(w.at(name), ns, 1e-12) << name;
+  // Both machines now pass against the widened baseline; the other one failed before (A: 1.5x
+  // at tolerance 1.4).
+  EXPECT_FALSE(compare_latency(kBaseline, other, 1.4).passed());
+  EXPECT_TRUE(compare_latency(w, other, 1.0).passed());
+  EXPECT_TRUE(compare_latency(w, kBaseline, 1.0).passed());
+  EXPECT_THROW(widen_baseline(Timings{{"BM_A", 1.0}}, other), std::invalid_argument);
+  EXPECT_THROW(widen_baseline(kBaseline, Timings{{"BM_A", 1.0}}), std::invalid_argument);
+}
+
 TEST(LatencyReport, ABaselineWithoutCalibrationMarksEveryBenchmarkNew) {
   const Timings baseline = {{"BM_A", 50.0}};
   const auto r = compare_latency(baseline, Timings{{"BM_Calibration", 10.0}, {"BM_A", 500.0}}, 1.5);
