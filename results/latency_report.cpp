@@ -9,22 +9,31 @@
 
 namespace motbench {
 
+namespace {
+
+double calibration_of(const Timings& t, const char* side) {
+  const auto it = t.find(kCalibrationBenchmark);
+  if (it == t.end() || !(it->second > 0))
+    throw std::invalid_argument(std::string("no calibration timing in the ") + side);
+  return it->second;
+}
+
+}  // namespace
+
 bool LatencyReport::passed() const {
   return std::none_of(rows.begin(), rows.end(),
                       [](const LatencyRow& r) { return r.status == "SLOWER"; });
 }
 
 LatencyReport compare_latency(const Timings& baseline, const Timings& current, double tolerance) {
-  const auto cal_now = current.find(kCalibrationBenchmark);
-  if (cal_now == current.end() || !(cal_now->second > 0))
-    throw std::invalid_argument("no calibration timing in the current run");
+  const double cal_now = calibration_of(current, "current run");
   const auto cal_base = baseline.find(kCalibrationBenchmark);
   const double base_cal = cal_base == baseline.end() ? 0.0 : cal_base->second;
   LatencyReport report;
-  report.calibration_ns = cal_now->second;
+  report.calibration_ns = cal_now;
   for (const auto& [name, ns] : current) {
     if (name == kCalibrationBenchmark) continue;
-    LatencyRow row{name, 0, ns / cal_now->second, 0, "new"};
+    LatencyRow row{name, 0, ns / cal_now, 0, "new"};
     if (const auto it = baseline.find(name); it != baseline.end() && base_cal > 0) {
       row.baseline_ratio = it->second / base_cal;
       row.factor = row.ratio / row.baseline_ratio;
@@ -40,17 +49,6 @@ LatencyReport compare_latency(const Timings& baseline, const Timings& current, d
             [](const LatencyRow& a, const LatencyRow& b) { return a.name < b.name; });
   return report;
 }
-
-namespace {
-
-double calibration_of(const Timings& t, const char* side) {
-  const auto it = t.find(kCalibrationBenchmark);
-  if (it == t.end() || !(it->second > 0))
-    throw std::invalid_argument(std::string("no calibration timing in the ") + side);
-  return it->second;
-}
-
-}  // namespace
 
 Timings widen_baseline(const Timings& baseline, const Timings& current) {
   const double base_cal = calibration_of(baseline, "baseline");
