@@ -17,6 +17,7 @@
 
 #include "bench/tracker_step_bench.hpp"
 #include "core/io/input_error.hpp"
+#include "core/io/json_document.hpp"
 #include "core/io/text_table.hpp"
 #include "results/latency_report.hpp"
 
@@ -101,7 +102,8 @@ int main(int argc, char** argv) {
     const double tolerance = std::stod(tolerance_text);
     const auto read_baseline = [&] {
       return motbench::baseline_from_json(
-          nlohmann::json::parse(motbench::read_text_file(check_file)), check_file);
+          motbench::parse_json_document(check_file, motbench::read_text_file(check_file)),
+          check_file);
     };
     if (!update.empty() || !widen.empty()) {
       if (!reporter.errors.empty()) {

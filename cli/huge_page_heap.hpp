@@ -2,8 +2,8 @@
 // Lets the allocator's heaps be backed by transparent huge pages (Linux with glibc; elsewhere,
 // and under a sanitizer, a no-op). First-touched memory is the largest cost of reading big
 // files here: a 4 KiB page fault costs microseconds, and one 2 MiB page replaces 512 of them
-// (`motbench eval` of AB3DMOT's KITTI val output: 2,100 -> 750-1,070 page faults, 14-19 % less
-// time).
+// (`motbench eval` of AB3DMOT's KITTI val output: 2,000-2,100 -> 750-1,160 page faults; 14-19 %
+// less time on one machine, within the noise on another, 2 +- 16 %).
 
 namespace motbench::cli {
 

@@ -5,6 +5,7 @@
 #include "core/io/input_error.hpp"
 #include "optim/tuning.hpp"
 #include "optim/validation.hpp"
+#include "robustness/robustness_support.hpp"
 
 namespace motbench {
 namespace {
@@ -60,27 +61,16 @@ TEST(ClassSpace, KeepsTheParametersOfTheClass) {
 }
 
 TEST(ClassSpace, RefusesAClassNoParameterAppliesTo) {
-  try {
-    (void)class_space(car_gate_space(), "pedestrian", kGates, "preset demo");
-    ADD_FAILURE() << "accepted a class without parameters";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "space.json");
-    EXPECT_EQ(e.where(), "/parameters");
-    EXPECT_EQ(e.field(), "classes");
-    EXPECT_NE(std::string(e.what()).find("class pedestrian"), std::string::npos) << e.what();
-  }
+  test::expect_named_error(
+      [] { (void)class_space(car_gate_space(), "pedestrian", kGates, "preset demo"); },
+      "space.json", "/parameters", "classes", "class pedestrian");
 }
 
 TEST(ClassSpace, RefusesAPathTheConfigurationLacks) {
   const auto no_car_gate = nlohmann::json::parse(R"({"classes": {"car": {"noise": 1}}})");
-  try {
-    (void)class_space(car_gate_space(), "car", no_car_gate, "preset demo");
-    ADD_FAILURE() << "accepted a path the configuration lacks";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "preset demo");
-    EXPECT_EQ(e.where(), "/classes/car/gate");
-    EXPECT_EQ(e.field(), "gate");
-  }
+  test::expect_named_error(
+      [&] { (void)class_space(car_gate_space(), "car", no_car_gate, "preset demo"); },
+      "preset demo", "/classes/car/gate", "gate", "unknown path");
 }
 
 }  // namespace
