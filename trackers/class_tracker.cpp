@@ -8,6 +8,11 @@
 
 namespace motbench {
 
+bool ReportRule::passes(const Track& track) const {
+  if (score == Score::Detection) return track.detection.score >= min_score;
+  return track.scored_hits > 0 && track.score_sum / track.scored_hits >= min_score;
+}
+
 ClassTracker::ClassTracker(Category category, PipelineComponents components)
     : category_(category), c_(std::move(components)) {
   if (!c_.prediction || !c_.similarity || !c_.association || !c_.life)
@@ -115,6 +120,8 @@ void ClassTracker::step(const FrameContext& context, FrameDetections& frame, IdS
     Track& t = tracks_[all_tracks_[m.track]];
     motion.update(t, frame.detections[m.detection]);
     life.on_matched(t, frame.detections[m.detection], context);
+    t.score_sum += frame.detections[m.detection].score;
+    ++t.scored_hits;
     track_matched_[all_tracks_[m.track]] = 1;
     detection_matched_[m.detection] = 1;
   }
@@ -148,12 +155,14 @@ void ClassTracker::step(const FrameContext& context, FrameDetections& frame, IdS
     t.category = category_;
     motion.init(t, frame.detections[d]);
     life.on_birth(t, frame.detections[d], context);
+    t.score_sum = frame.detections[d].score;
+    t.scored_hits = 1;
   }
 
   TrackedObject object;
   const std::size_t first_reported = out.size();
   for (const Track& t : tracks_)
-    if (life.report(t, context, object)) out.push_back(object);
+    if (life.report(t, context, object) && c_.report.passes(t)) out.push_back(object);
   if (c_.frame) c_.frame->from_tracking(context, std::span(out).subspan(first_reported));
   std::erase_if(tracks_, [&](const Track& t) { return life.is_dead(t, context); });
 }

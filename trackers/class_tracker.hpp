@@ -2,7 +2,9 @@
 // ClassTracker: the five-stage pipeline for one class — pre-processing, prediction, similarity,
 // assignment, life cycle — holding that class's tracks from frame to frame.
 
+#include <limits>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -18,6 +20,24 @@
 
 namespace motbench {
 
+// Which of the tracks the life cycle reports are written: a row only when its score is at least
+// `min_score`, the score being the matched detection's (the row's own score column) or the
+// track's running mean over its matched detections so far. Online: nothing from later frames.
+struct ReportRule {
+  enum class Score { Detection, TrackMean };
+  double min_score = -std::numeric_limits<double>::infinity();
+  Score score = Score::Detection;
+
+  bool passes(const Track& track) const;
+};
+
+// AB3DMOT's track-confidence post-processing: after the whole sequence, every row of a track
+// whose reported rows have a mean score below `min_mean_score` is dropped. Non-causal (it looks
+// at later frames), so a configuration holding one is "offline".
+struct OfflineTrackFilter {
+  double min_mean_score = -std::numeric_limits<double>::infinity();
+};
+
 // The components of one class's pipeline.
 struct PipelineComponents {
   std::vector<std::unique_ptr<Preprocessor>> preprocessing;  // applied in order
@@ -31,6 +51,9 @@ struct PipelineComponents {
   std::unique_ptr<Assigner> secondary_association;
   // Optional change of frame around the pipeline (null: the dataset's tracking frame).
   std::unique_ptr<TrackingFrame> frame;
+
+  ReportRule report;
+  std::optional<OfflineTrackFilter> offline_filter;
 
   bool gate = true;         // false computes every pair's cost (same results, slower)
   bool ego_motion = false;  // compensate ego motion when the frame has poses

@@ -1,5 +1,7 @@
 #include "trackers/multi_class_tracker.hpp"
 
+#include <unordered_map>
+
 #include "core/io/input_error.hpp"
 
 namespace motbench {
@@ -51,7 +53,38 @@ PerFrame<TrackedObject> MultiClassTracker::run(const Sequence& sequence,
     }
     step(context, k < detections.size() ? detections[k] : none, out[k]);
   }
+  for (const ClassTracker& c : classes_)
+    if (c.components().offline_filter)
+      apply_offline_filter(*c.components().offline_filter, c.category(), out);
   return out;
+}
+
+bool MultiClassTracker::offline() const {
+  for (const ClassTracker& c : classes_)
+    if (c.components().offline_filter) return true;
+  return false;
+}
+
+void apply_offline_filter(const OfflineTrackFilter& filter, Category cls,
+                          PerFrame<TrackedObject>& rows) {
+  struct Sum {
+    double total = 0;
+    int count = 0;
+  };
+  std::unordered_map<int, Sum> sums;
+  for (const auto& frame : rows)
+    for (const TrackedObject& o : frame)
+      if (o.category == cls) {
+        Sum& s = sums[o.track_id];
+        s.total += o.score;
+        ++s.count;
+      }
+  for (auto& frame : rows)
+    std::erase_if(frame, [&](const TrackedObject& o) {
+      if (o.category != cls) return false;
+      const Sum& s = sums.at(o.track_id);
+      return s.total / s.count < filter.min_mean_score;
+    });
 }
 
 }  // namespace motbench

@@ -1,6 +1,7 @@
 #pragma once
 // MultiClassTracker: one ClassTracker per tracked class, each with its own configuration,
-// sharing one id counter so that ids are unique across classes; runs whole sequences.
+// sharing one id counter so that ids are unique across classes; runs whole sequences (and
+// applies the classes' offline track filters to them).
 
 #include <span>
 #include <string>
@@ -29,11 +30,18 @@ class MultiClassTracker {
   PerFrame<TrackedObject> run(const Sequence& sequence, const PerFrame<Detection>& detections);
 
   std::span<const ClassTracker> classes() const { return classes_; }
+  // Whether a class applies an offline track filter (its output depends on later frames).
+  bool offline() const;
 
  private:
   std::vector<ClassTracker> classes_;
   IdSource ids_;
   std::vector<FrameDetections> buffers_;  // one per class
 };
+
+// Drops every row of class `cls` whose track's rows (in `rows`) have a mean score below the
+// filter's threshold, as AB3DMOT's track-confidence post-processing does to a results file.
+void apply_offline_filter(const OfflineTrackFilter& filter, Category cls,
+                          PerFrame<TrackedObject>& rows);
 
 }  // namespace motbench

@@ -39,6 +39,11 @@ struct Track {
   int time_since_update = 0;  // frames since the last match: 0 when matched this frame
   int age = 0;                // frames since birth: 0 in the birth frame
 
+  // Scores of the detections matched in the main association (the birth detection included),
+  // for the report rule's running mean.
+  double score_sum = 0;
+  int scored_hits = 0;
+
   double confidence = 1;  // prediction confidence (CasTrack); 1 when unused
   double life_score = 0;  // life-cycle score, meaning owned by the life-cycle component
   int life_state = 0;     // life-cycle phase, meaning owned by the life-cycle component

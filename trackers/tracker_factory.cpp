@@ -25,6 +25,18 @@ PipelineComponents build_pipeline(const ConfigNode& node) {
   }
   if (node.choice("frame", {"dataset", "kitti_lidar"}, "dataset") == "kitti_lidar")
     c.frame = std::make_unique<KittiLidarTrackingFrame>();
+  if (const auto report = node.optional_child("report")) {
+    c.report.min_score = report->number("min_score", c.report.min_score);
+    c.report.score =
+        report->choice("score", {"detection", "track_mean"}, "detection") == "track_mean"
+            ? ReportRule::Score::TrackMean
+            : ReportRule::Score::Detection;
+    report->reject_unknown_keys();
+  }
+  if (const auto filter = node.optional_child("offline_filter")) {
+    c.offline_filter = OfflineTrackFilter{filter->number("min_mean_score")};
+    filter->reject_unknown_keys();
+  }
   c.gate = node.boolean("gate", true);
   c.ego_motion = node.boolean("ego_motion", false);
   node.reject_unknown_keys();
