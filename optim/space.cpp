@@ -42,12 +42,13 @@ ParameterType parse_type(const nlohmann::json& j, const std::string& source,
 Parameter parse_parameter(const nlohmann::json& j, const std::string& source,
                           const std::string& at) {
   if (!j.is_object()) throw InputError(source, at, "", "a parameter must be a JSON object");
-  static const std::set<std::string> known = {"name",   "path",    "type",
-                                              "bounds", "classes", "description"};
+  static const std::set<std::string> known = {"name",    "path",        "type",  "bounds",
+                                              "classes", "description", "absent"};
   for (const auto& [key, value] : j.items())
     if (!known.count(key))
-      throw InputError(source, at + "/" + key, key,
-                       "unknown key (expected name, path, type, bounds, classes, description)");
+      throw InputError(
+          source, at + "/" + key, key,
+          "unknown key (expected name, path, type, bounds, classes, description, absent)");
   Parameter p;
   if (!j.contains("path") || !j["path"].is_string())
     throw InputError(source, at, "path", "missing, or not a string");
@@ -89,6 +90,11 @@ Parameter parse_parameter(const nlohmann::json& j, const std::string& source,
     throw InputError(source, where, "bounds",
                      fmt::format("log-real parameter '{}' needs positive bounds, got [{}, {}]",
                                  p.path, p.lower, p.upper));
+  if (j.contains("absent")) {
+    if (!j["absent"].is_number() || !std::isfinite(j["absent"].get<double>()))
+      throw InputError(source, at + "/absent", "absent", "must be a finite number");
+    p.absent = j["absent"].get<double>();
+  }
   if (j.contains("classes")) {
     const auto& c = j["classes"];
     if (!c.is_array() || c.empty())
@@ -212,6 +218,7 @@ ParameterSpace ParameterSpace::for_class(const std::string& cls) const {
 void ParameterSpace::validate(const nlohmann::json& config, const std::string& config_name) const {
   for (const auto& p : parameters_) {
     const auto ptr = pointer(p.path);
+    if (!config.contains(ptr) && p.absent) continue;
     if (!config.contains(ptr))
       throw InputError(config_name, p.path, p.name,
                        "unknown path in the tracker configuration (" + describe(p, source_) + ")");
@@ -228,7 +235,10 @@ void ParameterSpace::validate(const nlohmann::json& config, const std::string& c
 std::vector<double> ParameterSpace::read(const nlohmann::json& config) const {
   validate(config, "configuration");
   std::vector<double> values;
-  for (const auto& p : parameters_) values.push_back(config[pointer(p.path)].get<double>());
+  for (const auto& p : parameters_) {
+    const auto ptr = pointer(p.path);
+    values.push_back(config.contains(ptr) ? config[ptr].get<double>() : *p.absent);
+  }
   return values;
 }
 
@@ -263,6 +273,7 @@ nlohmann::json ParameterSpace::to_json() const {
                         {"type", parameter_type_name(p.type)},
                         {"bounds", {p.lower, p.upper}}};
     if (!p.classes.empty()) j["classes"] = p.classes;
+    if (p.absent) j["absent"] = *p.absent;
     list.push_back(std::move(j));
   }
   nlohmann::json j = {{"parameters", std::move(list)}};

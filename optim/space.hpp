@@ -4,6 +4,7 @@
 // point of the space is mapped to the unit cube the optimisers search and applied to a config.
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -22,6 +23,9 @@ struct Parameter {
   ParameterType type = ParameterType::Real;
   double lower = 0, upper = 1;
   std::vector<std::string> classes;  // lower-case class names; empty: every class
+  // The value that stands for the path when the configuration lacks it (the component's own
+  // default, e.g. no report threshold); the path is then created when a value is applied.
+  std::optional<double> absent;
 
   bool applies_to(const std::string& cls) const;
   // Unit coordinate in [0, 1] -> value: linear, logarithmic, or one equal-width bin per
