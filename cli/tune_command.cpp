@@ -21,13 +21,17 @@
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/eval/protocol.hpp"
 #include "core/io/input_error.hpp"
+#include "core/io/json_document.hpp"
 #include "core/io/text_table.hpp"
 #include "optim/default_space.hpp"
+#include "optim/pipeline_report.hpp"
+#include "optim/pipeline_tuning.hpp"
 #include "optim/tracking_objective.hpp"
 #include "optim/tuning.hpp"
 #include "optim/tuning_report.hpp"
 #include "results/leaderboard_run.hpp"
 #include "results/svg_chart.hpp"
+#include "trackers/config/preset_catalog.hpp"
 #include "trackers/config/tracker_config.hpp"
 
 namespace motbench::cli {
@@ -54,6 +58,13 @@ struct TuneOptions {
   int threads = 0;
   bool resume = false, no_baseline = false;
   std::string out, data;
+  // --search pipeline
+  std::string search = "preset";
+  std::string presets = "all";
+  std::string pipeline_space;
+  std::string selection = "one-se";
+  std::size_t eta = 3, finalists = 3;
+  bool offline = false;
 };
 
 // A split name of the dataset, or a comma-separated list of its sequences.
@@ -125,6 +136,23 @@ std::string convergence_svg(const std::vector<TuningOutcome>& outcomes) {
   return to_svg(chart);
 }
 
+// The offline track filter's threshold as a parameter of `space` for class `cls`, in the score
+// units of the parameter set (absent = below every score: no track dropped).
+ParameterSpace with_offline_filter(const ParameterSpace& space, const std::string& cls,
+                                   const std::string& params) {
+  nlohmann::json j = space.to_json();
+  if (!j.contains("parameters")) j["parameters"] = nlohmann::json::array();
+  const bool logits = params == "kitti-pointrcnn";
+  const double lo = logits ? -2 : 0, hi = logits ? 10 : 1;
+  j["parameters"].push_back({{"name", "offline_min_mean_score"},
+                             {"path", "/classes/" + cls + "/offline_filter/min_mean_score"},
+                             {"type", "real"},
+                             {"bounds", {lo, hi}},
+                             {"absent", lo},
+                             {"classes", {cls}}});
+  return ParameterSpace::parse(j, space.source().empty() ? "--offline" : space.source());
+}
+
 void run(const TuneOptions& o) {
   install_stop_handler();
   const auto started = std::chrono::steady_clock::now();
@@ -150,6 +178,10 @@ void run(const TuneOptions& o) {
   if (!space)
     throw InputError("--space", "", "space",
                      "preset " + o.preset + " ships no parameter space: give --space FILE");
+  if (o.offline)
+    for (Category c : classes)
+      space = with_offline_filter(*space, std::string(category_name(c)),
+                                  default_params(dataset->name(), source));
   // Every class checked before any study starts (a study takes minutes).
   for (Category c : classes)
     (void)class_space(*space, std::string(category_name(c)), base,
@@ -250,8 +282,15 @@ void run(const TuneOptions& o) {
       o.algorithm, o.budget, metric_name(metric), o.train);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  write_file_atomically(out + "/study.json", study_json(outcomes, conflicts, wall).dump(2) + "\n");
+  nlohmann::ordered_json study = study_json(outcomes, conflicts, wall);
+  study["tuned_on"] = {{"dataset", dataset->name()}, {"detections", source}, {"sequences", train}};
+  study["offline"] = uses_offline_filter(tuned);
+  write_file_atomically(out + "/study.json", study.dump(2) + "\n");
   write_file_atomically(out + "/params.json", tuned_params_json(tuned, description).dump(2) + "\n");
+  nlohmann::ordered_json tracker = tuned;
+  tracker["name"] = o.preset + "-tuned";
+  tracker["description"] = description;
+  write_file_atomically(out + "/tracker.json", tracker.dump(2) + "\n");
   write_file_atomically(out + "/summary.md", tuning_summary_markdown(outcomes));
   write_file_atomically(out + "/convergence.svg", convergence_svg(outcomes));
 
@@ -272,8 +311,177 @@ void run(const TuneOptions& o) {
                "motbench: {} was tuned by several classes to different values; the last "
                "class's value is in params.json\n",
                c);
-  fmt::print("wrote {0}/study.json, params.json, summary.md, convergence.svg ({1:.1f} s)\n", out,
-             wall);
+  fmt::print(
+      "wrote {0}/study.json, params.json, tracker.json, summary.md, convergence.svg ({1:.1f} s)\n",
+      out, wall);
+}
+
+// The candidates of one class: every preset of --presets (with its parameter set and space),
+// then every combination of the pipeline space that can work.
+std::vector<PipelineCandidate> pipeline_candidates(const TuneOptions& o, const Dataset& dataset,
+                                                   const std::string& source,
+                                                   const PipelineSpace& pipelines, Category c,
+                                                   std::vector<RejectedCombination>* rejected) {
+  const std::string cls(category_name(c));
+  const std::string unit_params = default_params(dataset.name(), source);
+  std::vector<PipelineCandidate> out;
+  const auto names = o.presets == "all" ? leaderboard_presets(preset_names())
+                                        : leaderboard_presets(comma_list(o.presets));
+  for (const auto& preset : names) {
+    const std::string params = params_for(preset, dataset.name(), source);
+    const nlohmann::json resolved = load_tracker_config(preset, params).resolved();
+    if (!resolved.at("classes").contains(cls)) continue;
+    const auto space = default_space(preset, params).value_or(ParameterSpace());
+    out.push_back(preset_candidate(preset, params, resolved, space, cls));
+  }
+  for (auto& combination : pipelines.combinations(cls, rejected))
+    out.push_back(std::move(combination));
+  if (o.offline)
+    for (auto& candidate : out)
+      candidate.space = with_offline_filter(candidate.space, cls, unit_params);
+  return out;
+}
+
+void run_pipeline(const TuneOptions& o) {
+  install_stop_handler();
+  const auto started = std::chrono::steady_clock::now();
+  const auto dataset = open_dataset(o.dataset, o.data.empty() ? find_data_root() : o.data);
+  const auto sources = dataset->detection_sources();
+  const std::string source = o.detections.empty() ? sources.front() : o.detections;
+  if (std::find(sources.begin(), sources.end(), source) == sources.end())
+    throw InputError(
+        "--detections", "", "detections",
+        fmt::format("dataset {} has no detection source '{}'", dataset->name(), source));
+  const std::string unit_params = default_params(dataset->name(), source);
+  const PipelineSpace pipelines =
+      o.pipeline_space.empty()
+          ? PipelineSpace::embedded(unit_params.empty() ? "vod-smurf" : unit_params)
+          : PipelineSpace::parse(
+                parse_json_document(o.pipeline_space, read_text_file(o.pipeline_space)),
+                o.pipeline_space);
+  std::vector<Category> classes;
+  if (o.all_classes) classes = {Category::Car, Category::Pedestrian, Category::Cyclist};
+  for (const auto& name : o.classes) {
+    const auto c = parse_tracked_category(name);
+    if (!c)
+      throw InputError("--class", "", "class",
+                       "unknown class " + name + " (expected car, pedestrian, cyclist)");
+    if (std::find(classes.begin(), classes.end(), *c) == classes.end()) classes.push_back(*c);
+  }
+  if (classes.empty()) throw UsageError("tune: give --class NAME or --all-classes");
+
+  const std::vector<std::string> train = resolve_sequences(*dataset, o.train, "--train");
+  std::vector<std::string> holdout;
+  if (o.folds < 2) holdout = resolve_sequences(*dataset, o.holdout, "--holdout");
+  std::vector<std::string> needed = train;
+  for (const auto& h : holdout)
+    if (std::find(needed.begin(), needed.end(), h) == needed.end()) needed.push_back(h);
+  const EvalSettings evaluation = evaluation_settings(o.evaluation, dataset->protocol());
+  const nlohmann::json data = {{"dataset", dataset->name()},
+                               {"detections", source},
+                               {"params", unit_params},
+                               {"protocol", evaluation.protocol.name},
+                               {"similarity", similarity_name(evaluation.similarity.kind)},
+                               {"zero_distance", evaluation.similarity.zero_distance},
+                               {"min_height", evaluation.min_height}};
+  const std::string out =
+      o.out.empty()
+          ? "studies/pipeline-" +
+                (classes.size() == 1 ? std::string(category_name(classes[0])) : std::string("all"))
+          : o.out;
+  std::filesystem::create_directories(out);
+
+  std::vector<PipelineTuningTask> tasks;
+  for (Category c : classes) {
+    PipelineTuningTask t;
+    t.cls = std::string(category_name(c));
+    t.candidates = pipeline_candidates(o, *dataset, source, pipelines, c, &t.rejected);
+    t.train = train;
+    t.holdout = holdout;
+    t.folds = o.folds;
+    t.settings.max_evaluations = o.budget;
+    t.settings.eta = o.eta;
+    t.settings.finalists = o.finalists;
+    t.settings.study.algorithm = o.algorithm;
+    t.settings.study.local_algorithm = o.local_algorithm;
+    t.settings.study.seed = o.seed;
+    t.settings.study.metric = parse_metric(o.metric);
+    t.settings.study.restarts = o.restarts;
+    t.selection = parse_selection_rule(o.selection, "--selection");
+    t.bootstrap.seed = o.seed;
+    t.data = data;
+    t.journal_path = out + "/journal-" + t.cls + ".jsonl";
+    t.resume = o.resume;
+    tasks.push_back(std::move(t));
+  }
+
+  const RunControl control{o.threads, &stop_flag(), {}};
+  std::optional<std::shared_ptr<const TrackingData>> loaded;
+  {
+    Progress loading("loading " + std::to_string(needed.size()) + " sequences");
+    RunControl c = control;
+    c.progress = [&](std::size_t done, std::size_t total) { loading.update(done, total); };
+    loaded = load_tracking_data(*dataset, needed, source, evaluation, c);
+    loading.finish();
+  }
+  if (!loaded) throw UsageError("tune stopped while loading the sequences; nothing written");
+  std::size_t candidates = 0;
+  for (const auto& t : tasks) candidates += t.candidates.size();
+  const std::size_t searches = 1 + (o.folds >= 2 ? o.folds : 0);
+  const std::size_t total = tasks.size() * searches * o.budget;
+  Progress progress(
+      fmt::format("pipeline search ({} classes, {} candidates)", tasks.size(), candidates));
+  std::atomic<std::size_t> done{0};
+  std::vector<SequenceObjective> objectives;
+  for (Category c : classes) {
+    const TrackingObjective objective(*loaded, c, control);
+    objectives.push_back([objective, &progress, &done, total](
+                             const nlohmann::json& cfg, const std::vector<std::string>& seqs) {
+      auto s = objective.per_sequence(cfg, seqs);
+      progress.update(std::min(++done, total), total);
+      return s;
+    });
+  }
+  std::vector<PipelineTuningOutcome> outcomes;
+  try {
+    outcomes = run_pipeline_tunings(tasks, objectives);
+  } catch (const TrackingStopped&) {
+    progress.finish();
+    throw UsageError(
+        fmt::format("tune stopped after {} new evaluations; they are kept in {}/"
+                    "journal-*.jsonl: run again with --resume to continue",
+                    done.load(), out));
+  }
+  progress.finish();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const nlohmann::json tuned_on = {
+      {"dataset", dataset->name()}, {"detections", source}, {"sequences", train}};
+  const std::string description = fmt::format(
+      "Tuned by motbench tune --search pipeline on {} / {} ({} sequences of {}), {} per class.",
+      dataset->name(), source, train.size(), o.train, metric_name(parse_metric(o.metric)));
+  write_file_atomically(out + "/study.json",
+                        pipeline_study_json(outcomes, tuned_on, wall).dump(2) + "\n");
+  write_file_atomically(out + "/tracker.json",
+                        pipeline_tracker_json(outcomes, description).dump(2) + "\n");
+  write_file_atomically(out + "/summary.md", pipeline_summary_markdown(outcomes));
+  const Metric metric = parse_metric(o.metric);
+  for (const auto& t : outcomes) {
+    fmt::print("{}: {} (default {}): train {} {:.4f} -> {:.4f}", t.cls,
+               t.candidates[t.choice.chosen].name, t.candidates[t.choice.default_candidate].name,
+               metric_name(metric), t.choice.train_default.get(metric),
+               t.choice.train_tuned.get(metric));
+    if (t.holdout_tuned)
+      fmt::print(", holdout {:.4f} -> {:.4f} (gain {:+.4f} [{:+.4f}, {:+.4f}])",
+                 t.holdout_default->get(metric), t.holdout_tuned->get(metric),
+                 t.holdout_gain->estimate, t.holdout_gain->lower, t.holdout_gain->upper);
+    if (t.cv_pooled_tuned)
+      fmt::print(", cross-validated (pooled) {:.4f} -> {:.4f}", t.cv_pooled_default->get(metric),
+                 t.cv_pooled_tuned->get(metric));
+    fmt::print(" ({} candidates, {} evaluations, {} new, {:.1f} s)\n", t.candidates.size(),
+               t.choice.search.evaluations, t.fresh_evaluations, t.wall_seconds);
+  }
+  fmt::print("wrote {0}/study.json, tracker.json, summary.md ({1:.1f} s)\n", out, wall);
 }
 
 }  // namespace
@@ -347,7 +555,39 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "output folder (default: studies/<preset>-<class|all>)");
   cmd->add_option("--data", o->data,
                   "folder holding kitti/ and vod/ (default: $MOTBENCH_DATA or ../shared/data)");
-  cmd->callback([o] { run(*o); });
+  cmd->add_option("--search", o->search,
+                  "'preset': search one preset's numbers; 'pipeline': per class, search the "
+                  "choice of component of every stage (preprocessing, prediction, similarity, "
+                  "association, life cycle, report rule) with their numbers, the presets' own "
+                  "configurations among the candidates, by successive halving")
+      ->check(CLI::IsMember({"preset", "pipeline"}))
+      ->capture_default_str();
+  cmd->add_option("--presets", o->presets,
+                  "pipeline search: presets among the candidates ('all' or a comma list)")
+      ->capture_default_str();
+  cmd->add_option("--pipeline-space", o->pipeline_space,
+                  "pipeline search: component catalogue JSON (default: optim/pipelines/"
+                  "<params>.json of the source's score units)");
+  cmd->add_option("--selection", o->selection,
+                  "pipeline search: 'one-se' = the simplest of the finalists and presets within "
+                  "one bootstrap standard error of the best training score; 'best' = the best")
+      ->capture_default_str();
+  cmd->add_option("--eta", o->eta, "pipeline search: successive halving keeps 1/eta per rung")
+      ->check(CLI::Range(2, 10))
+      ->capture_default_str();
+  cmd->add_option("--finalists", o->finalists,
+                  "pipeline search: halving stops at this many candidates")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  cmd->add_flag("--offline", o->offline,
+                "also search AB3DMOT's offline track filter (drop tracks whose mean score is "
+                "low); non-causal, so results are labelled offline");
+  cmd->callback([o] {
+    if (o->search == "pipeline")
+      run_pipeline(*o);
+    else
+      run(*o);
+  });
 }
 
 }  // namespace motbench::cli

@@ -3,3 +3,7 @@ motbench_library(optim motbench::trackers NLopt::nlopt_cxx TBB::tbb)
 # The default parameter spaces are compiled in (optim/default_space.hpp).
 motbench_embed_json_files(motbench_optim ROOT ${CMAKE_CURRENT_SOURCE_DIR}/spaces
   GLOBS *.json */*.json HEADER optim/default_space.hpp FUNCTION embedded_space_files)
+
+# The pipeline search's component catalogues, one per parameter set (optim/pipeline_space.hpp).
+motbench_embed_json_files(motbench_optim ROOT ${CMAKE_CURRENT_SOURCE_DIR}/pipelines
+  GLOBS *.json HEADER optim/default_pipeline_space.hpp FUNCTION embedded_pipeline_space_files)

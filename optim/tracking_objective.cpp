@@ -57,6 +57,18 @@ TrackingObjective::TrackingObjective(std::shared_ptr<const TrackingData> data, C
 
 Scores TrackingObjective::operator()(const nlohmann::json& config,
                                      const std::vector<std::string>& sequences) const {
+  return scores_of(evaluation(config, sequences).combined.at(0));
+}
+
+std::vector<ClassMetrics> TrackingObjective::per_sequence(
+    const nlohmann::json& config, const std::vector<std::string>& sequences) const {
+  std::vector<ClassMetrics> out;
+  for (auto& s : evaluation(config, sequences).sequences) out.push_back(std::move(s.classes.at(0)));
+  return out;
+}
+
+Evaluation TrackingObjective::evaluation(const nlohmann::json& config,
+                                         const std::vector<std::string>& sequences) const {
   const auto subset = subsets_->get(*data_, sequences);
   const TrackerConfig tracker({ConfigLayer{"tuned configuration", config}});
   const RunRequest request{std::span<const TrackerConfig>(&tracker, 1),
@@ -68,7 +80,7 @@ Scores TrackingObjective::operator()(const nlohmann::json& config,
   control.progress = nullptr;  // studies report evaluations, not units
   const auto result = run_configurations(request, control);
   if (!result) throw TrackingStopped();
-  return scores_of(result->at(0).at(0).combined.at(0));
+  return std::move(result->at(0).at(0));
 }
 
 }  // namespace motbench

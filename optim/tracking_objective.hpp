@@ -48,8 +48,14 @@ class TrackingObjective {
   // (a resolved tracker configuration, used as the only layer). Throws InputError for an
   // unknown sequence or a bad configuration, TrackingStopped when stopped.
   Scores operator()(const nlohmann::json& config, const std::vector<std::string>& sequences) const;
+  // The class's metrics of each sequence, in the order given (for bootstrap intervals).
+  std::vector<ClassMetrics> per_sequence(const nlohmann::json& config,
+                                         const std::vector<std::string>& sequences) const;
 
  private:
+  Evaluation evaluation(const nlohmann::json& config,
+                        const std::vector<std::string>& sequences) const;
+
   struct Subsets;  // the loaded sequences of each list of names asked for, built once
   std::shared_ptr<const TrackingData> data_;
   std::shared_ptr<Subsets> subsets_;

@@ -1,0 +1,233 @@
+#include "optim/pipeline_report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <numeric>
+
+namespace motbench {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json scores_json(const Scores& s) {
+  Json j;
+  for (Metric m : kAllMetrics) j[std::string(metric_name(m))] = s.get(m);
+  return j;
+}
+
+Json pair_json(const Scores& def, const Scores& tuned) {
+  return {{"default", scores_json(def)}, {"tuned", scores_json(tuned)}};
+}
+
+Json components_json(const PipelineCandidate& c) {
+  Json j = Json::object();
+  for (const auto& [stage, option] : c.components) j[stage] = option;
+  return j;
+}
+
+const nlohmann::json& class_pipeline(const PipelineTuningOutcome& o, const nlohmann::json& cfg) {
+  return cfg.at("classes").at(o.cls);
+}
+
+// Candidates by training score, best first (ties: candidate order).
+std::vector<std::size_t> by_score(const PipelineSearchResult& search) {
+  std::vector<std::size_t> order(search.records.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return search.records[a].objective > search.records[b].objective;
+  });
+  return order;
+}
+
+Json choice_json(const PipelineTuningOutcome& o, const PipelineChoice& c) {
+  Json j;
+  const auto& chosen = o.candidates[c.chosen];
+  j["candidate"] = chosen.name;
+  j["components"] = components_json(chosen);
+  j["best_on_train"] = o.candidates[c.best].name;
+  j["default"] = o.candidates[c.default_candidate].name;
+  j["pipeline"] = class_pipeline(o, c.tuned_config);
+  Json pool = Json::array();
+  for (std::size_t k = 0; k < c.pool.size(); ++k)
+    pool.push_back({{"candidate", o.candidates[c.pool[k]].name},
+                    {"train", c.selection.scores.at(k)},
+                    {"standard_error", c.selection.standard_errors.at(k)}});
+  j["selection"] = {{"rule", selection_rule_name(o.selection)},
+                    {"pool", pool},
+                    {"best", o.candidates[c.pool[c.selection.best]].name}};
+  Json rungs = Json::array();
+  for (const auto& r : c.search.rungs)
+    rungs.push_back({{"budget_per_candidate", r.budget}, {"candidates", r.candidates}});
+  j["rungs"] = rungs;
+  j["evaluations"] = c.search.evaluations;
+  return j;
+}
+
+Json combinations_json(const PipelineTuningOutcome& o) {
+  Json list = Json::array();
+  const auto& search = o.choice.search;
+  for (std::size_t i : by_score(search)) {
+    const auto& r = search.records[i];
+    list.push_back({{"candidate", o.candidates[i].name},
+                    {"components", components_json(o.candidates[i])},
+                    {"train", scores_json(r.scores)},
+                    {"evaluations", r.evaluations},
+                    {"rung", r.rung}});
+  }
+  return list;
+}
+
+Json interval_json(const BootstrapInterval& ci) {
+  return to_json(ci);
+}
+
+Json class_json(const PipelineTuningOutcome& o) {
+  Json j = choice_json(o, o.choice);
+  j["train"] = pair_json(o.choice.train_default, o.choice.train_tuned);
+  if (o.holdout_tuned) {
+    Json h = pair_json(*o.holdout_default, *o.holdout_tuned);
+    h["gain"] = interval_json(*o.holdout_gain);
+    Json presets = Json::object();
+    std::size_t best = 0;
+    const Metric m = o.settings.study.metric;
+    for (std::size_t k = 0; k < o.presets_holdout.size(); ++k) {
+      presets[o.presets_holdout[k].name] = scores_json(o.presets_holdout[k].scores);
+      if (o.presets_holdout[k].scores.get(m) > o.presets_holdout[best].scores.get(m)) best = k;
+    }
+    h["presets"] = presets;
+    if (o.holdout_gain_over_best_preset) {
+      h["gain_over_best_preset"] = interval_json(*o.holdout_gain_over_best_preset);
+      h["gain_over_best_preset"]["preset"] = o.presets_holdout[best].name;
+    }
+    j["holdout"] = h;
+  }
+  if (!o.folds.empty()) {
+    Json folds = Json::array();
+    for (const auto& f : o.folds) {
+      Json fj = choice_json(o, f.choice);
+      fj.erase("rungs");
+      fj.erase("pipeline");
+      fj["train_sequences"] = f.fold.train;
+      fj["holdout_sequences"] = f.fold.holdout;
+      fj["holdout"] = pair_json(f.holdout_default, f.holdout_tuned);
+      folds.push_back(std::move(fj));
+    }
+    j["cross_validation"] = {{"folds", folds},
+                             {"mean", pair_json(*o.cv_mean_default, *o.cv_mean_tuned)},
+                             {"pooled", pair_json(*o.cv_pooled_default, *o.cv_pooled_tuned)}};
+  }
+  j["combinations"] = combinations_json(o);
+  Json rejected = Json::array();
+  for (const auto& r : o.rejected)
+    rejected.push_back({{"candidate", r.name}, {"reason", r.reason}});
+  j["rejected"] = rejected;
+  j["fresh_evaluations"] = o.fresh_evaluations;
+  j["wall_seconds"] = o.wall_seconds;
+  return j;
+}
+
+std::string percent(double v) {
+  return fmt::format("{:.2f}", 100 * v);
+}
+
+std::string interval_text(const BootstrapInterval& ci) {
+  return fmt::format("{:+.2f} [{:+.2f}, {:+.2f}]", 100 * ci.estimate, 100 * ci.lower,
+                     100 * ci.upper);
+}
+
+}  // namespace
+
+bool uses_offline_filter(const nlohmann::json& resolved) {
+  if (!resolved.contains("classes")) return false;
+  for (const auto& [cls, pipeline] : resolved["classes"].items())
+    if (pipeline.is_object() && pipeline.contains("offline_filter") &&
+        !pipeline["offline_filter"].is_null())
+      return true;
+  return false;
+}
+
+Json pipeline_study_json(const std::vector<PipelineTuningOutcome>& outcomes,
+                         const nlohmann::json& tuned_on, double wall_seconds) {
+  Json j;
+  j["search"] = "pipeline";
+  j["method"] =
+      "successive halving over candidate pipelines (one Hyperband bracket, Li et al. 2018), "
+      "each candidate's numbers searched by its own study";
+  if (!outcomes.empty()) {
+    const auto& s = outcomes.front().settings;
+    j["selection"] = selection_rule_name(outcomes.front().selection);
+    j["metric"] = metric_name(s.study.metric);
+    j["algorithm"] = s.study.algorithm;
+    j["seed"] = s.study.seed;
+    j["budget"] = {{"evaluations", s.max_evaluations}, {"eta", s.eta}, {"finalists", s.finalists}};
+    j["data"] = outcomes.front().data;
+    j["splits"] = {{"train", outcomes.front().train},
+                   {"holdout", outcomes.front().holdout},
+                   {"folds", outcomes.front().folds.size()}};
+  }
+  bool offline = false;
+  for (const auto& o : outcomes) offline = offline || uses_offline_filter(o.choice.tuned_config);
+  j["tuned_on"] = tuned_on;
+  j["offline"] = offline;
+  Json classes = Json::object();
+  for (const auto& o : outcomes) classes[o.cls] = class_json(o);
+  j["classes"] = classes;
+  j["wall_seconds"] = wall_seconds;
+  return j;
+}
+
+Json pipeline_tracker_json(const std::vector<PipelineTuningOutcome>& outcomes,
+                           const std::string& description) {
+  Json classes = Json::object();
+  for (const auto& o : outcomes) classes[o.cls] = class_pipeline(o, o.choice.tuned_config);
+  return {{"name", "pipeline-search"}, {"description", description}, {"classes", classes}};
+}
+
+std::string pipeline_summary_markdown(const std::vector<PipelineTuningOutcome>& outcomes) {
+  std::string md = "# Pipeline search\n\n";
+  if (outcomes.empty()) return md;
+  const Metric m = outcomes.front().settings.study.metric;
+  const std::string name(metric_name(m));
+  md += fmt::format(
+      "{} (%) per class. Default: the preset whose own configuration scores best on the training "
+      "sequences. Intervals: paired bootstrap over the held-out sequences, 95 %.\n\n",
+      name);
+  md += fmt::format(
+      "| class | chosen pipeline | default | train default | train tuned | "
+      "holdout default | holdout tuned | tuned - default | tuned - best preset |\n"
+      "|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& o : outcomes) {
+    const auto& c = o.choice;
+    md += fmt::format(
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", o.cls, o.candidates[c.chosen].name,
+        o.candidates[c.default_candidate].name, percent(c.train_default.get(m)),
+        percent(c.train_tuned.get(m)), o.holdout_default ? percent(o.holdout_default->get(m)) : "-",
+        o.holdout_tuned ? percent(o.holdout_tuned->get(m)) : "-",
+        o.holdout_gain ? interval_text(*o.holdout_gain) : "-",
+        o.holdout_gain_over_best_preset ? interval_text(*o.holdout_gain_over_best_preset) : "-");
+  }
+  for (const auto& o : outcomes) {
+    if (!o.cv_mean_tuned) continue;
+    md += fmt::format(
+        "\n{}: {}-fold cross-validation of the whole search, {} default -> tuned: mean of folds "
+        "{} -> {}, pooled {} -> {}\n",
+        o.cls, o.folds.size(), name, percent(o.cv_mean_default->get(m)),
+        percent(o.cv_mean_tuned->get(m)), percent(o.cv_pooled_default->get(m)),
+        percent(o.cv_pooled_tuned->get(m)));
+  }
+  for (const auto& o : outcomes) {
+    const auto& search = o.choice.search;
+    md += fmt::format("\n## {}: {} combinations tried ({} rejected), {} evaluations\n\n", o.cls,
+                      o.candidates.size(), o.rejected.size(), search.evaluations);
+    md += "| candidate | train " + name + " | evaluations | rung reached |\n|---|---|---|---|\n";
+    for (std::size_t i : by_score(search))
+      md += fmt::format("| {} | {} | {} | {} |\n", o.candidates[i].name,
+                        percent(search.records[i].objective), search.records[i].evaluations,
+                        search.records[i].rung);
+  }
+  return md;
+}
+
+}  // namespace motbench

@@ -1,0 +1,195 @@
+#include "optim/pipeline_space.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "core/io/input_error.hpp"
+#include "core/io/json_document.hpp"
+#include "optim/default_pipeline_space.hpp"
+#include "trackers/config/tracker_config.hpp"
+#include "trackers/tracker_factory.hpp"
+
+namespace motbench {
+
+namespace {
+
+void check_keys(const nlohmann::json& j, const std::set<std::string>& known,
+                const std::string& source, const std::string& at) {
+  for (const auto& [key, value] : j.items())
+    if (!known.count(key)) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw InputError(source, at + "/" + key, key, "unknown key (expected " + list + ")");
+    }
+}
+
+StageOption parse_option(const nlohmann::json& j, const std::string& stage,
+                         const std::string& source, const std::string& at) {
+  if (!j.is_object()) throw InputError(source, at, "", "an option must be a JSON object");
+  check_keys(j, {"name", "set", "parameters", "requires", "description"}, source, at);
+  StageOption o;
+  o.stage = stage;
+  if (!j.contains("name") || !j["name"].is_string() || j["name"].get<std::string>().empty())
+    throw InputError(source, at, "name", "missing, or not a non-empty string");
+  o.name = j["name"].get<std::string>();
+  if (!j.contains("set") || !j["set"].is_object())
+    throw InputError(source, at, "set", "missing, or not an object of pipeline keys");
+  o.set = j["set"];
+  if (j.contains("parameters")) {
+    if (!j["parameters"].is_array())
+      throw InputError(source, at + "/parameters", "parameters", "not an array");
+    for (const auto& p : j["parameters"]) o.parameters.push_back(p);
+  }
+  if (j.contains("requires")) {
+    const auto& r = j["requires"];
+    if (!r.is_object()) throw InputError(source, at + "/requires", "requires", "not an object");
+    for (const auto& [other, names] : r.items()) {
+      const auto& stages = PipelineSpace::stages();
+      if (std::find(stages.begin(), stages.end(), other) == stages.end())
+        throw InputError(source, at + "/requires/" + other, other, "unknown stage");
+      if (!names.is_array() || names.empty())
+        throw InputError(source, at + "/requires/" + other, other,
+                         "expected a non-empty array of option names");
+      for (const auto& n : names) {
+        if (!n.is_string())
+          throw InputError(source, at + "/requires/" + other, other, "option names are strings");
+        o.requires_options[other].push_back(n.get<std::string>());
+      }
+    }
+  }
+  return o;
+}
+
+// The space of a combination: each option's parameters with "/classes/<cls>" before its path.
+ParameterSpace combination_space(const std::vector<const StageOption*>& chosen,
+                                 const std::string& cls, const std::string& source) {
+  nlohmann::json params = nlohmann::json::array();
+  for (const StageOption* o : chosen)
+    for (nlohmann::json p : o->parameters) {
+      p["path"] = "/classes/" + cls + p.value("path", "");
+      if (!p.contains("name")) p["name"] = o->name + p.value("path", "");
+      params.push_back(std::move(p));
+    }
+  if (params.empty()) return ParameterSpace();
+  return ParameterSpace::parse({{"parameters", params}}, source);
+}
+
+// Why the chosen options cannot work together, or "" when they can.
+std::string requirement_failure(const std::vector<const StageOption*>& chosen) {
+  for (const StageOption* o : chosen)
+    for (const auto& [stage, allowed] : o->requires_options) {
+      const auto other = std::find_if(chosen.begin(), chosen.end(),
+                                      [&](const StageOption* c) { return c->stage == stage; });
+      if (other == chosen.end()) continue;
+      if (std::find(allowed.begin(), allowed.end(), (*other)->name) == allowed.end()) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : " or ") + a;
+        return o->stage + " " + o->name + " needs " + stage + " " + list;
+      }
+    }
+  return "";
+}
+
+}  // namespace
+
+const std::vector<std::string>& PipelineSpace::stages() {
+  static const std::vector<std::string> kStages = {"preprocessing", "prediction", "similarity",
+                                                   "association",   "life",       "report"};
+  return kStages;
+}
+
+PipelineSpace PipelineSpace::parse(const nlohmann::json& j, const std::string& source) {
+  if (!j.is_object()) throw InputError(source, "", "", "a pipeline space must be a JSON object");
+  check_keys(j, {"description", "fixed", "stages"}, source, "");
+  PipelineSpace s;
+  s.source_ = source;
+  if (j.contains("fixed")) {
+    if (!j["fixed"].is_object()) throw InputError(source, "/fixed", "fixed", "not an object");
+    s.fixed_ = j["fixed"];
+  }
+  if (!j.contains("stages") || !j["stages"].is_object())
+    throw InputError(source, "/stages", "stages", "missing, or not an object");
+  std::set<std::string> known(stages().begin(), stages().end());
+  check_keys(j["stages"], known, source, "/stages");
+  for (const std::string& stage : stages()) {
+    const std::string at = "/stages/" + stage;
+    if (!j["stages"].contains(stage) || !j["stages"][stage].is_array() ||
+        j["stages"][stage].empty())
+      throw InputError(source, at, stage, "missing, or not a non-empty array of options");
+    const auto& list = j["stages"][stage];
+    for (std::size_t i = 0; i < list.size(); ++i)
+      s.options_.push_back(parse_option(list[i], stage, source, at + "/" + std::to_string(i)));
+  }
+  return s;
+}
+
+PipelineSpace PipelineSpace::embedded(const std::string& params) {
+  for (const EmbeddedFile& f : embedded_pipeline_space_files())
+    if (f.path == params + ".json") {
+      const std::string origin = "optim/pipelines/" + params + ".json";
+      return parse(parse_json_document(origin, f.content), origin);
+    }
+  throw InputError("--params", "", "params",
+                   "no pipeline space for parameter set '" + params +
+                       "' (the search ships kitti-pointrcnn and vod-smurf)");
+}
+
+std::vector<PipelineCandidate> PipelineSpace::combinations(
+    const std::string& cls, std::vector<RejectedCombination>* rejected) const {
+  std::vector<std::vector<const StageOption*>> per_stage;
+  for (const std::string& stage : stages()) {
+    per_stage.emplace_back();
+    for (const StageOption& o : options_)
+      if (o.stage == stage) per_stage.back().push_back(&o);
+  }
+  std::vector<PipelineCandidate> out;
+  std::vector<std::size_t> index(per_stage.size(), 0);
+  for (;;) {
+    std::vector<const StageOption*> chosen;
+    std::string name;
+    for (std::size_t s = 0; s < per_stage.size(); ++s) {
+      chosen.push_back(per_stage[s][index[s]]);
+      name += (name.empty() ? "" : "+") + chosen.back()->name;
+    }
+    std::string reason = requirement_failure(chosen);
+    if (reason.empty()) {
+      nlohmann::json pipeline = fixed_;
+      for (const StageOption* o : chosen) pipeline.merge_patch(o->set);
+      PipelineCandidate c;
+      c.name = name;
+      for (const StageOption* o : chosen) c.components[o->stage] = o->name;
+      c.config = {{"name", name}, {"classes", {{cls, pipeline}}}};
+      try {
+        const TrackerConfig config({ConfigLayer{source_ + " (" + name + ")", c.config}});
+        (void)build_tracker(config);
+        c.space = combination_space(chosen, cls, source_);
+        c.space.validate(c.config, name);
+        out.push_back(std::move(c));
+      } catch (const InputError& e) {
+        reason = e.what();
+      }
+    }
+    if (!reason.empty() && rejected) rejected->push_back({name, reason});
+    std::size_t s = per_stage.size();
+    while (s > 0 && ++index[s - 1] == per_stage[s - 1].size()) index[--s] = 0;
+    if (s == 0) break;
+  }
+  return out;
+}
+
+PipelineCandidate preset_candidate(const std::string& preset, const std::string& params,
+                                   const nlohmann::json& resolved, const ParameterSpace& space,
+                                   const std::string& cls) {
+  PipelineCandidate c;
+  c.name = "preset:" + preset;
+  c.components = {{"preset", preset}};
+  if (!params.empty()) c.components["params"] = params;
+  c.is_preset = true;
+  c.config = {{"name", resolved.value("name", preset)},
+              {"classes", {{cls, resolved.at("classes").at(cls)}}}};
+  c.space = space.for_class(cls);
+  c.space.validate(c.config, "preset " + preset);
+  return c;
+}
+
+}  // namespace motbench

@@ -1,0 +1,240 @@
+#include "optim/pipeline_tuning.hpp"
+
+#include <oneapi/tbb/task_arena.h>
+#include <oneapi/tbb/task_group.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+
+#include "core/io/input_error.hpp"
+#include "optim/journal.hpp"
+#include "optim/tracking_objective.hpp"
+#include "optim/tuning.hpp"
+
+namespace motbench {
+
+namespace {
+
+Scores combined(const std::vector<ClassMetrics>& per_sequence) {
+  return scores_of(combine_class_metrics(per_sequence));
+}
+
+// Simpler first: a preset as shipped, a preset with tuned numbers, a new combination.
+int complexity(const PipelineCandidate& c, const CandidateRecord& r) {
+  if (!c.is_preset) return 2;
+  return r.best_is_default ? 0 : 1;
+}
+
+class PipelineJob {
+ public:
+  PipelineJob(const PipelineTuningTask& task, const SequenceObjective& objective,
+              EvaluationCache& cache)
+      : task_(task), objective_(objective), cache_(cache) {}
+
+  PipelineChoice choose(const std::string& stage, const std::vector<std::string>& train) {
+    const auto evaluate = [&](const nlohmann::json& config) {
+      return combined(objective_(config, train));
+    };
+    PipelineChoice c;
+    c.search = run_pipeline_search(task_.candidates, task_.settings, stage, cache_, evaluate);
+    const auto& records = c.search.records;
+    c.best = c.search.finalists.front();
+    c.default_candidate = default_candidate(stage, train);
+    c.pool = c.search.finalists;
+    if (task_.selection == SelectionRule::OneStandardError)
+      for (std::size_t i = 0; i < task_.candidates.size(); ++i)
+        if (task_.candidates[i].is_preset &&
+            std::find(c.pool.begin(), c.pool.end(), i) == c.pool.end())
+          c.pool.push_back(i);
+    std::vector<SelectionCandidate> pool;
+    for (std::size_t i : c.pool)
+      pool.push_back({task_.candidates[i].name, objective_(records[i].config, train),
+                      complexity(task_.candidates[i], records[i])});
+    c.selection = one_standard_error_choice(pool, task_.settings.study.metric, task_.bootstrap);
+    c.chosen = task_.selection == SelectionRule::Best ? c.best : c.pool[c.selection.chosen];
+    c.tuned_config = records[c.chosen].config;
+    c.train_tuned = records[c.chosen].scores;
+    c.train_default = own_scores(stage, c.default_candidate, train);
+    return c;
+  }
+
+  std::vector<ClassMetrics> per_sequence(const nlohmann::json& config,
+                                         const std::vector<std::string>& sequences) const {
+    return objective_(config, sequences);
+  }
+
+ private:
+  Scores own_scores(const std::string& stage, std::size_t i,
+                    const std::vector<std::string>& train) {
+    const PipelineCandidate& c = task_.candidates[i];
+    return cache_
+        .get(stage + "/" + c.name, std::nullopt,
+             [&] { return combined(objective_(c.config, train)); })
+        .scores;
+  }
+
+  // The preset whose own configuration scores best on `train` (what one would pick untuned).
+  std::size_t default_candidate(const std::string& stage, const std::vector<std::string>& train) {
+    std::optional<std::size_t> best;
+    double best_value = 0;
+    for (std::size_t i = 0; i < task_.candidates.size(); ++i) {
+      if (!task_.candidates[i].is_preset) continue;
+      const double v = own_scores(stage, i, train).get(task_.settings.study.metric);
+      if (!best || v > best_value) best = i, best_value = v;
+    }
+    return best.value_or(0);
+  }
+
+  const PipelineTuningTask& task_;
+  const SequenceObjective& objective_;
+  EvaluationCache& cache_;
+};
+
+std::unique_ptr<Journal> open_journal(const PipelineTuningTask& task) {
+  if (task.journal_path.empty()) return nullptr;
+  const auto identity = pipeline_tuning_identity(task);
+  return std::make_unique<Journal>(task.resume ? Journal::resume(task.journal_path, identity)
+                                               : Journal::create(task.journal_path, identity));
+}
+
+// FNV-1a of a text: the identity names configurations without repeating them.
+std::string fingerprint(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return fmt::format("{:016x}", h);
+}
+
+}  // namespace
+
+SelectionRule parse_selection_rule(const std::string& name, const std::string& source) {
+  if (name == "best") return SelectionRule::Best;
+  if (name == "one-se") return SelectionRule::OneStandardError;
+  throw InputError(source, "", "selection",
+                   "unknown selection rule '" + name + "' (expected one-se or best)");
+}
+
+std::string_view selection_rule_name(SelectionRule rule) {
+  return rule == SelectionRule::Best ? "best" : "one-se";
+}
+
+nlohmann::json pipeline_tuning_identity(const PipelineTuningTask& task) {
+  std::string candidates;
+  for (const auto& c : task.candidates)
+    candidates += c.name + "\n" + c.config.dump() + "\n" + c.space.to_json().dump() + "\n";
+  const auto& s = task.settings;
+  return {{"search", "pipeline"},
+          {"class", task.cls},
+          {"candidates", task.candidates.size()},
+          {"candidates_fingerprint", fingerprint(candidates)},
+          {"data", task.data},
+          {"train", task.train},
+          {"holdout", task.holdout},
+          {"folds", task.folds},
+          {"budget", s.max_evaluations},
+          {"eta", s.eta},
+          {"finalists", s.finalists},
+          {"algorithm", s.study.algorithm},
+          {"seed", s.study.seed},
+          {"metric", metric_name(s.study.metric)}};
+}
+
+PipelineTuningOutcome run_pipeline_tuning(const PipelineTuningTask& task,
+                                          const SequenceObjective& objective) {
+  const auto started = std::chrono::steady_clock::now();
+  if (task.candidates.empty())
+    throw InputError("pipeline search", "", "candidates",
+                     "no candidate pipeline for class " + task.cls);
+  if (task.train.empty()) throw InputError("train", "", "train", "the training split is empty");
+  if (!task.holdout.empty())
+    check_split(task.train, task.holdout);
+  else if (task.folds < 2)
+    throw InputError("holdout", "", "holdout",
+                     "a held-out split or k-fold cross-validation is needed");
+  auto journal = open_journal(task);
+  EvaluationCache cache(journal.get());
+  PipelineJob job(task, objective, cache);
+
+  PipelineTuningOutcome out;
+  out.cls = task.cls;
+  out.selection = task.selection;
+  out.settings = task.settings;
+  out.data = task.data;
+  out.train = task.train;
+  out.holdout = task.holdout;
+  out.candidates = task.candidates;
+  out.rejected = task.rejected;
+  out.choice = job.choose("train", task.train);
+  const Metric metric = task.settings.study.metric;
+  if (!task.holdout.empty()) {
+    const auto tuned = job.per_sequence(out.choice.tuned_config, task.holdout);
+    out.holdout_tuned = combined(tuned);
+    std::optional<std::size_t> best_preset;
+    for (std::size_t i = 0; i < task.candidates.size(); ++i) {
+      if (!task.candidates[i].is_preset) continue;
+      auto per_sequence = job.per_sequence(task.candidates[i].config, task.holdout);
+      const Scores s = combined(per_sequence);
+      if (i == out.choice.default_candidate) {
+        out.holdout_default = s;
+        out.holdout_gain = paired_bootstrap(tuned, per_sequence, metric, task.bootstrap);
+      }
+      out.presets_holdout.push_back({task.candidates[i].name, s, std::move(per_sequence)});
+      if (!best_preset || s.get(metric) > out.presets_holdout[*best_preset].scores.get(metric))
+        best_preset = out.presets_holdout.size() - 1;
+    }
+    if (best_preset)
+      out.holdout_gain_over_best_preset = paired_bootstrap(
+          tuned, out.presets_holdout[*best_preset].per_sequence, metric, task.bootstrap);
+  }
+  if (task.folds >= 2) {
+    std::vector<Scores> mean_default, mean_tuned;
+    std::vector<ClassMetrics> pooled_default, pooled_tuned;
+    const auto folds = k_folds(task.train, task.folds);
+    for (std::size_t f = 0; f < folds.size(); ++f) {
+      PipelineFold fold;
+      fold.fold = folds[f];
+      fold.choice = job.choose("fold-" + std::to_string(f + 1) + "/train", folds[f].train);
+      auto tuned = job.per_sequence(fold.choice.tuned_config, folds[f].holdout);
+      auto untuned =
+          job.per_sequence(task.candidates[fold.choice.default_candidate].config, folds[f].holdout);
+      fold.holdout_tuned = combined(tuned);
+      fold.holdout_default = combined(untuned);
+      mean_tuned.push_back(fold.holdout_tuned);
+      mean_default.push_back(fold.holdout_default);
+      pooled_tuned.insert(pooled_tuned.end(), tuned.begin(), tuned.end());
+      pooled_default.insert(pooled_default.end(), untuned.begin(), untuned.end());
+      out.folds.push_back(std::move(fold));
+    }
+    out.cv_mean_default = mean_scores(mean_default);
+    out.cv_mean_tuned = mean_scores(mean_tuned);
+    out.cv_pooled_default = combined(pooled_default);
+    out.cv_pooled_tuned = combined(pooled_tuned);
+  }
+  out.fresh_evaluations = cache.fresh_evaluations();
+  out.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return out;
+}
+
+std::vector<PipelineTuningOutcome> run_pipeline_tunings(
+    const std::vector<PipelineTuningTask>& tasks,
+    const std::vector<SequenceObjective>& objectives) {
+  if (objectives.size() != tasks.size())
+    throw std::invalid_argument("run_pipeline_tunings: one objective per task");
+  std::vector<std::optional<PipelineTuningOutcome>> slots(tasks.size());
+  tbb::task_group group;
+  for (std::size_t i = 0; i < tasks.size(); ++i)
+    group.run([&, i] {
+      tbb::this_task_arena::isolate(
+          [&] { slots[i] = run_pipeline_tuning(tasks[i], objectives[i]); });
+    });
+  group.wait();
+  std::vector<PipelineTuningOutcome> out;
+  for (auto& s : slots) out.push_back(std::move(*s));
+  return out;
+}
+
+}  // namespace motbench

@@ -1,0 +1,100 @@
+#pragma once
+// PipelineTuning: one class's pipeline-search job — the search on the training sequences, the
+// selection rule among its finalists and the presets, held-out scores with paired bootstrap
+// intervals, and optionally k-fold cross-validation of the whole procedure — journaled and
+// resumable like a preset's tuning job.
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/eval/class_metrics.hpp"
+#include "optim/paired_bootstrap.hpp"
+#include "optim/pipeline_search.hpp"
+#include "optim/pipeline_space.hpp"
+#include "optim/selection_rule.hpp"
+#include "optim/validation.hpp"
+
+namespace motbench {
+
+// Per-sequence metrics of one class for a configuration on named sequences (in that order).
+using SequenceObjective = std::function<std::vector<ClassMetrics>(
+    const nlohmann::json& config, const std::vector<std::string>& sequences)>;
+
+// "best": the finalist with the highest training score. "one-se": among the finalists and the
+// presets (at their best point), the simplest within one bootstrap standard error of the best
+// (preset's own configuration < tuned preset < a new combination).
+enum class SelectionRule { Best, OneStandardError };
+SelectionRule parse_selection_rule(const std::string& name, const std::string& source);
+std::string_view selection_rule_name(SelectionRule rule);
+
+struct PipelineTuningTask {
+  std::string cls;
+  std::vector<PipelineCandidate> candidates;  // presets first
+  std::vector<RejectedCombination> rejected;  // recorded only
+  std::vector<std::string> train, holdout;    // holdout may be empty when folds >= 2
+  std::size_t folds = 0;
+  PipelineSearchSettings settings;
+  SelectionRule selection = SelectionRule::OneStandardError;
+  BootstrapSettings bootstrap;
+  nlohmann::json data;       // what the objective evaluates (dataset, detections, protocol)
+  std::string journal_path;  // empty: no journal
+  bool resume = false;
+};
+
+// The search and selection on one list of training sequences.
+struct PipelineChoice {
+  PipelineSearchResult search;
+  std::vector<std::size_t> pool;      // candidates the rule chose among
+  SelectionOutcome selection;         // over `pool`
+  std::size_t best = 0, chosen = 0;   // candidate indices: highest train score, the rule's pick
+  std::size_t default_candidate = 0;  // the preset whose own configuration scored best on train
+  nlohmann::json tuned_config;        // the chosen candidate's best configuration
+  Scores train_default, train_tuned;
+};
+
+struct PipelineFold {
+  Fold fold;
+  PipelineChoice choice;
+  Scores holdout_default, holdout_tuned;
+};
+
+struct PresetHoldout {
+  std::string name;
+  Scores scores;
+  std::vector<ClassMetrics> per_sequence;
+};
+
+struct PipelineTuningOutcome {
+  std::string cls;
+  SelectionRule selection = SelectionRule::OneStandardError;
+  PipelineSearchSettings settings;
+  nlohmann::json data;
+  std::vector<std::string> train, holdout;
+  std::vector<PipelineCandidate> candidates;
+  std::vector<RejectedCombination> rejected;
+  PipelineChoice choice;
+  std::optional<Scores> holdout_default, holdout_tuned;
+  std::optional<BootstrapInterval> holdout_gain;  // tuned - default
+  std::vector<PresetHoldout> presets_holdout;     // every preset's own configuration
+  std::optional<BootstrapInterval> holdout_gain_over_best_preset;  // vs the best of those
+  std::vector<PipelineFold> folds;
+  // Cross-validated: the mean of the folds' held-out scores, and the folds' held-out sequences
+  // pooled into one evaluation (each sequence is held out exactly once).
+  std::optional<Scores> cv_mean_default, cv_mean_tuned, cv_pooled_default, cv_pooled_tuned;
+  std::size_t fresh_evaluations = 0;
+  double wall_seconds = 0;
+};
+
+// What the scores of a task depend on; its journal is resumed only by a task with the same.
+nlohmann::json pipeline_tuning_identity(const PipelineTuningTask& task);
+
+PipelineTuningOutcome run_pipeline_tuning(const PipelineTuningTask& task,
+                                          const SequenceObjective& objective);
+
+// Several classes as parallel jobs (each isolated), outcomes in task order.
+std::vector<PipelineTuningOutcome> run_pipeline_tunings(
+    const std::vector<PipelineTuningTask>& tasks, const std::vector<SequenceObjective>& objectives);
+
+}  // namespace motbench
