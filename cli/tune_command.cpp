@@ -101,6 +101,74 @@ std::vector<Category> tuned_classes(const TuneOptions& o, const TrackerConfig& c
   return out;
 }
 
+// What every study of a command line runs on: the dataset and source, the splits, the
+// evaluation, and the sequences loaded once for every class.
+struct StudyInputs {
+  std::unique_ptr<Dataset> dataset;
+  std::string source;
+  std::vector<std::string> train, holdout;
+  EvalSettings evaluation;
+
+  nlohmann::json data(const std::string& params) const {
+    return {{"dataset", dataset->name()},
+            {"detections", source},
+            {"params", params},
+            {"protocol", evaluation.protocol.name},
+            {"similarity", similarity_name(evaluation.similarity.kind)},
+            {"zero_distance", evaluation.similarity.zero_distance},
+            {"min_height", evaluation.min_height}};
+  }
+  nlohmann::json tuned_on() const {
+    return {{"dataset", dataset->name()}, {"detections", source}, {"sequences", train}};
+  }
+};
+
+StudyInputs open_inputs(const TuneOptions& o) {
+  StudyInputs in;
+  in.dataset = open_dataset(o.dataset, o.data.empty() ? find_data_root() : o.data);
+  const auto sources = in.dataset->detection_sources();
+  in.source = o.detections.empty() ? sources.front() : o.detections;
+  if (std::find(sources.begin(), sources.end(), in.source) == sources.end())
+    throw InputError(
+        "--detections", "", "detections",
+        fmt::format("dataset {} has no detection source '{}'", in.dataset->name(), in.source));
+  in.train = resolve_sequences(*in.dataset, o.train, "--train");
+  if (o.folds < 2) in.holdout = resolve_sequences(*in.dataset, o.holdout, "--holdout");
+  in.evaluation = evaluation_settings(o.evaluation, in.dataset->protocol());
+  return in;
+}
+
+// Loads the training and held-out sequences (each once), with a progress line.
+std::shared_ptr<const TrackingData> load_inputs(const StudyInputs& in, const RunControl& control) {
+  std::vector<std::string> needed = in.train;
+  for (const auto& h : in.holdout)
+    if (std::find(needed.begin(), needed.end(), h) == needed.end()) needed.push_back(h);
+  Progress loading("loading " + std::to_string(needed.size()) + " sequences");
+  RunControl c = control;
+  c.progress = [&](std::size_t done, std::size_t total) { loading.update(done, total); };
+  auto loaded = load_tracking_data(*in.dataset, needed, in.source, in.evaluation, c);
+  loading.finish();
+  if (!loaded) throw UsageError("tune stopped while loading the sequences; nothing written");
+  return *loaded;
+}
+
+// Runs the studies; Ctrl-C ends them with a message saying where the journals are.
+template <class Run>
+auto run_studies(Run&& run, Progress& progress, const std::atomic<std::size_t>& done,
+                 const std::string& out) {
+  try {
+    auto outcomes = run();
+    progress.finish();
+    return outcomes;
+  } catch (const TrackingStopped&) {
+    progress.finish();
+    throw UsageError(
+        fmt::format("tune stopped after {} new evaluations; they are kept in {}/"
+                    "journal-*.jsonl: run again with --resume to continue",
+                    done.load(), out));
+  }
+}
+
 std::string convergence_svg(const std::vector<TuningOutcome>& outcomes) {
   LineChart chart;
   chart.title = "Convergence: best " + std::string(metric_name(outcomes[0].settings.metric)) +
@@ -156,13 +224,10 @@ ParameterSpace with_offline_filter(const ParameterSpace& space, const std::strin
 void run(const TuneOptions& o) {
   install_stop_handler();
   const auto started = std::chrono::steady_clock::now();
-  const auto dataset = open_dataset(o.dataset, o.data.empty() ? find_data_root() : o.data);
-  const auto sources = dataset->detection_sources();
-  const std::string source = o.detections.empty() ? sources.front() : o.detections;
-  if (std::find(sources.begin(), sources.end(), source) == sources.end())
-    throw InputError(
-        "--detections", "", "detections",
-        fmt::format("dataset {} has no detection source '{}'", dataset->name(), source));
+  const StudyInputs in = open_inputs(o);
+  const Dataset* dataset = in.dataset.get();
+  const std::string& source = in.source;
+  const std::vector<std::string>& train = in.train;
 
   const std::string params =
       o.params == "auto" ? params_for(o.preset, dataset->name(), source) : o.params;
@@ -187,21 +252,7 @@ void run(const TuneOptions& o) {
     (void)class_space(*space, std::string(category_name(c)), base,
                       "preset " + o.preset + (params.empty() ? "" : " with params " + params));
 
-  const std::vector<std::string> train = resolve_sequences(*dataset, o.train, "--train");
-  std::vector<std::string> holdout;
-  if (o.folds < 2) holdout = resolve_sequences(*dataset, o.holdout, "--holdout");
-  std::vector<std::string> needed = train;
-  for (const auto& h : holdout)
-    if (std::find(needed.begin(), needed.end(), h) == needed.end()) needed.push_back(h);
-
-  const EvalSettings evaluation = evaluation_settings(o.evaluation, dataset->protocol());
-  const nlohmann::json data = {{"dataset", dataset->name()},
-                               {"detections", source},
-                               {"params", params},
-                               {"protocol", evaluation.protocol.name},
-                               {"similarity", similarity_name(evaluation.similarity.kind)},
-                               {"zero_distance", evaluation.similarity.zero_distance},
-                               {"min_height", evaluation.min_height}};
+  const nlohmann::json data = in.data(params);
   const Metric metric = parse_metric(o.metric);
   const std::string out =
       o.out.empty()
@@ -211,15 +262,7 @@ void run(const TuneOptions& o) {
   std::filesystem::create_directories(out);
 
   const RunControl control{o.threads, &stop_flag(), {}};
-  std::optional<std::shared_ptr<const TrackingData>> loaded;
-  {
-    Progress loading("loading " + std::to_string(needed.size()) + " sequences");
-    RunControl c = control;
-    c.progress = [&](std::size_t done, std::size_t total) { loading.update(done, total); };
-    loaded = load_tracking_data(*dataset, needed, source, evaluation, c);
-    loading.finish();
-  }
-  if (!loaded) throw UsageError("tune stopped while loading the sequences; nothing written");
+  const auto loaded = load_inputs(in, control);
 
   // Progress counts fresh evaluations (journaled ones cost nothing) against an estimate.
   const std::size_t per_class =
@@ -237,7 +280,7 @@ void run(const TuneOptions& o) {
     t.config = base;
     t.space = *space;
     t.train = train;
-    t.holdout = holdout;
+    t.holdout = in.holdout;
     t.folds = o.folds;
     t.settings.algorithm = o.algorithm;
     t.settings.local_algorithm = o.local_algorithm;
@@ -251,7 +294,7 @@ void run(const TuneOptions& o) {
     t.journal_path = out + "/journal-" + t.cls + ".jsonl";
     t.resume = o.resume;
     tasks.push_back(std::move(t));
-    const TrackingObjective objective(*loaded, c, control);
+    const TrackingObjective objective(loaded, c, control);
     objectives.push_back([objective, &progress, &done, total](
                              const nlohmann::json& cfg, const std::vector<std::string>& seqs) {
       const Scores s = objective(cfg, seqs);
@@ -260,17 +303,8 @@ void run(const TuneOptions& o) {
     });
   }
 
-  std::vector<TuningOutcome> outcomes;
-  try {
-    outcomes = run_tunings(tasks, objectives);
-  } catch (const TrackingStopped&) {
-    progress.finish();
-    throw UsageError(
-        fmt::format("tune stopped after {} new evaluations; they are kept in {}/"
-                    "journal-*.jsonl: run again with --resume to continue",
-                    done.load(), out));
-  }
-  progress.finish();
+  const std::vector<TuningOutcome> outcomes =
+      run_studies([&] { return run_tunings(tasks, objectives); }, progress, done, out);
 
   std::vector<std::string> conflicts;
   const nlohmann::json tuned = merge_tuned_configs(base, outcomes, &conflicts);
@@ -283,7 +317,7 @@ void run(const TuneOptions& o) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   nlohmann::ordered_json study = study_json(outcomes, conflicts, wall);
-  study["tuned_on"] = {{"dataset", dataset->name()}, {"detections", source}, {"sequences", train}};
+  study["tuned_on"] = in.tuned_on();
   study["offline"] = uses_offline_filter(tuned);
   write_file_atomically(out + "/study.json", study.dump(2) + "\n");
   write_file_atomically(out + "/params.json", tuned_params_json(tuned, description).dump(2) + "\n");
@@ -345,13 +379,9 @@ std::vector<PipelineCandidate> pipeline_candidates(const TuneOptions& o, const D
 void run_pipeline(const TuneOptions& o) {
   install_stop_handler();
   const auto started = std::chrono::steady_clock::now();
-  const auto dataset = open_dataset(o.dataset, o.data.empty() ? find_data_root() : o.data);
-  const auto sources = dataset->detection_sources();
-  const std::string source = o.detections.empty() ? sources.front() : o.detections;
-  if (std::find(sources.begin(), sources.end(), source) == sources.end())
-    throw InputError(
-        "--detections", "", "detections",
-        fmt::format("dataset {} has no detection source '{}'", dataset->name(), source));
+  const StudyInputs in = open_inputs(o);
+  const Dataset* dataset = in.dataset.get();
+  const std::string& source = in.source;
   const std::string unit_params = default_params(dataset->name(), source);
   const PipelineSpace pipelines =
       o.pipeline_space.empty()
@@ -370,20 +400,7 @@ void run_pipeline(const TuneOptions& o) {
   }
   if (classes.empty()) throw UsageError("tune: give --class NAME or --all-classes");
 
-  const std::vector<std::string> train = resolve_sequences(*dataset, o.train, "--train");
-  std::vector<std::string> holdout;
-  if (o.folds < 2) holdout = resolve_sequences(*dataset, o.holdout, "--holdout");
-  std::vector<std::string> needed = train;
-  for (const auto& h : holdout)
-    if (std::find(needed.begin(), needed.end(), h) == needed.end()) needed.push_back(h);
-  const EvalSettings evaluation = evaluation_settings(o.evaluation, dataset->protocol());
-  const nlohmann::json data = {{"dataset", dataset->name()},
-                               {"detections", source},
-                               {"params", unit_params},
-                               {"protocol", evaluation.protocol.name},
-                               {"similarity", similarity_name(evaluation.similarity.kind)},
-                               {"zero_distance", evaluation.similarity.zero_distance},
-                               {"min_height", evaluation.min_height}};
+  const nlohmann::json data = in.data(unit_params);
   const std::string out =
       o.out.empty()
           ? "studies/pipeline-" +
@@ -396,8 +413,8 @@ void run_pipeline(const TuneOptions& o) {
     PipelineTuningTask t;
     t.cls = std::string(category_name(c));
     t.candidates = pipeline_candidates(o, *dataset, source, pipelines, c, &t.rejected);
-    t.train = train;
-    t.holdout = holdout;
+    t.train = in.train;
+    t.holdout = in.holdout;
     t.folds = o.folds;
     t.settings.max_evaluations = o.budget;
     t.settings.eta = o.eta;
@@ -416,15 +433,7 @@ void run_pipeline(const TuneOptions& o) {
   }
 
   const RunControl control{o.threads, &stop_flag(), {}};
-  std::optional<std::shared_ptr<const TrackingData>> loaded;
-  {
-    Progress loading("loading " + std::to_string(needed.size()) + " sequences");
-    RunControl c = control;
-    c.progress = [&](std::size_t done, std::size_t total) { loading.update(done, total); };
-    loaded = load_tracking_data(*dataset, needed, source, evaluation, c);
-    loading.finish();
-  }
-  if (!loaded) throw UsageError("tune stopped while loading the sequences; nothing written");
+  const auto loaded = load_inputs(in, control);
   std::size_t candidates = 0;
   for (const auto& t : tasks) candidates += t.candidates.size();
   const std::size_t searches = 1 + (o.folds >= 2 ? o.folds : 0);
@@ -434,7 +443,7 @@ void run_pipeline(const TuneOptions& o) {
   std::atomic<std::size_t> done{0};
   std::vector<SequenceObjective> objectives;
   for (Category c : classes) {
-    const TrackingObjective objective(*loaded, c, control);
+    const TrackingObjective objective(loaded, c, control);
     objectives.push_back([objective, &progress, &done, total](
                              const nlohmann::json& cfg, const std::vector<std::string>& seqs) {
       auto s = objective.per_sequence(cfg, seqs);
@@ -442,26 +451,15 @@ void run_pipeline(const TuneOptions& o) {
       return s;
     });
   }
-  std::vector<PipelineTuningOutcome> outcomes;
-  try {
-    outcomes = run_pipeline_tunings(tasks, objectives);
-  } catch (const TrackingStopped&) {
-    progress.finish();
-    throw UsageError(
-        fmt::format("tune stopped after {} new evaluations; they are kept in {}/"
-                    "journal-*.jsonl: run again with --resume to continue",
-                    done.load(), out));
-  }
-  progress.finish();
+  const std::vector<PipelineTuningOutcome> outcomes =
+      run_studies([&] { return run_pipeline_tunings(tasks, objectives); }, progress, done, out);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  const nlohmann::json tuned_on = {
-      {"dataset", dataset->name()}, {"detections", source}, {"sequences", train}};
   const std::string description = fmt::format(
       "Tuned by motbench tune --search pipeline on {} / {} ({} sequences of {}), {} per class.",
-      dataset->name(), source, train.size(), o.train, metric_name(parse_metric(o.metric)));
+      dataset->name(), source, in.train.size(), o.train, metric_name(parse_metric(o.metric)));
   write_file_atomically(out + "/study.json",
-                        pipeline_study_json(outcomes, tuned_on, wall).dump(2) + "\n");
+                        pipeline_study_json(outcomes, in.tuned_on(), wall).dump(2) + "\n");
   write_file_atomically(out + "/tracker.json",
                         pipeline_tracker_json(outcomes, description).dump(2) + "\n");
   write_file_atomically(out + "/summary.md", pipeline_summary_markdown(outcomes));
