@@ -1,7 +1,9 @@
-// `motbench leaderboard`: the main job — every preset on every available dataset and detection
-// source, per-class HOTA leaderboards, the seed paper's Table 4 / Table 5 layouts, report.html.
+// `motbench leaderboard`: the main job — every preset (and any tuned study) on every available
+// dataset and detection source, per-class HOTA leaderboards, the seed paper's Table 4 / Table 5
+// layouts, report.html.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 
@@ -22,6 +24,7 @@ struct LeaderboardOptions {
   std::string split = "val";
   std::string out = "out/leaderboard";
   std::string data;
+  std::vector<std::string> tuned;
   int threads = 0;
 };
 
@@ -35,8 +38,10 @@ void run(const LeaderboardOptions& o) {
   const std::vector<std::string> wanted =
       o.datasets == "all" ? builtin_dataset_names() : comma_list(o.datasets);
   plan.datasets = available_datasets(wanted, plan.data_root, &skipped);
+  for (const std::string& t : o.tuned)
+    for (const std::string& folder : comma_list(t)) plan.tuned.push_back(folder);
   for (const std::string& s : skipped) fmt::print(stderr, "motbench: skipped {}\n", s);
-  if (plan.presets.empty() || plan.datasets.empty())
+  if ((plan.presets.empty() && plan.tuned.empty()) || plan.datasets.empty())
     throw UsageError("nothing to run: no preset or no available dataset");
 
   std::unique_ptr<Progress> bar;
@@ -55,6 +60,17 @@ void run(const LeaderboardOptions& o) {
     fmt::print(stderr, "motbench: leaderboard stopped; nothing written\n");
     throw UsageError("interrupted");
   }
+  // A study tuned on data this run does not show has no row; say so rather than drop it quietly.
+  if (run_info.contains("tuned"))
+    for (const auto& study : run_info["tuned"]) {
+      const std::string name = study["name"].get<std::string>();
+      if (std::none_of(board->cells.begin(), board->cells.end(),
+                       [&](const LeaderboardCell& c) { return c.tracker == name; }))
+        fmt::print(stderr, "motbench: {} ({}) has no row: no board of {} / {} in this run\n", name,
+                   study["folder"].get<std::string>(),
+                   study["tuned_on"]["dataset"].get<std::string>(),
+                   study["tuned_on"]["detections"].get<std::string>());
+    }
   std::filesystem::create_directories(o.out);
   write_leaderboard(o.out, *board, run_info);
   for (const BoardKey& key : board_keys(*board)) {
@@ -82,7 +98,9 @@ void add_leaderboard_command(CLI::App& app) {
       "set of their source's score units (kitti-pointrcnn for PointRCNN logits, vod-smurf for "
       "scores in [0, 1]: SMURF, synthetic, labels). Each dataset is evaluated under its "
       "protocol: kitti with 2D IoU and with 3D IoU without the height rule, vod with BEV "
-      "centre distance (d0 = 4 m), synthetic with 3D IoU and with BEV centre distance.");
+      "centre distance (d0 = 4 m), synthetic with 3D IoU and with BEV centre distance. "
+      "Studies of motbench tune join as rows tuned:FOLDER (--tuned); offline trackers are listed "
+      "last and never marked best.");
   cmd->add_option("--datasets", o->datasets,
                   "comma-separated: synthetic, kitti, vod or KITTI-layout folders; 'all' = every "
                   "built-in dataset whose data is present")
@@ -95,6 +113,12 @@ void add_leaderboard_command(CLI::App& app) {
   cmd->add_option("--data", o->data,
                   "folder holding kitti/ and vod/ (default: $MOTBENCH_DATA "
                   "or ../shared/data)");
+  cmd->add_option(
+      "--tuned", o->tuned,
+      "study folder written by motbench tune (repeatable or comma-separated): its "
+      "tracker.json becomes the row tuned:FOLDER (its base name) on the boards of the dataset "
+      "and detections of study.json's tuned_on; refused (exit 2) if tuned on a "
+      "sequence such a board shows; an offline study is listed last, never bold");
   cmd->add_option("--threads", o->threads, "worker threads (0 = all cores)")->capture_default_str();
   cmd->callback([o] { run(*o); });
 }

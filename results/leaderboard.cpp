@@ -1,6 +1,7 @@
 #include "results/leaderboard.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,12 +28,28 @@ std::vector<std::optional<double>> paper_values(const ClassMetrics& m) {
   return {v[0], v[1], v[2], v[4], v[5]};
 }
 
+// The cells of one board in row order: run order, offline rows after the online ones.
 std::vector<const LeaderboardCell*> cells_of(const Leaderboard& lb, const BoardKey& key) {
   std::vector<const LeaderboardCell*> out;
   for (const auto& c : lb.cells)
     if (c.dataset == key.dataset && c.source == key.source && c.evaluation == key.evaluation)
       out.push_back(&c);
+  std::stable_partition(out.begin(), out.end(), [](const auto* c) { return !c->offline; });
   return out;
+}
+
+// The sentences under a page's title: how to read values, bold, and any tuned or offline rows.
+std::string legend(const Leaderboard& lb) {
+  std::string s = "Values in %, except IDSW (a count). Best of each column in bold.";
+  const auto any = [&](auto pred) { return std::any_of(lb.cells.begin(), lb.cells.end(), pred); };
+  if (any([](const LeaderboardCell& c) { return c.tuned_on.has_value(); }))
+    s += " Rows named tuned:FOLDER are studies of motbench tune, tracked with their "
+         "tracker.json, on the boards of the dataset and detections they were tuned on (never on "
+         "a sequence they were tuned on).";
+  if (any([](const LeaderboardCell& c) { return c.offline; }))
+    s += " Offline trackers (their track filter uses later frames) are listed last and never "
+         "marked best.";
+  return s;
 }
 
 std::string title_of(const BoardKey& k) {
@@ -88,6 +105,18 @@ std::vector<std::optional<double>> leaderboard_values(const ClassMetrics& m) {
           m.identity.idf1};
 }
 
+std::string row_label(const LeaderboardCell& cell) {
+  std::vector<std::string> notes;
+  if (cell.tuned_on) {
+    const std::size_t n = cell.tuned_on->sequences.size();
+    notes.push_back(
+        fmt::format("tuned on {} {} sequence{}", cell.tuned_on->dataset, n, n == 1 ? "" : "s"));
+  }
+  if (cell.offline) notes.push_back("offline");
+  if (notes.empty()) return cell.tracker;
+  return fmt::format("{} ({})", cell.tracker, fmt::join(notes, "; "));
+}
+
 std::string detection_kind(const std::string& source) {
   if (source == "labels") return "Label";
   if (source == "lidar" || source == "pointrcnn") return "Lidar";
@@ -117,7 +146,8 @@ std::vector<Table> per_class_tables(const Leaderboard& lb, const std::string& da
     t.title = fmt::format("{} — {}", title_of({dataset, source, evaluation}), cls);
     t.columns = leaderboard_columns();
     for (const auto* c : cells) {
-      t.rows.push_back(c->tracker);
+      t.rows.push_back(row_label(*c));
+      t.unranked.push_back(c->offline);
       t.values.push_back(
           leaderboard_values(k < n_classes ? c->result.combined[k] : c->result.class_averaged));
     }
@@ -136,7 +166,8 @@ Table class_hota_table(const Leaderboard& lb, const BoardKey& key) {
     t.columns.push_back({class_label(first, k)});
   t.columns.push_back({"average"});
   for (const auto* c : cells) {
-    t.rows.push_back(c->tracker);
+    t.rows.push_back(row_label(*c));
+    t.unranked.push_back(c->offline);
     std::vector<std::optional<double>> row;
     for (const ClassMetrics& m : c->result.combined) row.push_back(curve_mean(m.hota.hota));
     row.push_back(curve_mean(c->result.class_averaged.hota.hota));
@@ -151,22 +182,29 @@ Table table4(const Leaderboard& lb, const std::string& dataset, const std::strin
   t.row_header = "approach / detections";
   t.columns = paper_columns();
   std::vector<std::string> trackers, sources;
+  std::vector<bool> offline;  // parallel to trackers
   for (const auto& c : lb.cells) {
     if (c.dataset != dataset || c.evaluation != evaluation) continue;
-    if (std::find(trackers.begin(), trackers.end(), c.tracker) == trackers.end())
+    if (std::find(trackers.begin(), trackers.end(), c.tracker) == trackers.end()) {
       trackers.push_back(c.tracker);
+      offline.push_back(c.offline);
+    }
     if (std::find(sources.begin(), sources.end(), c.source) == sources.end())
       sources.push_back(c.source);
   }
   if (sources.size() < 2) return t;
-  for (const auto& tracker : trackers)
-    for (const auto& source : sources)
-      for (const auto& c : lb.cells)
-        if (c.dataset == dataset && c.evaluation == evaluation && c.tracker == tracker &&
-            c.source == source) {
-          t.rows.push_back(tracker + " / " + detection_kind(source));
-          t.values.push_back(paper_values(c.result.class_averaged));
-        }
+  for (const bool offline_rows : {false, true})
+    for (std::size_t i = 0; i < trackers.size(); ++i) {
+      if (offline[i] != offline_rows) continue;
+      for (const auto& source : sources)
+        for (const auto& c : lb.cells)
+          if (c.dataset == dataset && c.evaluation == evaluation && c.tracker == trackers[i] &&
+              c.source == source) {
+            t.rows.push_back(row_label(c) + " / " + detection_kind(source));
+            t.unranked.push_back(c.offline);
+            t.values.push_back(paper_values(c.result.class_averaged));
+          }
+    }
   return t;
 }
 
@@ -195,9 +233,7 @@ Table table5(const Leaderboard& lb, const std::string& dataset, const std::strin
 }
 
 std::string leaderboard_markdown(const Leaderboard& lb) {
-  std::string s =
-      "# motbench leaderboard\n\nValues in %, except IDSW (a count). Best of each column in "
-      "bold.\n\n";
+  std::string s = "# motbench leaderboard\n\n" + legend(lb) + "\n\n";
   std::vector<std::pair<std::string, std::string>> paper;  // (dataset, evaluation)
   for (const auto& key : board_keys(lb)) {
     s += "## " + title_of(key) + "\n\n";
@@ -207,10 +243,12 @@ std::string leaderboard_markdown(const Leaderboard& lb) {
     if (std::find(paper.begin(), paper.end(), de) == paper.end()) paper.push_back(de);
   }
   for (const auto& [dataset, evaluation] : paper) {
-    for (const Table& t : {table4(lb, dataset, evaluation), table5(lb, dataset, evaluation)})
-      if (!t.rows.empty())
-        s += "## " + t.title + "\n\n" +
-             to_markdown(Table{"", t.row_header, t.rows, t.columns, t.values}) + "\n";
+    for (Table t : {table4(lb, dataset, evaluation), table5(lb, dataset, evaluation)})
+      if (!t.rows.empty()) {
+        s += "## " + t.title + "\n\n";
+        t.title.clear();  // the section heading says it
+        s += to_markdown(t) + "\n";
+      }
   }
   return s;
 }
@@ -224,8 +262,9 @@ std::string leaderboard_csv(const Leaderboard& lb) {
       const Evaluation& e = c->result;
       for (std::size_t k = 0; k <= e.settings.classes.size(); ++k) {
         const bool avg = k == e.settings.classes.size();
-        s += fmt::format("{},{},{},{},{},{}", c->dataset, c->source, c->split, c->evaluation,
-                         avg ? std::string("average") : class_label(e, k), c->tracker);
+        s +=
+            fmt::format("{},{},{},{},{},{}", c->dataset, c->source, c->split, c->evaluation,
+                        avg ? std::string("average") : class_label(e, k), csv_field(row_label(*c)));
         for (const auto& v : leaderboard_values(avg ? e.class_averaged : e.combined[k]))
           s += v ? fmt::format(",{:.17g}", *v) : std::string(",");
         s += "\n";
@@ -251,7 +290,14 @@ nlohmann::ordered_json leaderboard_json(const Leaderboard& lb) {
           row[columns[i].name] = values[i] ? nlohmann::ordered_json(*values[i]) : nullptr;
         classes[avg ? std::string("average") : class_label(e, k)] = std::move(row);
       }
+      nlohmann::ordered_json tuned_on = nullptr;
+      if (c->tuned_on)
+        tuned_on = {{"dataset", c->tuned_on->dataset},
+                    {"detections", c->tuned_on->detections},
+                    {"sequences", c->tuned_on->sequences}};
       rows.push_back({{"tracker", c->tracker},
+                      {"tuned_on", std::move(tuned_on)},
+                      {"offline", c->offline},
                       {"split", c->split},
                       {"sequences", c->sequences},
                       {"classes", std::move(classes)}});
@@ -282,7 +328,8 @@ std::string leaderboard_html(const Leaderboard& lb, const nlohmann::ordered_json
       "padding:4px 0}"
       "pre{background:#f4f4f4;padding:1em;overflow:auto}\n</style>\n</head>\n<body>\n<h1>motbench "
       "leaderboard</h1>\n"
-      "<p>Values in %, except IDSW (a count). Best of each column in bold.</p>\n";
+      "<p>" +
+      xml_escape(legend(lb)) + "</p>\n";
   std::vector<std::pair<std::string, std::string>> paper;
   for (const auto& key : board_keys(lb)) {
     s += "<h2>" + xml_escape(title_of(key)) + "</h2>\n";
@@ -297,7 +344,8 @@ std::string leaderboard_html(const Leaderboard& lb, const nlohmann::ordered_json
     for (int a = 0; a < kNumAlphas; ++a) lines.x.push_back(hota_alpha(a));
     for (const auto* c : cells) {
       const auto& curve = c->result.class_averaged.hota.hota;
-      lines.series.push_back(Series{c->tracker, std::vector<double>(curve.begin(), curve.end())});
+      lines.series.push_back(
+          Series{row_label(*c), std::vector<double>(curve.begin(), curve.end())});
     }
     s += to_svg(lines);
     const std::pair<std::string, std::string> de{key.dataset, key.evaluation};

@@ -5,6 +5,7 @@
 // layouts, and their files: leaderboard.md / .csv / .json and report.html.
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,20 +14,36 @@
 
 namespace motbench {
 
+// What a tuned row (a `motbench tune` study) was tuned on: study.json's "tuned_on".
+struct TunedOn {
+  std::string dataset;     // "kitti", "synthetic", ...
+  std::string detections;  // the detection source, "pointrcnn", "lidar", ...
+  std::vector<std::string> sequences;
+  bool operator==(const TunedOn&) const = default;
+};
+
 struct LeaderboardCell {
-  std::string tracker;     // preset name
+  std::string tracker;     // preset name, or "tuned:<study folder>" for a tuned row
   std::string dataset;     // "synthetic", "kitti", "vod"
   std::string source;      // "labels", "lidar", "radar", "pointrcnn", "smurf"
   std::string split;       // "val"
   std::string evaluation;  // label of the evaluation setting, e.g. "3d-iou" or "2d-iou"
   std::vector<std::string> sequences;
   Evaluation result;
-  std::size_t frames = 0;  // over the sequences
+  std::size_t frames = 0;           // over the sequences
+  std::optional<TunedOn> tuned_on;  // a tuned row's training data; none for a preset
+  // The tracker filters tracks with later frames (an offline track filter): its row is shown
+  // after the online rows and never marked best, as it competes under other rules.
+  bool offline = false;
 };
 
 struct Leaderboard {
   std::vector<LeaderboardCell> cells;  // in run order: dataset, source, evaluation, tracker
 };
+
+// A row's label in the tables: the tracker, then "(tuned on <dataset> <n> sequences)" for a
+// tuned row and "(offline)" for an offline one ("(tuned on kitti 8 sequences; offline)").
+std::string row_label(const LeaderboardCell& cell);
 
 // The (dataset, source, evaluation) triples present, in run order.
 struct BoardKey {
@@ -41,7 +58,8 @@ std::vector<std::optional<double>> leaderboard_values(const ClassMetrics& m);
 std::string detection_kind(const std::string& source);
 
 // One table per class (car, pedestrian, cyclist) and the class average, for one
-// (dataset, source, evaluation); rows are trackers in run order.
+// (dataset, source, evaluation); rows are trackers in run order, offline ones last and unranked
+// (every table below orders and ranks rows so).
 std::vector<Table> per_class_tables(const Leaderboard& lb, const std::string& dataset,
                                     const std::string& source, const std::string& evaluation);
 // HOTA per class and the class average, rows trackers: what the terminal shows at the end.

@@ -1,14 +1,18 @@
 #include "results/leaderboard_run.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <iterator>
+#include <memory>
 
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/eval/protocol.hpp"
 #include "core/io/input_error.hpp"
 #include "core/version.hpp"
 #include "optim/track_and_evaluate.hpp"
+#include "results/leaderboard_study.hpp"
 #include "trackers/config/preset_catalog.hpp"
 
 namespace motbench {
@@ -114,13 +118,45 @@ std::vector<Sequence> sequences_with(const std::vector<Sequence>& loaded,
 
 namespace {
 
+// A board's row: what its cells say besides the numbers.
+struct BoardRow {
+  std::string name;
+  std::optional<TunedOn> tuned_on;
+  bool offline = false;
+};
+
 // One (dataset, source) of the run: what its units share and how its cells are labelled.
 struct BoardInput {
   std::string dataset, source;
-  std::vector<TrackerConfig> configs;  // parallel to the plan's presets
+  std::vector<TrackerConfig> configs;  // the plan's presets, then the studies shown here
+  std::vector<BoardRow> rows;          // parallel to configs
   std::vector<Sequence> sequences;
   std::vector<NamedEvaluation> evaluations;
 };
+
+// The study folders, read and checked; two folders of one base name would make one row.
+std::vector<TunedStudy> read_studies(const std::vector<std::string>& folders) {
+  std::vector<TunedStudy> studies;
+  for (const std::string& folder : folders) {
+    TunedStudy study = read_tuned_study(folder);
+    for (const TunedStudy& other : studies)
+      if (other.name == study.name)
+        throw InputError(folder, "", "",
+                         fmt::format("its row would be named {} like that of {}; rename a folder",
+                                     study.name, other.folder));
+    studies.push_back(std::move(study));
+  }
+  return studies;
+}
+
+// The sequences of a split that have detections of `source`: what its board shows.
+std::vector<std::string> board_sequences(const Dataset& dataset, const std::string& split,
+                                         const std::string& source) {
+  std::vector<std::string> out;
+  for (const std::string& name : dataset.sequences(split))
+    if (dataset.has_detections(name, source)) out.push_back(name);
+  return out;
+}
 
 RunRequest request_of(const BoardInput& b) {
   std::vector<EvalSettings> settings;
@@ -139,9 +175,33 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
               {"split", plan.split},
               {"presets", plan.presets},
               {"datasets", nlohmann::ordered_json::array()}};
-  std::vector<BoardInput> boards;
+  // Every study is checked, against every board it would be shown on, before any sequence is
+  // loaded: a study is never scored on the sequences it was tuned on.
+  const std::vector<TunedStudy> studies = read_studies(plan.tuned);
+  std::vector<std::unique_ptr<Dataset>> datasets;
   for (const std::string& dataset_name : plan.datasets) {
-    const auto dataset = open_dataset(dataset_name, plan.data_root);
+    datasets.push_back(open_dataset(dataset_name, plan.data_root));
+    const Dataset& dataset = *datasets.back();
+    for (const std::string& source : leaderboard_sources(dataset))
+      for (const TunedStudy& study : studies)
+        if (shown_on(study, dataset.name(), source))
+          check_not_tuned_on(study, board_sequences(dataset, plan.split, source),
+                             fmt::format("{} / {} / {}", dataset.name(), source, plan.split));
+  }
+  if (!studies.empty()) {
+    run_info["tuned"] = nlohmann::ordered_json::array();
+    for (const TunedStudy& study : studies)
+      run_info["tuned"].push_back({{"name", study.name},
+                                   {"folder", study.folder},
+                                   {"tuned_on",
+                                    {{"dataset", study.tuned_on.dataset},
+                                     {"detections", study.tuned_on.detections},
+                                     {"sequences", study.tuned_on.sequences}}},
+                                   {"offline", study.offline}});
+  }
+
+  std::vector<BoardInput> boards;
+  for (const auto& dataset : datasets) {
     const std::vector<std::string> sources = leaderboard_sources(*dataset);
     // Every sequence is loaded once with every source it has; sources run on shared copies.
     const auto loaded = load_dataset_sequences(*dataset, dataset->sequences(plan.split), sources,
@@ -159,7 +219,7 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
                                      {"zero_distance", e.settings.similarity.zero_distance},
                                      {"min_height", e.settings.min_height}});
     for (const std::string& source : sources) {
-      BoardInput b{dataset->name(), source, {}, sequences_with(*loaded, source), named};
+      BoardInput b{dataset->name(), source, {}, {}, sequences_with(*loaded, source), named};
       if (b.sequences.empty()) continue;
       nlohmann::ordered_json source_info{{"params", default_params(dataset->name(), source)},
                                          {"sequences", nlohmann::ordered_json::object()},
@@ -167,8 +227,15 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
       for (const Sequence& s : b.sequences) source_info["sequences"][s.name] = s.num_frames();
       for (const std::string& preset : plan.presets) {
         b.configs.push_back(preset_config(preset, dataset->name(), source));
+        b.rows.push_back({preset, std::nullopt, offline_tracker(b.configs.back())});
         source_info["configurations"][preset] = b.configs.back().resolved();
       }
+      for (const TunedStudy& study : studies)
+        if (shown_on(study, b.dataset, source)) {
+          b.configs.push_back(study.config);
+          b.rows.push_back({study.name, study.tuned_on, study.offline});
+          source_info["configurations"][study.name] = study.config.resolved();
+        }
       info["sources"][source] = std::move(source_info);
       boards.push_back(std::move(b));
     }
@@ -197,9 +264,9 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
     }
     for (std::size_t e = 0; e < b.evaluations.size(); ++e)
       for (std::size_t c = 0; c < b.configs.size(); ++c)
-        board.cells.push_back(LeaderboardCell{plan.presets[c], b.dataset, b.source, plan.split,
+        board.cells.push_back(LeaderboardCell{b.rows[c].name, b.dataset, b.source, plan.split,
                                               b.evaluations[e].label, names, (*results)[i][c][e],
-                                              frames});
+                                              frames, b.rows[c].tuned_on, b.rows[c].offline});
   }
   run_info["wall_seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,7 +1,8 @@
 #pragma once
-// LeaderboardRun: the main job — every preset on every available (dataset, detection source)
-// of a split, tracked and evaluated on the parallel runner, collected into a Leaderboard, with
-// the run's description (configurations, data, protocol, version, threads) for run.json.
+// LeaderboardRun: the main job — every preset (and every tuned study beside them) on every
+// available (dataset, detection source) of a split, tracked and evaluated on the parallel runner,
+// collected into a Leaderboard, with the run's description (configurations, data, protocol,
+// version, threads) for run.json.
 
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -20,6 +21,9 @@ struct LeaderboardPlan {
   std::vector<std::string> presets;   // tracker presets, in row order
   std::string split = "val";
   std::string data_root;  // where kitti/ and vod/ are (find_data_root())
+  // `motbench tune` output folders (results/leaderboard_study.hpp): each is a row
+  // "tuned:<folder>" after the presets on the boards of its tuned_on dataset and detections.
+  std::vector<std::string> tuned;
 };
 
 // The detection sources a leaderboard uses for a dataset (synthetic: labels, lidar, radar;
@@ -50,6 +54,8 @@ struct LeaderboardProgress {
 };
 
 // Runs the plan. Returns nullopt when stopped. `run_info` receives the description of the run.
+// Throws InputError before loading or tracking anything for a bad study folder, two folders of
+// one name, or a study tuned on a sequence of a board it would be shown on.
 std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const RunControl& control,
                                            const LeaderboardProgress& progress,
                                            nlohmann::ordered_json& run_info);

@@ -10,7 +10,7 @@ std::optional<std::size_t> Table::best_row(std::size_t column) const {
   std::optional<std::size_t> best;
   for (std::size_t r = 0; r < values.size(); ++r) {
     const auto& v = values[r][column];
-    if (!v || !std::isfinite(*v)) continue;
+    if (!v || !std::isfinite(*v) || (r < unranked.size() && unranked[r])) continue;
     const bool better = !best || (columns[column].higher_is_better ? *v > *values[*best][column]
                                                                    : *v < *values[*best][column]);
     if (better) best = r;
@@ -29,15 +29,12 @@ std::string format_cell(const Column& c, const std::optional<double>& v) {
   return c.percent ? fmt::format("{:.2f}", 100.0 * *v) : fmt::format("{:.0f}", *v);
 }
 
-namespace {
-// Quotes a CSV field when it holds a separator, a quote or a line break (RFC 4180).
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string out = "\"";
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
-}  // namespace
 
 std::string to_markdown(const Table& t) {
   std::string s;
@@ -52,7 +49,10 @@ std::string to_markdown(const Table& t) {
   std::vector<std::optional<std::size_t>> best(t.columns.size());
   for (std::size_t c = 0; c < t.columns.size(); ++c) best[c] = t.best_row(c);
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    s += "| " + t.rows[r] + " |";
+    // A '|' in a label (a study folder's name) would end the cell.
+    std::string label;
+    for (char ch : t.rows[r]) label += ch == '|' ? std::string("\\|") : std::string(1, ch);
+    s += "| " + label + " |";
     for (std::size_t c = 0; c < t.columns.size(); ++c) {
       const std::string cell = format_cell(t.columns[c], t.values[r][c]);
       s += best[c] == r ? " **" + cell + "** |" : " " + cell + " |";

@@ -23,8 +23,12 @@ struct Table {
   std::vector<Column> columns;
   // values[row][column]; nullopt where a row has no value (e.g. no detections for a class).
   std::vector<std::vector<std::optional<double>>> values;
+  // Per row: shown but never the best of a column (an offline tracker competes under other
+  // rules). Empty: every row is ranked.
+  std::vector<bool> unranked;
 
-  // Index of the best row of a column, or nothing when the column is empty. Ties: first row.
+  // Index of the best ranked row of a column, or nothing when the column has no ranked value.
+  // Ties: first row.
   std::optional<std::size_t> best_row(std::size_t column) const;
 };
 
@@ -34,6 +38,8 @@ std::vector<Column> leaderboard_columns();
 std::string to_markdown(const Table& t);
 std::string to_csv(const Table& t);
 nlohmann::json to_json(const Table& t);
+// A CSV field, quoted when it holds a separator, a quote or a line break (RFC 4180).
+std::string csv_field(const std::string& s);
 // A value as shown in Markdown/CSV/HTML: percentages with two decimals, counts as integers.
 std::string format_cell(const Column& c, const std::optional<double>& v);
 

@@ -1,0 +1,335 @@
+// `leaderboard --tuned`: a study folder written by hand becomes a row beside the presets with the
+// numbers of its tracker.json, on the boards it was tuned for only; a study tuned on a shown
+// sequence is refused before tracking; an offline study is listed last and never bold.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/datasets/dataset_catalogue.hpp"
+#include "core/eval/results_json.hpp"
+#include "core/io/input_error.hpp"
+#include "optim/track_and_evaluate.hpp"
+#include "results/leaderboard.hpp"
+#include "results/leaderboard_run.hpp"
+#include "results/leaderboard_study.hpp"
+#include "trackers/config/tracker_config.hpp"
+
+namespace motbench {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::vector<std::string> kTrain{"0000", "0001", "0002", "0003",
+                                      "0004", "0005", "0006", "0007"};
+
+// A study folder as `motbench tune` writes it: tracker.json and study.json (only the fields
+// the leaderboard reads, plus one it ignores).
+fs::path write_study(const std::string& name, const json& tracker, const json& study) {
+  const fs::path dir = fs::path(testing::TempDir()) / "tuned_rows" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "tracker.json") << tracker.dump(2);
+  std::ofstream(dir / "study.json") << study.dump(2);
+  return dir;
+}
+
+json study_json(const std::string& detections, const std::vector<std::string>& sequences,
+                bool offline) {
+  return {{"tuned_on",
+           {{"dataset", "synthetic"}, {"detections", detections}, {"sequences", sequences}}},
+          {"offline", offline},
+          {"algorithm", "LN_COBYLA"}};
+}
+
+// The leaderboard's ab3dmot on [0, 1] scores with one changed threshold (car's GIoU gate).
+json tuned_ab3dmot() {
+  json config = load_tracker_config("ab3dmot", "vod-smurf").resolved();
+  EXPECT_EQ(config["classes"]["car"]["similarity"]["threshold"], -0.5);
+  config["classes"]["car"]["similarity"]["threshold"] = 0.3;
+  return config;
+}
+
+struct BoardRun {
+  Leaderboard board;
+  nlohmann::ordered_json info;
+};
+
+BoardRun run_board(const std::vector<std::string>& presets, const std::vector<std::string>& tuned) {
+  const LeaderboardPlan plan{{"synthetic"}, presets, "val", "", tuned};
+  BoardRun r;
+  auto board = run_leaderboard(plan, RunControl{2, nullptr, {}}, {}, r.info);
+  EXPECT_TRUE(board.has_value());
+  if (board) r.board = std::move(*board);
+  return r;
+}
+
+const LeaderboardCell* cell_of(const Leaderboard& lb, const std::string& tracker,
+                               const std::string& source, const std::string& evaluation) {
+  for (const auto& c : lb.cells)
+    if (c.tracker == tracker && c.source == source && c.evaluation == evaluation) return &c;
+  return nullptr;
+}
+
+double hota(const ClassMetrics& m) {
+  return curve_mean(m.hota.hota);
+}
+
+TEST(TunedRows, ARowBesideThePresetsWithTheNumbersOfItsTrackerJson) {
+  const fs::path dir =
+      write_study("ab3dmot-car", tuned_ab3dmot(), study_json("lidar", kTrain, false));
+  const std::string preset_file = (dir / "tracker.json").string();
+  // The same configuration once as a preset file (the existing path) and once as a study.
+  const BoardRun run = run_board({"ab3dmot", preset_file}, {dir.string()});
+  const Leaderboard& lb = run.board;
+
+  std::vector<const LeaderboardCell*> tuned;
+  for (const auto& c : lb.cells)
+    if (c.tracker == "tuned:ab3dmot-car") tuned.push_back(&c);
+  // Only the lidar boards (3d-iou and center-dist), not labels or radar.
+  ASSERT_EQ(tuned.size(), 2u);
+  EXPECT_EQ(lb.cells.size(), 3u * 2u * 2u + 2u);
+  for (const auto* c : tuned) {
+    EXPECT_EQ(c->source, "lidar");
+    ASSERT_TRUE(c->tuned_on.has_value());
+    EXPECT_EQ(*c->tuned_on, (TunedOn{"synthetic", "lidar", kTrain}));
+    EXPECT_FALSE(c->offline);
+    EXPECT_EQ(c->sequences, (std::vector<std::string>{"0008", "0009", "0010", "0011"}));
+    const LeaderboardCell* as_preset = cell_of(lb, preset_file, "lidar", c->evaluation);
+    ASSERT_NE(as_preset, nullptr);
+    EXPECT_FALSE(as_preset->tuned_on.has_value());
+    for (std::size_t k = 0; k < c->result.combined.size(); ++k)
+      EXPECT_EQ(leaderboard_values(c->result.combined[k]),
+                leaderboard_values(as_preset->result.combined[k]))
+          << c->evaluation << " class " << k;
+    EXPECT_EQ(hota(c->result.class_averaged), hota(as_preset->result.class_averaged));
+    // The changed threshold matters: the row is not the preset's.
+    const LeaderboardCell* preset = cell_of(lb, "ab3dmot", "lidar", c->evaluation);
+    ASSERT_NE(preset, nullptr);
+    EXPECT_NE(hota(c->result.combined[0]), hota(preset->result.combined[0])) << c->evaluation;
+  }
+
+  // Tracking and evaluating the configuration directly gives the same HOTA.
+  const auto dataset = open_dataset("synthetic", "");
+  const auto sequences =
+      load_dataset_sequences(*dataset, dataset->sequences("val"), {"lidar"}, RunControl{});
+  ASSERT_TRUE(sequences.has_value());
+  const std::vector<TrackerConfig> configs{load_tracker_config(preset_file, "")};
+  const EvalSettings& settings = tuned[0]->result.settings;
+  const auto direct = run_configurations(
+      RunRequest{configs, *sequences, "lidar", settings.classes, {settings}}, RunControl{});
+  ASSERT_TRUE(direct.has_value());
+  EXPECT_EQ(hota((*direct)[0][0].class_averaged), hota(tuned[0]->result.class_averaged));
+  EXPECT_EQ(hota((*direct)[0][0].combined[0]), hota(tuned[0]->result.combined[0]));
+
+  // leaderboard.json: every row says what it was tuned on and whether it is offline.
+  const auto j = leaderboard_json(lb);
+  for (const auto& board : j["boards"]) {
+    std::vector<std::string> trackers;
+    for (const auto& row : board["rows"]) {
+      trackers.push_back(row["tracker"]);
+      EXPECT_EQ(row["offline"], false);
+      if (row["tracker"] == "tuned:ab3dmot-car")
+        EXPECT_EQ(row["tuned_on"],
+                  (nlohmann::ordered_json{
+                      {"dataset", "synthetic"}, {"detections", "lidar"}, {"sequences", kTrain}}));
+      else
+        EXPECT_TRUE(row["tuned_on"].is_null()) << row["tracker"];
+    }
+    if (board["source"] == "lidar")
+      EXPECT_EQ(trackers, (std::vector<std::string>{"ab3dmot", preset_file, "tuned:ab3dmot-car"}));
+    else
+      EXPECT_EQ(trackers, (std::vector<std::string>{"ab3dmot", preset_file}));
+  }
+  const std::string md = leaderboard_markdown(lb);
+  EXPECT_NE(md.find("\n| tuned:ab3dmot-car (tuned on synthetic 8 sequences) |"), std::string::npos);
+  EXPECT_NE(md.find("Rows named tuned:FOLDER are studies of motbench tune"), std::string::npos);
+  EXPECT_NE(leaderboard_csv(lb).find(
+                "\nsynthetic,lidar,val,3d-iou,car,tuned:ab3dmot-car (tuned on synthetic 8 "
+                "sequences),"),
+            std::string::npos);
+  EXPECT_EQ(run.info["tuned"][0]["name"], "tuned:ab3dmot-car");
+  EXPECT_EQ(run.info["tuned"][0]["folder"], dir.string());
+  EXPECT_EQ(run.info["datasets"][0]["sources"]["lidar"]["configurations"]["tuned:ab3dmot-car"],
+            load_tracker_config(preset_file, "").resolved());
+  EXPECT_FALSE(
+      run.info["datasets"][0]["sources"]["radar"]["configurations"].contains("tuned:ab3dmot-car"));
+}
+
+TEST(TunedRows, AStudyTunedOnAShownSequenceIsRefusedBeforeTracking) {
+  const fs::path dir =
+      write_study("leaky", tuned_ab3dmot(), study_json("lidar", {"0003", "0009", "0011"}, false));
+  const LeaderboardPlan plan{{"synthetic"}, {"ab3dmot"}, "val", "", {dir.string()}};
+  bool started = false;
+  LeaderboardProgress progress;
+  progress.start = [&](const std::string&, std::size_t) { started = true; };
+  nlohmann::ordered_json info;
+  try {
+    run_leaderboard(plan, RunControl{}, progress, info);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              dir.string() +
+                  ": tuned on sequences 0009, 0011, which the board synthetic / lidar / val "
+                  "shows: a study is never scored on the sequences it was tuned on");
+    EXPECT_EQ(e.file(), dir.string());
+  }
+  EXPECT_FALSE(started);  // nothing was tracked
+
+  // The same sequences on detections no board of the run shows: no row, no error.
+  const fs::path elsewhere =
+      write_study("elsewhere", tuned_ab3dmot(), study_json("pointrcnn", {"0009", "0011"}, false));
+  const BoardRun run = run_board({"ab3dmot"}, {elsewhere.string()});
+  EXPECT_EQ(run.board.cells.size(), 3u * 2u);
+  for (const auto& c : run.board.cells) EXPECT_EQ(c.tracker, "ab3dmot");
+}
+
+TEST(TunedRows, AnOfflineStudyIsListedLastAndNeverBold) {
+  // CenterPoint beats ab3dmot on perfect detections, so ranked it would be bold.
+  const fs::path offline =
+      write_study("centerpoint-all", load_tracker_config("centerpoint", "vod-smurf").resolved(),
+                  study_json("labels", kTrain, true));
+  const fs::path online =
+      write_study("ab3dmot-car", tuned_ab3dmot(), study_json("labels", kTrain, false));
+  const BoardRun run = run_board({"ab3dmot"}, {offline.string(), online.string()});
+  const Leaderboard& lb = run.board;
+  const std::string label = "tuned:centerpoint-all (tuned on synthetic 8 sequences; offline)";
+
+  const LeaderboardCell* c = cell_of(lb, "tuned:centerpoint-all", "labels", "3d-iou");
+  const LeaderboardCell* a = cell_of(lb, "ab3dmot", "labels", "3d-iou");
+  ASSERT_NE(c, nullptr);
+  ASSERT_NE(a, nullptr);
+  EXPECT_TRUE(c->offline);
+  EXPECT_GT(hota(c->result.class_averaged), hota(a->result.class_averaged) + 0.05);
+
+  const auto tables = per_class_tables(lb, "synthetic", "labels", "3d-iou");
+  ASSERT_EQ(tables.size(), 4u);
+  for (const Table& t : tables) {
+    // Run order was ab3dmot, offline study, online study: the offline row moves last.
+    EXPECT_EQ(t.rows, (std::vector<std::string>{
+                          "ab3dmot", "tuned:ab3dmot-car (tuned on synthetic 8 sequences)", label}));
+    EXPECT_EQ(t.unranked, (std::vector<bool>{false, false, true}));
+    for (std::size_t col = 0; col < t.columns.size(); ++col) EXPECT_NE(t.best_row(col), 2u);
+  }
+  EXPECT_EQ(tables.back().best_row(0), 0u);  // HOTA, class average: ab3dmot, not CenterPoint
+
+  const std::string md = leaderboard_markdown(lb);
+  const auto row_at = md.find("| " + label + " |");
+  ASSERT_NE(row_at, std::string::npos);
+  std::size_t offline_rows = 0;
+  for (std::size_t at = row_at; at != std::string::npos;
+       at = md.find("| " + label + " |", at + 1)) {
+    const std::string line = md.substr(at, md.find('\n', at) - at);
+    EXPECT_EQ(line.find("**"), std::string::npos) << line;
+    ++offline_rows;
+  }
+  EXPECT_EQ(offline_rows, 2u * 4u);  // two evaluations x (three classes, average)
+  EXPECT_NE(md.find("Offline trackers (their track filter uses later frames) are listed last and "
+                    "never marked best."),
+            std::string::npos);
+
+  // Table 4 keeps it last and unbold too.
+  const Table t4 = table4(lb, "synthetic", "3d-iou");
+  ASSERT_FALSE(t4.rows.empty());
+  EXPECT_EQ(t4.rows.back(), label + " / Label");
+  for (std::size_t col = 0; col < t4.columns.size(); ++col)
+    EXPECT_NE(t4.best_row(col), t4.rows.size() - 1);
+
+  const std::string html = leaderboard_html(lb, run.info);
+  const auto tr = html.find("<tr><td>" + label + "</td>");
+  ASSERT_NE(tr, std::string::npos);
+  EXPECT_EQ(html.substr(tr, html.find("</tr>", tr) - tr).find("<b>"), std::string::npos);
+
+  for (const auto& board : leaderboard_json(lb)["boards"]) {
+    if (board["source"] != "labels") continue;
+    ASSERT_EQ(board["rows"].size(), 3u);
+    EXPECT_EQ(board["rows"][2]["tracker"], "tuned:centerpoint-all");
+    EXPECT_EQ(board["rows"][2]["offline"], true);
+    EXPECT_EQ(board["rows"][1]["offline"], false);
+  }
+}
+
+TEST(TunedRows, AnOfflineTrackFilterMakesAStudyOfflineWhateverStudyJsonSays) {
+  json config = load_tracker_config("ab3dmot", "vod-smurf").resolved();
+  config["classes"]["car"]["offline_filter"] = {{"min_mean_score", 0.5}};
+  const fs::path dir = write_study("filtered", config, study_json("lidar", kTrain, false));
+  const TunedStudy study = read_tuned_study(dir.string() + "/");
+  EXPECT_EQ(study.name, "tuned:filtered");
+  EXPECT_TRUE(study.offline);
+  EXPECT_FALSE(offline_tracker(load_tracker_config("ab3dmot", "vod-smurf")));
+}
+
+// The error's file, JSON path and field.
+void expect_error(const std::string& folder, const std::string& file, const std::string& where,
+                  const std::string& field, const std::string& text) {
+  try {
+    read_tuned_study(folder);
+    ADD_FAILURE() << "no error for " << file;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), file);
+    EXPECT_EQ(e.where(), where);
+    EXPECT_EQ(e.field(), field);
+    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+  }
+}
+
+TEST(TunedRows, ABadStudyFolderIsAnInputErrorNamingFileAndField) {
+  const json tracker = tuned_ab3dmot();
+  const json good = study_json("lidar", kTrain, false);
+  fs::path dir = write_study("bad", tracker, good);
+  const std::string study_file = (dir / "study.json").string();
+
+  fs::remove(dir / "tracker.json");
+  expect_error(dir.string(), (dir / "tracker.json").string(), "", "", "missing");
+  dir = write_study("bad", tracker, good);
+  fs::remove(dir / "study.json");
+  expect_error(dir.string(), study_file, "", "", "missing");
+
+  json j = good;
+  j.erase("tuned_on");
+  expect_error(write_study("bad", tracker, j).string(), study_file, "", "tuned_on", "missing");
+  j = good;
+  j["tuned_on"] = "synthetic";
+  expect_error(write_study("bad", tracker, j).string(), study_file, "/tuned_on", "tuned_on",
+               "expected {");
+  j = good;
+  j["tuned_on"]["dataset"] = 3;
+  expect_error(write_study("bad", tracker, j).string(), study_file, "/tuned_on", "dataset",
+               "not a non-empty string");
+  j = good;
+  j["tuned_on"].erase("detections");
+  expect_error(write_study("bad", tracker, j).string(), study_file, "/tuned_on", "detections",
+               "missing");
+  j = good;
+  j["tuned_on"]["sequences"] = {"0000", 1};
+  expect_error(write_study("bad", tracker, j).string(), study_file, "/tuned_on/sequences/1",
+               "sequences", "not a sequence name");
+  j = good;
+  j["tuned_on"]["sequences"] = json::array();
+  expect_error(write_study("bad", tracker, j).string(), study_file, "/tuned_on/sequences",
+               "sequences", "lists no sequence");
+  j = good;
+  j["offline"] = "no";
+  expect_error(write_study("bad", tracker, j).string(), study_file, "", "offline",
+               "not true or false");
+  expect_error((dir / "nowhere").string(), (dir / "nowhere").string(), "", "", "not a folder");
+
+  // Two folders of one name would be one row.
+  const fs::path a = write_study("a/same", tracker, good);
+  const fs::path b = write_study("b/same", tracker, good);
+  nlohmann::ordered_json info;
+  try {
+    run_leaderboard({{"synthetic"}, {"ab3dmot"}, "val", "", {a.string(), b.string()}}, {}, {},
+                    info);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), b.string());
+    EXPECT_NE(std::string(e.what()).find("tuned:same like that of " + a.string()),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace motbench
