@@ -1,11 +1,21 @@
 #include "optim/journal.hpp"
 
+#include <fmt/format.h>
+
+#include <cstdint>
+
 #include <filesystem>
 
 #include "core/io/input_error.hpp"
 #include "core/io/text_table.hpp"
 
 namespace motbench {
+
+std::string text_fingerprint(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return fmt::format("{:016x}", h);
+}
 
 namespace {
 

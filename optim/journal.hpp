@@ -25,6 +25,10 @@ struct JournalEntry {
 
 nlohmann::json to_json(const JournalEntry& e);
 
+// FNV-1a of `text` as 16 hex digits: a journal identity names a configuration without
+// repeating it.
+std::string text_fingerprint(const std::string& text);
+
 class Journal {
  public:
   // A new journal at `path` (replacing any file there) whose header records `identity`: what

@@ -3,12 +3,20 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include <exception>
 #include <mutex>
 #include <thread>
 
 namespace motbench {
+
+void run_isolated_jobs(std::size_t n, const std::function<void(std::size_t)>& job) {
+  tbb::task_group group;
+  for (std::size_t i = 0; i < n; ++i)
+    group.run([&, i] { tbb::this_task_arena::isolate([&] { job(i); }); });
+  group.wait();
+}
 
 int resolve_threads(int threads) {
   if (threads > 0) return threads;

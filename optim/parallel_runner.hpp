@@ -20,6 +20,11 @@ struct RunControl {
 bool run_parallel(std::size_t n, const std::function<void(std::size_t)>& work,
                   const RunControl& control);
 
+// Calls job(i) for i in [0, n) as parallel oneTBB tasks, each isolated so that its own nested
+// parallel work never runs another job's (a study waiting on its units must not pick up a
+// second study). Each job fills its own slot, so results do not depend on the scheduling.
+void run_isolated_jobs(std::size_t n, const std::function<void(std::size_t)>& job);
+
 // The number of threads `threads` stands for (0 -> hardware concurrency).
 int resolve_threads(int threads);
 

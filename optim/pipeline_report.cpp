@@ -5,21 +5,13 @@
 #include <algorithm>
 #include <numeric>
 
+#include "optim/tuning_report.hpp"
+
 namespace motbench {
 
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-Json scores_json(const Scores& s) {
-  Json j;
-  for (Metric m : kAllMetrics) j[std::string(metric_name(m))] = s.get(m);
-  return j;
-}
-
-Json pair_json(const Scores& def, const Scores& tuned) {
-  return {{"default", scores_json(def)}, {"tuned", scores_json(tuned)}};
-}
 
 Json components_json(const PipelineCandidate& c) {
   Json j = Json::object();

@@ -1,8 +1,5 @@
 #include "optim/pipeline_tuning.hpp"
 
-#include <oneapi/tbb/task_arena.h>
-#include <oneapi/tbb/task_group.h>
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -12,6 +9,7 @@
 
 #include "core/io/input_error.hpp"
 #include "optim/journal.hpp"
+#include "optim/parallel_runner.hpp"
 #include "optim/tracking_objective.hpp"
 #include "optim/tuning.hpp"
 
@@ -101,13 +99,6 @@ std::unique_ptr<Journal> open_journal(const PipelineTuningTask& task) {
                                                : Journal::create(task.journal_path, identity));
 }
 
-// FNV-1a of a text: the identity names configurations without repeating them.
-std::string fingerprint(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  return fmt::format("{:016x}", h);
-}
-
 }  // namespace
 
 SelectionRule parse_selection_rule(const std::string& name, const std::string& source) {
@@ -129,7 +120,7 @@ nlohmann::json pipeline_tuning_identity(const PipelineTuningTask& task) {
   return {{"search", "pipeline"},
           {"class", task.cls},
           {"candidates", task.candidates.size()},
-          {"candidates_fingerprint", fingerprint(candidates)},
+          {"candidates_fingerprint", text_fingerprint(candidates)},
           {"data", task.data},
           {"train", task.train},
           {"holdout", task.holdout},
@@ -225,13 +216,9 @@ std::vector<PipelineTuningOutcome> run_pipeline_tunings(
   if (objectives.size() != tasks.size())
     throw std::invalid_argument("run_pipeline_tunings: one objective per task");
   std::vector<std::optional<PipelineTuningOutcome>> slots(tasks.size());
-  tbb::task_group group;
-  for (std::size_t i = 0; i < tasks.size(); ++i)
-    group.run([&, i] {
-      tbb::this_task_arena::isolate(
-          [&] { slots[i] = run_pipeline_tuning(tasks[i], objectives[i]); });
-    });
-  group.wait();
+  run_isolated_jobs(tasks.size(), [&](std::size_t i) {
+    slots[i] = run_pipeline_tuning(tasks[i], objectives[i]);
+  });
   std::vector<PipelineTuningOutcome> out;
   for (auto& s : slots) out.push_back(std::move(*s));
   return out;

@@ -1,8 +1,5 @@
 #include "optim/tuning.hpp"
 
-#include <oneapi/tbb/task_arena.h>
-#include <oneapi/tbb/task_group.h>
-
 #include <fmt/format.h>
 #include <chrono>
 #include <cstdint>
@@ -11,18 +8,11 @@
 
 #include "core/io/input_error.hpp"
 #include "optim/journal.hpp"
+#include "optim/parallel_runner.hpp"
 
 namespace motbench {
 
 namespace {
-
-// FNV-1a of the configuration text: the journal identity names the configuration without
-// repeating it.
-std::string fingerprint(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  return fmt::format("{:016x}", h);
-}
 
 // One class's job: scores go through the cache, so each (sequences, point) is evaluated once.
 class Job {
@@ -113,7 +103,7 @@ Scores mean_scores(const std::vector<Scores>& scores) {
 nlohmann::json tuning_identity(const TuningTask& task) {
   return {{"preset", task.preset},
           {"class", task.cls},
-          {"configuration", fingerprint(task.config.dump())},
+          {"configuration", text_fingerprint(task.config.dump())},
           {"space", task.space.for_class(task.cls).to_json()},
           {"data", task.data},
           {"train", task.train},
@@ -197,12 +187,8 @@ std::vector<TuningOutcome> run_tunings(const std::vector<TuningTask>& tasks,
   if (objectives.size() != tasks.size())
     throw std::invalid_argument("run_tunings: one objective per task");
   std::vector<std::optional<TuningOutcome>> slots(tasks.size());
-  tbb::task_group group;
-  for (std::size_t i = 0; i < tasks.size(); ++i)
-    group.run([&, i] {
-      tbb::this_task_arena::isolate([&] { slots[i] = run_tuning(tasks[i], objectives[i]); });
-    });
-  group.wait();
+  run_isolated_jobs(tasks.size(),
+                    [&](std::size_t i) { slots[i] = run_tuning(tasks[i], objectives[i]); });
   std::vector<TuningOutcome> out;
   for (auto& s : slots) out.push_back(std::move(*s));
   return out;

@@ -10,12 +10,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json scores_json(const Scores& s) {
-  Json j;
-  for (Metric m : kAllMetrics) j[std::string(metric_name(m))] = s.get(m);
-  return j;
-}
-
 // {name: value}, integers as JSON integers.
 Json parameters_json(const ParameterSpace& space, const std::vector<double>& values) {
   Json j = Json::object();
@@ -29,11 +23,17 @@ Json parameters_json(const ParameterSpace& space, const std::vector<double>& val
   return j;
 }
 
+}  // namespace
+
+Json scores_json(const Scores& s) {
+  Json j;
+  for (Metric m : kAllMetrics) j[std::string(metric_name(m))] = s.get(m);
+  return j;
+}
+
 Json pair_json(const Scores& def, const Scores& tuned) {
   return {{"default", scores_json(def)}, {"tuned", scores_json(tuned)}};
 }
-
-}  // namespace
 
 std::vector<double> best_so_far(const StudyResult& study) {
   std::vector<double> out;

@@ -11,6 +11,11 @@
 
 namespace motbench {
 
+// {"HOTA", "DetA", "AssA", "MOTA", "IDF1"} as fractions, in that order.
+nlohmann::ordered_json scores_json(const Scores& s);
+// {"default": scores, "tuned": scores}.
+nlohmann::ordered_json pair_json(const Scores& def, const Scores& tuned);
+
 // One class's study: preset, class, algorithm, metric, seed, budget, data, splits, space,
 // evaluations, fresh_evaluations, wall_seconds, stop_reason, default_parameters,
 // best_parameters, tuned_is_default, train {default, tuned}, holdout {default, tuned},
