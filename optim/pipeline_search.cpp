@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 
 namespace motbench {
 
@@ -13,6 +14,11 @@ std::vector<std::size_t> rung_sizes(std::size_t candidates, const PipelineSearch
   while (sizes.back() > std::max<std::size_t>(1, s.finalists))
     sizes.push_back((sizes.back() + s.eta - 1) / s.eta);
   return sizes;
+}
+
+// eta 1 would keep every candidate forever (and 0 divide by zero).
+void check_settings(const PipelineSearchSettings& s) {
+  if (s.eta < 2) throw std::invalid_argument("successive halving needs eta >= 2");
 }
 
 // Raises the candidate's budget to `budget` evaluations: its defaults first, then a study of
@@ -51,6 +57,7 @@ void advance(const PipelineCandidate& c, CandidateRecord& r, std::size_t budget,
 
 std::vector<std::size_t> rung_budgets(std::size_t candidates,
                                       const PipelineSearchSettings& settings) {
+  check_settings(settings);
   if (candidates == 0) return {};
   // Hyperband's bracket: every rung spends about the same share of the budget. Rung 0 gives
   // each candidate at least its own configuration; rung k adds budget / (rungs n_k) each.
@@ -70,6 +77,7 @@ PipelineSearchResult run_pipeline_search(const std::vector<PipelineCandidate>& c
                                          const PipelineSearchSettings& settings,
                                          const std::string& stage, EvaluationCache& cache,
                                          const ConfigEvaluator& evaluate) {
+  check_settings(settings);
   PipelineSearchResult out;
   out.records.resize(candidates.size());
   if (candidates.empty()) return out;

@@ -58,7 +58,8 @@ PipelineSearchResult run_pipeline_search(const std::vector<PipelineCandidate>& c
 
 // Each rung's evaluations per candidate (cumulative): rungs keep ceil(n / eta) candidates until
 // at most `finalists` are left, and each spends about max_evaluations / rungs (at least one
-// evaluation per candidate), as in one Hyperband bracket.
+// evaluation per candidate), as in one Hyperband bracket. Throws std::invalid_argument when
+// eta < 2 (as run_pipeline_search does).
 std::vector<std::size_t> rung_budgets(std::size_t candidates,
                                       const PipelineSearchSettings& settings);
 

@@ -60,14 +60,16 @@ StageOption parse_option(const nlohmann::json& j, const std::string& stage,
   return o;
 }
 
-// The space of a combination: each option's parameters with "/classes/<cls>" before its path.
+// The space of a combination: each option's parameters with "/classes/<cls>" before its path;
+// one without a name is named by its option and its path in the pipeline ("cv/prediction/...").
 ParameterSpace combination_space(const std::vector<const StageOption*>& chosen,
                                  const std::string& cls, const std::string& source) {
   nlohmann::json params = nlohmann::json::array();
   for (const StageOption* o : chosen)
     for (nlohmann::json p : o->parameters) {
-      p["path"] = "/classes/" + cls + p.value("path", "");
-      if (!p.contains("name")) p["name"] = o->name + p.value("path", "");
+      const std::string path = p.value("path", "");
+      if (!p.contains("name")) p["name"] = o->name + path;
+      p["path"] = "/classes/" + cls + path;
       params.push_back(std::move(p));
     }
   if (params.empty()) return ParameterSpace();
@@ -111,15 +113,35 @@ PipelineSpace PipelineSpace::parse(const nlohmann::json& j, const std::string& s
     throw InputError(source, "/stages", "stages", "missing, or not an object");
   std::set<std::string> known(stages().begin(), stages().end());
   check_keys(j["stages"], known, source, "/stages");
+  std::vector<std::string> paths;  // of each option, parallel to options_
   for (const std::string& stage : stages()) {
     const std::string at = "/stages/" + stage;
     if (!j["stages"].contains(stage) || !j["stages"][stage].is_array() ||
         j["stages"][stage].empty())
       throw InputError(source, at, stage, "missing, or not a non-empty array of options");
     const auto& list = j["stages"][stage];
-    for (std::size_t i = 0; i < list.size(); ++i)
-      s.options_.push_back(parse_option(list[i], stage, source, at + "/" + std::to_string(i)));
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      paths.push_back(at + "/" + std::to_string(i));
+      s.options_.push_back(parse_option(list[i], stage, source, paths.back()));
+      // Candidates are named, and their evaluations cached, by their options' names.
+      if (!names.insert(s.options_.back().name).second)
+        throw InputError(source, paths.back() + "/name", "name",
+                         "duplicate " + stage + " option '" + s.options_.back().name + "'");
+    }
   }
+  // A requirement names options of another stage that exist (a typo would silently reject
+  // every combination holding the option).
+  for (std::size_t k = 0; k < s.options_.size(); ++k)
+    for (const auto& [other, names] : s.options_[k].requires_options) {
+      const std::string at = paths[k] + "/requires/" + other;
+      if (other == s.options_[k].stage)
+        throw InputError(source, at, other, "an option cannot require its own stage");
+      for (const std::string& n : names)
+        if (std::none_of(s.options_.begin(), s.options_.end(),
+                         [&](const StageOption& o) { return o.stage == other && o.name == n; }))
+          throw InputError(source, at, other, "no " + other + " option named '" + n + "'");
+    }
   return s;
 }
 

@@ -43,7 +43,9 @@ class PipelineSpace {
   // The stages, in the order a candidate's name lists them.
   static const std::vector<std::string>& stages();
 
-  // `source` names the file in errors (InputError naming the JSON path).
+  // `source` names the file in errors (InputError naming the JSON path): unknown keys, a
+  // missing stage, two options of one stage with the same name, a requirement naming an
+  // unknown stage, the option's own stage or no option of that stage.
   static PipelineSpace parse(const nlohmann::json& j, const std::string& source);
   // The embedded space of a parameter set ("kitti-pointrcnn", "vod-smurf"); InputError when
   // there is none.

@@ -179,6 +179,14 @@ PipelineTuningOutcome run_pipeline_tuning(const PipelineTuningTask& task,
     if (best_preset)
       out.holdout_gain_over_best_preset = paired_bootstrap(
           tuned, out.presets_holdout[*best_preset].per_sequence, metric, task.bootstrap);
+    // No preset among the candidates: the default is a combination's own configuration (as in
+    // the folds and on train), scored on the held-out sequences all the same.
+    if (!out.holdout_default) {
+      const auto untuned =
+          job.per_sequence(task.candidates[out.choice.default_candidate].config, task.holdout);
+      out.holdout_default = combined(untuned);
+      out.holdout_gain = paired_bootstrap(tuned, untuned, metric, task.bootstrap);
+    }
   }
   if (task.folds >= 2) {
     std::vector<Scores> mean_default, mean_tuned;

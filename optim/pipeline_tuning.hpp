@@ -49,7 +49,7 @@ struct PipelineChoice {
   std::vector<std::size_t> pool;      // candidates the rule chose among
   SelectionOutcome selection;         // over `pool`
   std::size_t best = 0, chosen = 0;   // candidate indices: highest train score, the rule's pick
-  std::size_t default_candidate = 0;  // the preset whose own configuration scored best on train
+  std::size_t default_candidate = 0;  // best preset on train by its own configuration, else 0
   nlohmann::json tuned_config;        // the chosen candidate's best configuration
   Scores train_default, train_tuned;
 };
@@ -75,6 +75,8 @@ struct PipelineTuningOutcome {
   std::vector<PipelineCandidate> candidates;
   std::vector<RejectedCombination> rejected;
   PipelineChoice choice;
+  // Both set when there is a held-out split; the default is choice.default_candidate's own
+  // configuration (a combination's when there is no preset).
   std::optional<Scores> holdout_default, holdout_tuned;
   std::optional<BootstrapInterval> holdout_gain;  // tuned - default
   std::vector<PresetHoldout> presets_holdout;     // every preset's own configuration
