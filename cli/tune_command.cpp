@@ -437,7 +437,9 @@ void run_pipeline(const TuneOptions& o) {
   std::size_t candidates = 0;
   for (const auto& t : tasks) candidates += t.candidates.size();
   const std::size_t searches = 1 + (o.folds >= 2 ? o.folds : 0);
-  const std::size_t total = tasks.size() * searches * o.budget;
+  std::size_t total = 0;
+  for (const auto& t : tasks)
+    total += searches * planned_evaluations(t.candidates.size(), t.settings);
   Progress progress(
       fmt::format("pipeline search ({} classes, {} candidates)", tasks.size(), candidates));
   std::atomic<std::size_t> done{0};

@@ -55,6 +55,17 @@ void advance(const PipelineCandidate& c, CandidateRecord& r, std::size_t budget,
 
 }  // namespace
 
+std::size_t planned_evaluations(std::size_t candidates, const PipelineSearchSettings& settings) {
+  const auto sizes = rung_sizes(candidates, settings);
+  const auto budgets = rung_budgets(candidates, settings);
+  std::size_t total = 0, previous = 0;
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    total += sizes[k] * (budgets[k] - previous);
+    previous = budgets[k];
+  }
+  return total;
+}
+
 std::vector<std::size_t> rung_budgets(std::size_t candidates,
                                       const PipelineSearchSettings& settings) {
   check_settings(settings);

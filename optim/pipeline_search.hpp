@@ -56,6 +56,10 @@ PipelineSearchResult run_pipeline_search(const std::vector<PipelineCandidate>& c
                                          const std::string& stage, EvaluationCache& cache,
                                          const ConfigEvaluator& evaluate);
 
+// The evaluations the schedule plans (an upper bound: a study may converge before its budget);
+// more than max_evaluations when rung 0 alone (one per candidate) exceeds its share.
+std::size_t planned_evaluations(std::size_t candidates, const PipelineSearchSettings& settings);
+
 // Each rung's evaluations per candidate (cumulative): rungs keep ceil(n / eta) candidates until
 // at most `finalists` are left, and each spends about max_evaluations / rungs (at least one
 // evaluation per candidate), as in one Hyperband bracket. Throws std::invalid_argument when
