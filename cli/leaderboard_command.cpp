@@ -11,6 +11,7 @@
 #include "cli/option_lists.hpp"
 #include "cli/terminal.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
+#include "results/leaderboard_gain.hpp"
 #include "results/leaderboard_run.hpp"
 #include "trackers/config/preset_catalog.hpp"
 
@@ -76,6 +77,7 @@ void run(const LeaderboardOptions& o) {
   for (const BoardKey& key : board_keys(*board)) {
     const Table t = class_hota_table(*board, key);
     fmt::print("{}\n", to_markdown(t));
+    for (const std::string& line : preset_gain_lines(*board, key)) fmt::print("{}\n\n", line);
   }
   fmt::print(
       "\nwrote {0}/leaderboard.md, leaderboard.csv, leaderboard.json, report.html, run.json "

@@ -8,6 +8,7 @@
 
 #include "core/eval/results_json.hpp"
 #include "core/io/text_table.hpp"
+#include "results/leaderboard_gain.hpp"
 #include "results/svg_chart.hpp"
 
 namespace motbench {
@@ -28,14 +29,13 @@ std::vector<std::optional<double>> paper_values(const ClassMetrics& m) {
   return {v[0], v[1], v[2], v[4], v[5]};
 }
 
-// The cells of one board in row order: run order, offline rows after the online ones.
-std::vector<const LeaderboardCell*> cells_of(const Leaderboard& lb, const BoardKey& key) {
-  std::vector<const LeaderboardCell*> out;
-  for (const auto& c : lb.cells)
-    if (c.dataset == key.dataset && c.source == key.source && c.evaluation == key.evaluation)
-      out.push_back(&c);
-  std::stable_partition(out.begin(), out.end(), [](const auto* c) { return !c->offline; });
-  return out;
+// What the line under each board with tuned rows says (preset_gain_lines).
+std::string gain_legend() {
+  return fmt::format(
+      " Under the tables of a board with tuned rows, a line per tuned row gives, per class, its "
+      "HOTA gain over the best preset row of that class (named in parentheses), in HOTA points, "
+      "with the paired bootstrap {:g} % interval over the board's sequences in brackets.",
+      100 * BootstrapSettings{}.level);
 }
 
 // The sentences under a page's title: how to read values, bold, and any tuned or offline rows.
@@ -45,7 +45,8 @@ std::string legend(const Leaderboard& lb) {
   if (any([](const LeaderboardCell& c) { return c.tuned_on.has_value(); }))
     s += " Rows named tuned:FOLDER are studies of motbench tune, tracked with their "
          "tracker.json, on the boards of the dataset and detections they were tuned on (never on "
-         "a sequence they were tuned on).";
+         "a sequence they were tuned on)." +
+         gain_legend();
   if (any([](const LeaderboardCell& c) { return c.offline; }))
     s += " Offline trackers (their track filter uses later frames) are listed last and never "
          "marked best.";
@@ -92,6 +93,26 @@ BarChart hota_bar_chart(const Table& t, std::string title) {
   return bars;
 }
 
+// A row's "classes" in leaderboard.json: the eight values of each class and of the average,
+// and, when `gains` is given (a board with a tuned row), each class's "gain_over_best_preset"
+// (null for the average: the interval pairs sequences of one class).
+nlohmann::ordered_json classes_json(
+    const LeaderboardCell& c, const std::optional<std::vector<std::optional<PresetGain>>>& gains) {
+  const auto columns = leaderboard_columns();
+  const Evaluation& e = c.result;
+  nlohmann::ordered_json classes = nlohmann::ordered_json::object();
+  for (std::size_t k = 0; k <= e.settings.classes.size(); ++k) {
+    const bool avg = k == e.settings.classes.size();
+    const auto values = leaderboard_values(avg ? e.class_averaged : e.combined[k]);
+    nlohmann::ordered_json row = nlohmann::ordered_json::object();
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      row[columns[i].name] = values[i] ? nlohmann::ordered_json(*values[i]) : nullptr;
+    if (gains) row["gain_over_best_preset"] = avg ? nullptr : to_json((*gains)[k]);
+    classes[avg ? std::string("average") : class_label(e, k)] = std::move(row);
+  }
+  return classes;
+}
+
 }  // namespace
 
 std::vector<std::optional<double>> leaderboard_values(const ClassMetrics& m) {
@@ -133,9 +154,18 @@ std::vector<BoardKey> board_keys(const Leaderboard& lb) {
   return keys;
 }
 
+std::vector<const LeaderboardCell*> board_cells(const Leaderboard& lb, const BoardKey& key) {
+  std::vector<const LeaderboardCell*> out;
+  for (const auto& c : lb.cells)
+    if (c.dataset == key.dataset && c.source == key.source && c.evaluation == key.evaluation)
+      out.push_back(&c);
+  std::stable_partition(out.begin(), out.end(), [](const auto* c) { return !c->offline; });
+  return out;
+}
+
 std::vector<Table> per_class_tables(const Leaderboard& lb, const std::string& dataset,
                                     const std::string& source, const std::string& evaluation) {
-  const auto cells = cells_of(lb, {dataset, source, evaluation});
+  const auto cells = board_cells(lb, {dataset, source, evaluation});
   std::vector<Table> tables;
   if (cells.empty()) return tables;
   const Evaluation& first = cells.front()->result;
@@ -159,7 +189,7 @@ std::vector<Table> per_class_tables(const Leaderboard& lb, const std::string& da
 Table class_hota_table(const Leaderboard& lb, const BoardKey& key) {
   Table t;
   t.title = "HOTA — " + title_of(key);
-  const auto cells = cells_of(lb, key);
+  const auto cells = board_cells(lb, key);
   if (cells.empty()) return t;
   const Evaluation& first = cells.front()->result;
   for (std::size_t k = 0; k < first.settings.classes.size(); ++k)
@@ -239,6 +269,7 @@ std::string leaderboard_markdown(const Leaderboard& lb) {
     s += "## " + title_of(key) + "\n\n";
     for (const auto& t : per_class_tables(lb, key.dataset, key.source, key.evaluation))
       s += to_markdown(t) + "\n";
+    for (const std::string& line : preset_gain_lines(lb, key)) s += line + "\n\n";
     const std::pair<std::string, std::string> de{key.dataset, key.evaluation};
     if (std::find(paper.begin(), paper.end(), de) == paper.end()) paper.push_back(de);
   }
@@ -258,7 +289,7 @@ std::string leaderboard_csv(const Leaderboard& lb) {
   for (const auto& c : leaderboard_columns()) s += "," + c.name;
   s += "\n";
   for (const auto& key : board_keys(lb)) {
-    for (const auto* c : cells_of(lb, key)) {
+    for (const auto* c : board_cells(lb, key)) {
       const Evaluation& e = c->result;
       for (std::size_t k = 0; k <= e.settings.classes.size(); ++k) {
         const bool avg = k == e.settings.classes.size();
@@ -279,17 +310,12 @@ nlohmann::ordered_json leaderboard_json(const Leaderboard& lb) {
   const auto columns = leaderboard_columns();
   for (const auto& key : board_keys(lb)) {
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-    for (const auto* c : cells_of(lb, key)) {
-      const Evaluation& e = c->result;
-      nlohmann::ordered_json classes = nlohmann::ordered_json::object();
-      for (std::size_t k = 0; k <= e.settings.classes.size(); ++k) {
-        const bool avg = k == e.settings.classes.size();
-        const auto values = leaderboard_values(avg ? e.class_averaged : e.combined[k]);
-        nlohmann::ordered_json row = nlohmann::ordered_json::object();
-        for (std::size_t i = 0; i < columns.size(); ++i)
-          row[columns[i].name] = values[i] ? nlohmann::ordered_json(*values[i]) : nullptr;
-        classes[avg ? std::string("average") : class_label(e, k)] = std::move(row);
-      }
+    const auto cells = board_cells(lb, key);
+    // Only boards with a tuned row carry gains: the others are written as they always were.
+    const bool tuned_board = has_tuned_row(cells);
+    for (const auto* c : cells) {
+      std::optional<std::vector<std::optional<PresetGain>>> gains;
+      if (tuned_board) gains = gains_over_best_preset(cells, *c);
       nlohmann::ordered_json tuned_on = nullptr;
       if (c->tuned_on)
         tuned_on = {{"dataset", c->tuned_on->dataset},
@@ -300,7 +326,7 @@ nlohmann::ordered_json leaderboard_json(const Leaderboard& lb) {
                       {"offline", c->offline},
                       {"split", c->split},
                       {"sequences", c->sequences},
-                      {"classes", std::move(classes)}});
+                      {"classes", classes_json(*c, gains)}});
     }
     boards.push_back({{"dataset", key.dataset},
                       {"source", key.source},
@@ -333,7 +359,7 @@ std::string leaderboard_html(const Leaderboard& lb, const nlohmann::ordered_json
   std::vector<std::pair<std::string, std::string>> paper;
   for (const auto& key : board_keys(lb)) {
     s += "<h2>" + xml_escape(title_of(key)) + "</h2>\n";
-    const auto cells = cells_of(lb, key);
+    const auto cells = board_cells(lb, key);
     for (const auto& t : per_class_tables(lb, key.dataset, key.source, key.evaluation))
       s += html_table(t);
     // HOTA per tracker and class, and HOTA over alpha (class average).

@@ -35,6 +35,9 @@ struct LeaderboardCell {
   // The tracker filters tracks with later frames (an offline track filter): its row is shown
   // after the online rows and never marked best, as it competes under other rules.
   bool offline = false;
+  // Classes of the evaluation the tracker's configuration does not track (they have no tracks),
+  // so that no gain over a preset is claimed for them. Empty: it tracks every class.
+  std::vector<Category> untracked;
 };
 
 struct Leaderboard {
@@ -73,6 +76,8 @@ Table table4(const Leaderboard& lb, const std::string& dataset, const std::strin
 Table table5(const Leaderboard& lb, const std::string& dataset, const std::string& evaluation);
 
 std::vector<BoardKey> board_keys(const Leaderboard& lb);
+// The cells of one board in row order: run order, offline rows after the online ones.
+std::vector<const LeaderboardCell*> board_cells(const Leaderboard& lb, const BoardKey& key);
 
 std::string leaderboard_markdown(const Leaderboard& lb);
 // One row per (dataset, source, split, evaluation, class, tracker) with the eight values.

@@ -158,6 +158,15 @@ std::vector<std::string> board_sequences(const Dataset& dataset, const std::stri
   return out;
 }
 
+// The evaluated classes a configuration does not track (they are evaluated with no tracks).
+std::vector<Category> untracked_classes(const TrackerConfig& config) {
+  const std::vector<Category> tracked = config.classes();
+  std::vector<Category> out;
+  for (const Category c : kTrackedClasses)
+    if (std::find(tracked.begin(), tracked.end(), c) == tracked.end()) out.push_back(c);
+  return out;
+}
+
 RunRequest request_of(const BoardInput& b) {
   std::vector<EvalSettings> settings;
   for (const NamedEvaluation& e : b.evaluations) settings.push_back(e.settings);
@@ -266,7 +275,8 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
       for (std::size_t c = 0; c < b.configs.size(); ++c)
         board.cells.push_back(LeaderboardCell{b.rows[c].name, b.dataset, b.source, plan.split,
                                               b.evaluations[e].label, names, (*results)[i][c][e],
-                                              frames, b.rows[c].tuned_on, b.rows[c].offline});
+                                              frames, b.rows[c].tuned_on, b.rows[c].offline,
+                                              untracked_classes(b.configs[c])});
   }
   run_info["wall_seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,6 +1,8 @@
 // `leaderboard --tuned`: a study folder written by hand becomes a row beside the presets with the
-// numbers of its tracker.json, on the boards it was tuned for only; a study tuned on a shown
-// sequence is refused before tracking; an offline study is listed last and never bold.
+// numbers of its tracker.json, on the boards it was tuned for only, with its paired bootstrap
+// gain over the best preset of each class; a study tuned on a shown sequence is refused before
+// tracking; an offline study is listed last and never bold.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,8 +11,10 @@
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/eval/results_json.hpp"
 #include "core/io/input_error.hpp"
+#include "optim/paired_bootstrap.hpp"
 #include "optim/track_and_evaluate.hpp"
 #include "results/leaderboard.hpp"
+#include "results/leaderboard_gain.hpp"
 #include "results/leaderboard_run.hpp"
 #include "results/leaderboard_study.hpp"
 #include "trackers/config/tracker_config.hpp"
@@ -155,6 +159,235 @@ TEST(TunedRows, ARowBesideThePresetsWithTheNumbersOfItsTrackerJson) {
             load_tracker_config(preset_file, "").resolved());
   EXPECT_FALSE(
       run.info["datasets"][0]["sources"]["radar"]["configurations"].contains("tuned:ab3dmot-car"));
+}
+
+// castrack on [0, 1] scores with a wider car gate and without the pipeline of `dropped`: a row
+// with a class it does not track.
+json tuned_castrack_without(const std::string& dropped) {
+  json config = load_tracker_config("castrack", "vod-smurf").resolved();
+  config["classes"]["car"]["similarity"]["threshold"] = 3;
+  EXPECT_EQ(config["classes"].erase(dropped), 1u);
+  return config;
+}
+
+// What the gain of one class is checked against: computed here from the per-sequence metrics of
+// a direct run, not from the leaderboard.
+struct ExpectedGain {
+  std::string preset;
+  BootstrapInterval interval;
+};
+
+// Class k of every sequence of one configuration's evaluation.
+std::vector<ClassMetrics> class_per_sequence(const Evaluation& e, std::size_t k) {
+  std::vector<ClassMetrics> out;
+  for (const SequenceMetrics& s : e.sequences) out.push_back(s.classes[k]);
+  return out;
+}
+
+// The gain of `tuned` over the preset (of `presets`, parallel to the first evaluations of
+// `direct`) with the highest HOTA of class k, the first of equals.
+ExpectedGain expected_gain(const RunResult& direct, const std::vector<std::string>& presets,
+                           std::size_t tuned, std::size_t e, std::size_t k) {
+  std::size_t best = 0;
+  for (std::size_t p = 1; p < presets.size(); ++p)
+    if (hota(direct[p][e].combined[k]) > hota(direct[best][e].combined[k])) best = p;
+  return {presets[best], paired_bootstrap(class_per_sequence(direct[tuned][e], k),
+                                          class_per_sequence(direct[best][e], k), Metric::HOTA,
+                                          BootstrapSettings{})};
+}
+
+void expect_gain_json(const nlohmann::ordered_json& gain, const ExpectedGain& expected) {
+  ASSERT_TRUE(gain.is_object()) << gain;
+  EXPECT_EQ(gain["preset"], expected.preset);
+  EXPECT_EQ(gain["estimate"].get<double>(), expected.interval.estimate);
+  EXPECT_EQ(gain["lower"].get<double>(), expected.interval.lower);
+  EXPECT_EQ(gain["upper"].get<double>(), expected.interval.upper);
+  EXPECT_EQ(gain["standard_error"].get<double>(), expected.interval.standard_error);
+  EXPECT_EQ(gain["level"].get<double>(), 0.95);
+  EXPECT_EQ(gain["resamples"].get<std::size_t>(), 2000u);
+  EXPECT_EQ(gain["seed"].get<std::uint64_t>(), 1u);
+  EXPECT_EQ(gain["sequences"].get<std::size_t>(), 4u);  // the val sequences 0008-0011
+  // The keys in the order the README gives.
+  std::vector<std::string> keys;
+  for (auto it = gain.begin(); it != gain.end(); ++it) keys.push_back(it.key());
+  EXPECT_EQ(keys,
+            (std::vector<std::string>{"preset", "estimate", "lower", "upper", "standard_error",
+                                      "level", "resamples", "seed", "sequences"}));
+}
+
+// The named preset is the first preset row of the JSON board with the highest HOTA of `cls`.
+void expect_best_preset_row(const nlohmann::ordered_json& board, const std::string& cls,
+                            const std::string& named, const std::vector<std::string>& presets) {
+  double best = -1;
+  std::string first_best;
+  for (const auto& row : board["rows"]) {
+    if (std::find(presets.begin(), presets.end(), row["tracker"]) == presets.end()) continue;
+    const double h = row["classes"][cls]["HOTA"].get<double>();
+    if (h > best) {
+      best = h;
+      first_best = row["tracker"];
+    }
+  }
+  EXPECT_EQ(named, first_best) << board["evaluation"] << " " << cls;
+}
+
+std::string interval_points(const BootstrapInterval& ci) {
+  return fmt::format("{:+.2f} [{:+.2f}, {:+.2f}]", 100 * ci.estimate, 100 * ci.lower,
+                     100 * ci.upper);
+}
+
+TEST(TunedRows, EachClassOfATunedRowHasItsPairedBootstrapGainOverTheBestPresetRow) {
+  const std::vector<std::string> presets{"ab3dmot", "castrack", "simpletrack"};
+  const fs::path no_cyclist = write_study("castrack-no-cyclist", tuned_castrack_without("cyclist"),
+                                          study_json("lidar", kTrain, false));
+  const fs::path no_pedestrian =
+      write_study("castrack-no-pedestrian", tuned_castrack_without("pedestrian"),
+                  study_json("lidar", kTrain, false));
+  const BoardRun run = run_board(presets, {no_cyclist.string(), no_pedestrian.string()});
+  const Leaderboard& lb = run.board;
+  const std::vector<std::string> tuned_names{"tuned:castrack-no-cyclist",
+                                             "tuned:castrack-no-pedestrian"};
+  const std::vector<std::string> evaluations{"3d-iou", "center-dist"};
+
+  // The presets (with the leaderboard's parameter set) and both studies, tracked and evaluated
+  // directly on the val sequences under both evaluations: [configuration][evaluation].
+  const auto dataset = open_dataset("synthetic", "");
+  const auto sequences =
+      load_dataset_sequences(*dataset, dataset->sequences("val"), {"lidar"}, RunControl{});
+  ASSERT_TRUE(sequences.has_value());
+  std::vector<TrackerConfig> configs;
+  for (const std::string& p : presets)
+    configs.push_back(load_tracker_config(p, params_for(p, "synthetic", "lidar")));
+  for (const fs::path& dir : {no_cyclist, no_pedestrian})
+    configs.push_back(load_tracker_config((dir / "tracker.json").string(), ""));
+  std::vector<EvalSettings> settings;
+  for (const std::string& e : evaluations) {
+    const LeaderboardCell* cell = cell_of(lb, tuned_names[0], "lidar", e);
+    ASSERT_NE(cell, nullptr) << e;
+    settings.push_back(cell->result.settings);
+  }
+  const std::vector<Category> classes = settings[0].classes;
+  ASSERT_EQ(classes,
+            (std::vector<Category>{Category::Car, Category::Pedestrian, Category::Cyclist}));
+  const auto direct = run_configurations(
+      RunRequest{configs, *sequences, "lidar", classes, settings}, RunControl{2, nullptr, {}});
+  ASSERT_TRUE(direct.has_value());
+
+  const auto j = leaderboard_json(lb);
+  const std::string md = leaderboard_markdown(lb);
+  std::size_t tuned_boards = 0;
+  for (const auto& board : j["boards"]) {
+    if (board["source"] != "lidar") {
+      // No tuned row: the board is written as before, without the field.
+      for (const auto& row : board["rows"])
+        for (const auto& [cls, cell] : row["classes"].items())
+          EXPECT_FALSE(cell.contains("gain_over_best_preset")) << row["tracker"] << " " << cls;
+      continue;
+    }
+    ++tuned_boards;
+    const std::size_t e = std::find(evaluations.begin(), evaluations.end(), board["evaluation"]) -
+                          evaluations.begin();
+    ASSERT_LT(e, evaluations.size()) << board["evaluation"];
+    std::vector<std::vector<ExpectedGain>> expected(tuned_names.size());  // [study][class]
+    for (const auto& row : board["rows"]) {
+      const auto study = std::find(tuned_names.begin(), tuned_names.end(), row["tracker"]);
+      for (const auto& [cls, cell] : row["classes"].items()) {
+        ASSERT_TRUE(cell.contains("gain_over_best_preset")) << row["tracker"] << " " << cls;
+        const bool applies = study != tuned_names.end() && cls != "average" &&
+                             !(row["tracker"] == tuned_names[0] && cls == "cyclist") &&
+                             !(row["tracker"] == tuned_names[1] && cls == "pedestrian");
+        if (!applies) {
+          // A preset, the class average, or a class the study does not track.
+          EXPECT_TRUE(cell["gain_over_best_preset"].is_null()) << row["tracker"] << " " << cls;
+          continue;
+        }
+        const std::size_t s = study - tuned_names.begin();
+        const std::size_t k = std::find_if(classes.begin(), classes.end(),
+                                           [&](Category c) { return category_name(c) == cls; }) -
+                              classes.begin();
+        ASSERT_LT(k, classes.size()) << cls;
+        const ExpectedGain want = expected_gain(*direct, presets, presets.size() + s, e, k);
+        expect_gain_json(cell["gain_over_best_preset"], want);
+        expect_best_preset_row(board, cls, want.preset, presets);
+        expected[s].resize(classes.size());
+        expected[s][k] = want;
+      }
+    }
+    // The Markdown lines under the board's tables, from the same intervals. The data decide the
+    // two forms: car and pedestrian share their best preset, car and cyclist do not.
+    const std::vector<ExpectedGain>& a = expected[0];
+    const std::vector<ExpectedGain>& b = expected[1];
+    ASSERT_EQ(a.size(), 3u);
+    ASSERT_EQ(b.size(), 3u);
+    ASSERT_EQ(a[0].preset, a[1].preset);
+    ASSERT_NE(b[0].preset, b[2].preset);
+    const std::string line_a = fmt::format(
+        "tuned:castrack-no-cyclist − best preset ({}): car {}, pedestrian {}, cyclist –",
+        a[0].preset, interval_points(a[0].interval), interval_points(a[1].interval));
+    const std::string line_b = fmt::format(
+        "tuned:castrack-no-pedestrian − best preset: car ({}) {}, pedestrian –, cyclist ({}) {}",
+        b[0].preset, interval_points(b[0].interval), b[2].preset, interval_points(b[2].interval));
+    const BoardKey key{"synthetic", "lidar", board["evaluation"]};
+    EXPECT_EQ(preset_gain_lines(lb, key), (std::vector<std::string>{line_a, line_b}));
+    // In leaderboard.md: after the board's class-average table, before the next board.
+    const auto section = md.find("## synthetic / lidar / " + key.evaluation + "\n");
+    const auto average = md.find("### synthetic / lidar / " + key.evaluation + " — class average");
+    const auto next = md.find("\n## ", average);
+    ASSERT_NE(section, std::string::npos);
+    ASSERT_NE(average, std::string::npos);
+    const auto at = md.find("\n\n" + line_a + "\n\n" + line_b + "\n\n", average);
+    EXPECT_NE(at, std::string::npos) << md.substr(average, next - average);
+    EXPECT_LT(at, next);
+  }
+  EXPECT_EQ(tuned_boards, 2u);
+  // Only the lidar boards carry gain lines.
+  std::size_t lines = 0;
+  for (auto at = md.find("− best preset"); at != std::string::npos;
+       at = md.find("− best preset", at + 1))
+    ++lines;
+  EXPECT_EQ(lines, 2u * 2u);
+  for (const BoardKey& key : board_keys(lb))
+    if (key.source != "lidar") {
+      EXPECT_TRUE(preset_gain_lines(lb, key).empty()) << key.source;
+    }
+  EXPECT_NE(md.find("paired bootstrap 95 % interval over the board's sequences"),
+            std::string::npos);
+}
+
+// A hand-made row of a one-class board: its combined HOTA is `value` at every alpha.
+LeaderboardCell hand_cell(const std::string& tracker, double value, bool tuned, bool offline) {
+  LeaderboardCell c;
+  c.tracker = tracker;
+  c.sequences = {"a", "b"};
+  c.result.settings.classes = {Category::Car};
+  ClassMetrics m;
+  m.hota.hota.fill(value);
+  c.result.combined = {m};
+  if (tuned) c.tuned_on = TunedOn{"synthetic", "lidar", {"x"}};
+  c.offline = offline;
+  return c;
+}
+
+TEST(TunedRows, TheBestPresetIsTheFirstRankedPresetRowWithTheHighestHota) {
+  const std::vector<LeaderboardCell> cells{
+      hand_cell("low", 0.2, false, false),    hand_cell("first", 0.5, false, false),
+      hand_cell("equal", 0.5, false, false),  hand_cell("tuned:x", 0.9, true, false),
+      hand_cell("offline", 0.8, false, true), hand_cell("nan", std::nan(""), false, false)};
+  std::vector<const LeaderboardCell*> rows;
+  for (const auto& c : cells) rows.push_back(&c);
+  ASSERT_NE(best_preset(rows, 0), nullptr);
+  EXPECT_EQ(best_preset(rows, 0)->tracker, "first");
+  // Without a preset that has a HOTA there is nothing to compare with.
+  const std::vector<const LeaderboardCell*> no_preset{&cells[3], &cells[4], &cells[5]};
+  EXPECT_EQ(best_preset(no_preset, 0), nullptr);
+  const auto none = gains_over_best_preset(no_preset, cells[3]);
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_FALSE(none[0].has_value());
+  // A preset row has no gain, whatever the board.
+  const auto preset = gains_over_best_preset(rows, cells[1]);
+  ASSERT_EQ(preset.size(), 1u);
+  EXPECT_FALSE(preset[0].has_value());
+  EXPECT_TRUE(to_json(preset[0]).is_null());
 }
 
 TEST(TunedRows, AStudyTunedOnAShownSequenceIsRefusedBeforeTracking) {
