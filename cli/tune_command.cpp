@@ -273,6 +273,7 @@ void run(const TuneOptions& o) {
 
   std::vector<TuningTask> tasks;
   std::vector<Objective> objectives;
+  std::vector<SequenceObjective> per_sequence;
   for (Category c : classes) {
     TuningTask t;
     t.preset = o.preset;
@@ -293,6 +294,7 @@ void run(const TuneOptions& o) {
     t.data = data;
     t.journal_path = out + "/journal-" + t.cls + ".jsonl";
     t.resume = o.resume;
+    t.bootstrap.seed = o.seed;
     tasks.push_back(std::move(t));
     const TrackingObjective objective(loaded, c, control);
     objectives.push_back([objective, &progress, &done, total](
@@ -301,10 +303,14 @@ void run(const TuneOptions& o) {
       progress.update(std::min(++done, total), total);
       return s;
     });
+    per_sequence.push_back(
+        [objective](const nlohmann::json& cfg, const std::vector<std::string>& seqs) {
+          return objective.per_sequence(cfg, seqs);
+        });
   }
 
-  const std::vector<TuningOutcome> outcomes =
-      run_studies([&] { return run_tunings(tasks, objectives); }, progress, done, out);
+  const std::vector<TuningOutcome> outcomes = run_studies(
+      [&] { return run_tunings(tasks, objectives, per_sequence); }, progress, done, out);
 
   std::vector<std::string> conflicts;
   const nlohmann::json tuned = merge_tuned_configs(base, outcomes, &conflicts);

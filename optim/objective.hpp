@@ -9,11 +9,17 @@
 #include <string>
 #include <vector>
 
+#include "core/eval/class_metrics.hpp"
 #include "optim/scores.hpp"
 
 namespace motbench {
 
 using Objective =
     std::function<Scores(const nlohmann::json& config, const std::vector<std::string>& sequences)>;
+
+// The same, per sequence: the class's metrics of each sequence in the order given (for
+// bootstrap intervals over sequences).
+using SequenceObjective = std::function<std::vector<ClassMetrics>(
+    const nlohmann::json& config, const std::vector<std::string>& sequences)>;
 
 }  // namespace motbench

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/eval/class_metrics.hpp"
+#include "optim/objective.hpp"
 #include "optim/paired_bootstrap.hpp"
 #include "optim/pipeline_search.hpp"
 #include "optim/pipeline_space.hpp"
@@ -17,10 +18,6 @@
 #include "optim/validation.hpp"
 
 namespace motbench {
-
-// Per-sequence metrics of one class for a configuration on named sequences (in that order).
-using SequenceObjective = std::function<std::vector<ClassMetrics>(
-    const nlohmann::json& config, const std::vector<std::string>& sequences)>;
 
 // "best": the finalist with the highest training score. "one-se": among the finalists and the
 // presets (at their best point), the simplest within one bootstrap standard error of the best

@@ -121,7 +121,8 @@ ParameterSpace class_space(const ParameterSpace& space, const std::string& cls,
   return s;
 }
 
-TuningOutcome run_tuning(const TuningTask& task, const Objective& objective) {
+TuningOutcome run_tuning(const TuningTask& task, const Objective& objective,
+                         const SequenceObjective& per_sequence) {
   const auto started = std::chrono::steady_clock::now();
   const ParameterSpace space =
       class_space(task.space, task.cls, task.config,
@@ -157,6 +158,10 @@ TuningOutcome run_tuning(const TuningTask& task, const Objective& objective) {
   if (!task.holdout.empty()) {
     out.holdout_default = job.score("holdout", task.holdout, std::nullopt);
     out.holdout_tuned = job.score("holdout", task.holdout, tuned);
+    if (per_sequence)
+      out.holdout_gain = paired_bootstrap(per_sequence(out.tuned_config, task.holdout),
+                                          per_sequence(task.config, task.holdout),
+                                          task.settings.metric, task.bootstrap);
   }
   std::vector<Scores> cv_default, cv_tuned;
   for (std::size_t f = 0; f < folds.size(); ++f) {
@@ -183,12 +188,15 @@ TuningOutcome run_tuning(const TuningTask& task, const Objective& objective) {
 }
 
 std::vector<TuningOutcome> run_tunings(const std::vector<TuningTask>& tasks,
-                                       const std::vector<Objective>& objectives) {
+                                       const std::vector<Objective>& objectives,
+                                       const std::vector<SequenceObjective>& per_sequence) {
   if (objectives.size() != tasks.size())
     throw std::invalid_argument("run_tunings: one objective per task");
   std::vector<std::optional<TuningOutcome>> slots(tasks.size());
-  run_isolated_jobs(tasks.size(),
-                    [&](std::size_t i) { slots[i] = run_tuning(tasks[i], objectives[i]); });
+  run_isolated_jobs(tasks.size(), [&](std::size_t i) {
+    slots[i] =
+        run_tuning(tasks[i], objectives[i], i < per_sequence.size() ? per_sequence[i] : nullptr);
+  });
   std::vector<TuningOutcome> out;
   for (auto& s : slots) out.push_back(std::move(*s));
   return out;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "optim/objective.hpp"
+#include "optim/paired_bootstrap.hpp"
 #include "optim/space.hpp"
 #include "optim/study.hpp"
 #include "optim/validation.hpp"
@@ -24,10 +25,11 @@ struct TuningTask {
   std::vector<std::string> train, holdout;  // holdout may be empty when folds >= 2
   std::size_t folds = 0;                    // >= 2: k-fold cross-validation over `train` as well
   StudySettings settings;
-  bool baseline = true;      // also run SOBOL with the same budget, for comparison
-  nlohmann::json data;       // what the objective evaluates (dataset, detections, protocol)
-  std::string journal_path;  // empty: no journal
-  bool resume = false;       // continue the journal at journal_path
+  bool baseline = true;         // also run SOBOL with the same budget, for comparison
+  nlohmann::json data;          // what the objective evaluates (dataset, detections, protocol)
+  std::string journal_path;     // empty: no journal
+  bool resume = false;          // continue the journal at journal_path
+  BootstrapSettings bootstrap;  // of the held-out interval
 };
 
 struct FoldOutcome {
@@ -57,6 +59,9 @@ struct TuningOutcome {
   nlohmann::json tuned_config;
   Scores train_default, train_tuned;
   std::optional<Scores> holdout_default, holdout_tuned;
+  // Paired bootstrap over the held-out sequences of tuned - default (when per-sequence metrics
+  // were available).
+  std::optional<BootstrapInterval> holdout_gain;
   std::vector<FoldOutcome> folds;
   std::optional<Scores> cv_default, cv_tuned;  // means over the folds' held-out scores
   std::optional<BaselineOutcome> baseline;
@@ -74,12 +79,15 @@ ParameterSpace class_space(const ParameterSpace& space, const std::string& cls,
 
 // Validates the space against the configuration (class_space), then runs the job. Throws InputError
 // for a bad space, split or journal.
-TuningOutcome run_tuning(const TuningTask& task, const Objective& objective);
+// `per_sequence`, when given, scores the held-out split per sequence for the interval.
+TuningOutcome run_tuning(const TuningTask& task, const Objective& objective,
+                         const SequenceObjective& per_sequence = nullptr);
 
 // The tasks as parallel studies (oneTBB), each isolated so that its nested parallel work
 // never runs another study's; outcomes in task order, identical to running them one by one.
 std::vector<TuningOutcome> run_tunings(const std::vector<TuningTask>& tasks,
-                                       const std::vector<Objective>& objectives);
+                                       const std::vector<Objective>& objectives,
+                                       const std::vector<SequenceObjective>& per_sequence = {});
 
 // The base configuration with every outcome's tuned values written into it. A path tuned by
 // two outcomes to different values is listed in `conflicts` (the later outcome wins).

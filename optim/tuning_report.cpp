@@ -67,8 +67,10 @@ Json class_study_json(const TuningOutcome& o) {
   j["best_parameters"] = parameters_json(o.space, o.tuned_values);
   j["tuned_is_default"] = o.tuned_is_default;
   j["train"] = pair_json(o.train_default, o.train_tuned);
-  if (o.holdout_default && o.holdout_tuned)
+  if (o.holdout_default && o.holdout_tuned) {
     j["holdout"] = pair_json(*o.holdout_default, *o.holdout_tuned);
+    if (o.holdout_gain) j["holdout"]["gain"] = to_json(*o.holdout_gain);
+  }
   if (!o.folds.empty()) {
     Json folds = Json::array();
     for (const FoldOutcome& f : o.folds)
@@ -137,6 +139,13 @@ std::string tuning_summary_markdown(const std::vector<TuningOutcome>& outcomes) 
     if (o.holdout_default) row(o.cls, "holdout", *o.holdout_default, *o.holdout_tuned);
     if (o.cv_default) row(o.cls, "cross-validation", *o.cv_default, *o.cv_tuned);
   }
+  for (const auto& o : outcomes)
+    if (o.holdout_gain)
+      md += fmt::format(
+          "\n{}: held-out {} gain {:+.4f}, 95 % paired bootstrap interval over the {} held-out "
+          "sequences [{:+.4f}, {:+.4f}]\n",
+          o.cls, metric_name(o.settings.metric), o.holdout_gain->estimate,
+          o.holdout_gain->sequences, o.holdout_gain->lower, o.holdout_gain->upper);
   md += "\n## Tuned parameters\n\n| class | parameter | default | tuned |\n|---|---|---|---|\n";
   for (const auto& o : outcomes)
     for (std::size_t i = 0; i < o.space.size(); ++i)

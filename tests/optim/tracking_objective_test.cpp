@@ -8,6 +8,9 @@
 #include "core/eval/results_json.hpp"
 #include "core/io/input_error.hpp"
 #include "core/sim/synthetic_dataset.hpp"
+#include "optim/default_space.hpp"
+#include "optim/paired_bootstrap.hpp"
+#include "optim/tuning.hpp"
 #include "trackers/config/tracker_config.hpp"
 #include "trackers/multi_class_tracker.hpp"
 #include "trackers/tracker_factory.hpp"
@@ -103,6 +106,60 @@ TEST(TrackingObjective, AStopRequestThrowsTrackingStopped) {
 TEST(TrackingObjective, AnUnloadedSequenceIsAnInputError) {
   const TrackingObjective objective(fixture().data, Category::Car, {});
   EXPECT_THROW(objective(load_tracker_config("ab3dmot").resolved(), {"0000", "0099"}), InputError);
+}
+
+TEST(TrackingObjective, PerSequenceMetricsCombineToTheScores) {
+  const nlohmann::json config = load_tracker_config("ab3dmot", "vod-smurf").resolved();
+  const std::vector<std::string> names{"0002", "0000"};
+  const TrackingObjective objective(fixture().data, Category::Pedestrian, {2, nullptr, {}});
+  const auto parts = objective.per_sequence(config, names);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(scores_of(combine_class_metrics(parts)), objective(config, names));
+  // Each part is that sequence alone, in the order asked for.
+  EXPECT_EQ(scores_of(parts[0]), objective(config, {"0002"}));
+  EXPECT_EQ(scores_of(parts[1]), objective(config, {"0000"}));
+}
+
+// A preset's tuning job reports the paired bootstrap of tuned - default over the held-out
+// sequences: the same interval as paired_bootstrap of the two configurations' own per-sequence
+// metrics, recomputed here.
+TEST(TrackingObjective, ATuningJobGivesTheHeldOutIntervalOfTunedMinusDefault) {
+  const nlohmann::json config = load_tracker_config("ab3dmot", "vod-smurf").resolved();
+  const TrackingObjective objective(fixture().data, Category::Car, {2, nullptr, {}});
+  TuningTask task;
+  task.preset = "ab3dmot";
+  task.cls = "car";
+  task.config = config;
+  task.space = *default_space("ab3dmot", "vod-smurf");
+  task.train = {"0000"};
+  task.holdout = {"0001", "0002"};
+  task.settings.algorithm = "SOBOL";
+  task.settings.max_evaluations = 6;
+  task.baseline = false;
+  task.bootstrap.resamples = 500;
+  const auto per_sequence = [&](const nlohmann::json& c, const std::vector<std::string>& seqs) {
+    return objective.per_sequence(c, seqs);
+  };
+  const TuningOutcome out = run_tuning(
+      task,
+      [&](const nlohmann::json& c, const std::vector<std::string>& seqs) {
+        return objective(c, seqs);
+      },
+      per_sequence);
+  ASSERT_TRUE(out.holdout_gain);
+  const BootstrapInterval expected =
+      paired_bootstrap(objective.per_sequence(out.tuned_config, task.holdout),
+                       objective.per_sequence(config, task.holdout), Metric::HOTA, task.bootstrap);
+  EXPECT_EQ(to_json(*out.holdout_gain).dump(), to_json(expected).dump());
+  EXPECT_DOUBLE_EQ(out.holdout_gain->estimate, out.holdout_tuned->hota - out.holdout_default->hota);
+  EXPECT_EQ(out.holdout_gain->sequences, 2u);
+  EXPECT_LE(out.holdout_gain->lower, out.holdout_gain->upper);
+  // Without per-sequence metrics there is no interval.
+  const TuningOutcome plain =
+      run_tuning(task, [&](const nlohmann::json& c, const std::vector<std::string>& seqs) {
+        return objective(c, seqs);
+      });
+  EXPECT_FALSE(plain.holdout_gain);
 }
 
 }  // namespace
