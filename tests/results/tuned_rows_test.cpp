@@ -474,7 +474,8 @@ TEST(TunedRows, AnOfflineStudyIsListedLastAndNeverBold) {
   ASSERT_NE(tr, std::string::npos);
   EXPECT_EQ(html.substr(tr, html.find("</tr>", tr) - tr).find("<b>"), std::string::npos);
 
-  for (const auto& board : leaderboard_json(lb)["boards"]) {
+  const auto json = leaderboard_json(lb);  // kept alive: the loop iterates into it
+  for (const auto& board : json["boards"]) {
     if (board["source"] != "labels") continue;
     ASSERT_EQ(board["rows"].size(), 3u);
     EXPECT_EQ(board["rows"][2]["tracker"], "tuned:centerpoint-all");
