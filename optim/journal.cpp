@@ -138,4 +138,11 @@ void Journal::append(const JournalEntry& e) {
     throw InputError(path_, "", "", "write failed");
 }
 
+std::unique_ptr<Journal> open_journal(const std::string& path, const nlohmann::json& identity,
+                                      bool resume) {
+  if (path.empty()) return nullptr;
+  return std::make_unique<Journal>(resume ? Journal::resume(path, identity)
+                                          : Journal::create(path, identity));
+}
+
 }  // namespace motbench

@@ -54,4 +54,8 @@ class Journal {
   std::unique_ptr<std::FILE, FileCloser> file_;
 };
 
+// The journal of a study at `path`: continued (`resume`) or new; none when `path` is empty.
+std::unique_ptr<Journal> open_journal(const std::string& path, const nlohmann::json& identity,
+                                      bool resume);
+
 }  // namespace motbench

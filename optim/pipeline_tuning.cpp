@@ -92,13 +92,6 @@ class PipelineJob {
   EvaluationCache& cache_;
 };
 
-std::unique_ptr<Journal> open_journal(const PipelineTuningTask& task) {
-  if (task.journal_path.empty()) return nullptr;
-  const auto identity = pipeline_tuning_identity(task);
-  return std::make_unique<Journal>(task.resume ? Journal::resume(task.journal_path, identity)
-                                               : Journal::create(task.journal_path, identity));
-}
-
 }  // namespace
 
 SelectionRule parse_selection_rule(const std::string& name, const std::string& source) {
@@ -145,7 +138,7 @@ PipelineTuningOutcome run_pipeline_tuning(const PipelineTuningTask& task,
   else if (task.folds < 2)
     throw InputError("holdout", "", "holdout",
                      "a held-out split or k-fold cross-validation is needed");
-  auto journal = open_journal(task);
+  auto journal = open_journal(task.journal_path, pipeline_tuning_identity(task), task.resume);
   EvaluationCache cache(journal.get());
   PipelineJob job(task, objective, cache);
 

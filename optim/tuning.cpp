@@ -77,13 +77,6 @@ class Job {
   std::vector<double> defaults_;
 };
 
-std::unique_ptr<Journal> open_journal(const TuningTask& task) {
-  if (task.journal_path.empty()) return nullptr;
-  const auto identity = tuning_identity(task);
-  return std::make_unique<Journal>(task.resume ? Journal::resume(task.journal_path, identity)
-                                               : Journal::create(task.journal_path, identity));
-}
-
 }  // namespace
 
 Scores mean_scores(const std::vector<Scores>& scores) {
@@ -135,7 +128,7 @@ TuningOutcome run_tuning(const TuningTask& task, const Objective& objective,
                      "a held-out split or k-fold cross-validation (--folds) is needed");
   const auto folds = task.folds >= 2 ? k_folds(task.train, task.folds) : std::vector<Fold>{};
 
-  auto journal = open_journal(task);
+  auto journal = open_journal(task.journal_path, tuning_identity(task), task.resume);
   EvaluationCache cache(journal.get());
   Job job(task, objective, space, cache);
 
