@@ -79,7 +79,9 @@ ParameterSpace combination_space(const std::vector<const StageOption*>& chosen,
 // Why the chosen options cannot work together, or "" when they can.
 std::string requirement_failure(const std::vector<const StageOption*>& chosen) {
   for (const StageOption* o : chosen)
-    for (const auto& [stage, allowed] : o->requires_options) {
+    for (const auto& requirement : o->requires_options) {
+      const std::string& stage = requirement.first;  // a lambda cannot capture a binding (C++20)
+      const std::vector<std::string>& allowed = requirement.second;
       const auto other = std::find_if(chosen.begin(), chosen.end(),
                                       [&](const StageOption* c) { return c->stage == stage; });
       if (other == chosen.end()) continue;
@@ -133,7 +135,9 @@ PipelineSpace PipelineSpace::parse(const nlohmann::json& j, const std::string& s
   // A requirement names options of another stage that exist (a typo would silently reject
   // every combination holding the option).
   for (std::size_t k = 0; k < s.options_.size(); ++k)
-    for (const auto& [other, names] : s.options_[k].requires_options) {
+    for (const auto& requirement : s.options_[k].requires_options) {
+      const std::string& other = requirement.first;  // a lambda cannot capture a binding (C++20)
+      const std::vector<std::string>& names = requirement.second;
       const std::string at = paths[k] + "/requires/" + other;
       if (other == s.options_[k].stage)
         throw InputError(source, at, other, "an option cannot require its own stage");
