@@ -502,8 +502,10 @@ void add_tune_command(CLI::App& app) {
       "Every study is compared with a SOBOL search of the same budget (unless "
       "--no-baseline). Writes to --out: "
       "study.json (space, algorithm, budget, data, evaluations, wall time, best parameters, "
-      "train.default/train.tuned/holdout.default/holdout.tuned scores), params.json (a complete "
-      "parameter file: `motbench track --preset P --params params.json`), journal-<class>.jsonl "
+      "train.default/train.tuned/holdout.default/holdout.tuned scores, holdout.gain: paired "
+      "bootstrap interval, tuned_on, offline), params.json (a complete parameter file: `motbench "
+      "track --preset P --params params.json`), tracker.json (the same as one configuration: "
+      "`motbench track --preset OUT/tracker.json`), journal-<class>.jsonl "
       "(one evaluation per line; --resume continues it), convergence.svg and summary.md.");
   cmd->add_option("--preset", o->preset, "tracker preset (a catalogue name or a .json file)")
       ->capture_default_str();
@@ -539,7 +541,9 @@ void add_tune_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--local-algo", o->local_algorithm, "local optimiser of GN_MLSL_LDS")
       ->capture_default_str();
-  cmd->add_option("--budget", o->budget, "distinct points evaluated per study")
+  cmd->add_option("--budget", o->budget,
+                  "distinct points evaluated per study (pipeline search: about this many per "
+                  "class over all candidates, at least one each)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--time-budget", o->time_budget, "seconds of evaluation per study (0 = no limit)")
