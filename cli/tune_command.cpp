@@ -83,18 +83,19 @@ std::vector<std::string> resolve_sequences(const Dataset& dataset, const std::st
   return names;
 }
 
-// The classes to tune: --class (repeatable) or every class the configuration tracks.
-std::vector<Category> tuned_classes(const TuneOptions& o, const TrackerConfig& config) {
-  if (o.all_classes) return config.classes();
+// The classes to tune: --class (repeatable), or every class of `tracked` (--all-classes); a
+// class outside `tracked` is an error naming `tracker`.
+std::vector<Category> tuned_classes(const TuneOptions& o, const std::vector<Category>& tracked,
+                                    const std::string& tracker) {
+  if (o.all_classes) return tracked;
   std::vector<Category> out;
   for (const auto& name : o.classes) {
     const auto c = parse_tracked_category(name);
     if (!c)
       throw InputError("--class", "", "class",
                        "unknown class " + name + " (expected car, pedestrian, cyclist)");
-    const auto tracked = config.classes();
     if (std::find(tracked.begin(), tracked.end(), *c) == tracked.end())
-      throw InputError("--class", "", "class", "preset " + o.preset + " does not track " + name);
+      throw InputError("--class", "", "class", tracker + " does not track " + name);
     if (std::find(out.begin(), out.end(), *c) == out.end()) out.push_back(*c);
   }
   if (out.empty()) throw UsageError("tune: give --class NAME or --all-classes");
@@ -233,7 +234,7 @@ void run(const TuneOptions& o) {
       o.params == "auto" ? params_for(o.preset, dataset->name(), source) : o.params;
   const TrackerConfig config = load_tracker_config(o.preset, params);
   const nlohmann::json base = config.resolved();
-  const std::vector<Category> classes = tuned_classes(o, config);
+  const std::vector<Category> classes = tuned_classes(o, config.classes(), "preset " + o.preset);
 
   std::optional<ParameterSpace> space;
   if (!o.space.empty())
@@ -395,16 +396,8 @@ void run_pipeline(const TuneOptions& o) {
           : PipelineSpace::parse(
                 parse_json_document(o.pipeline_space, read_text_file(o.pipeline_space)),
                 o.pipeline_space);
-  std::vector<Category> classes;
-  if (o.all_classes) classes = {Category::Car, Category::Pedestrian, Category::Cyclist};
-  for (const auto& name : o.classes) {
-    const auto c = parse_tracked_category(name);
-    if (!c)
-      throw InputError("--class", "", "class",
-                       "unknown class " + name + " (expected car, pedestrian, cyclist)");
-    if (std::find(classes.begin(), classes.end(), *c) == classes.end()) classes.push_back(*c);
-  }
-  if (classes.empty()) throw UsageError("tune: give --class NAME or --all-classes");
+  const std::vector<Category> classes = tuned_classes(
+      o, {Category::Car, Category::Pedestrian, Category::Cyclist}, "the pipeline search");
 
   const nlohmann::json data = in.data(unit_params);
   const std::string out =

@@ -1,10 +1,7 @@
 #include "optim/pipeline_tuning.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <chrono>
-#include <cstdint>
 #include <memory>
 
 #include "core/io/input_error.hpp"
@@ -156,30 +153,27 @@ PipelineTuningOutcome run_pipeline_tuning(const PipelineTuningTask& task,
   if (!task.holdout.empty()) {
     const auto tuned = job.per_sequence(out.choice.tuned_config, task.holdout);
     out.holdout_tuned = combined(tuned);
+    // The default's own configuration is scored once: in the loop when it is a preset.
+    const std::size_t def = out.choice.default_candidate;
+    std::vector<ClassMetrics> untuned;
     std::optional<std::size_t> best_preset;
     for (std::size_t i = 0; i < task.candidates.size(); ++i) {
       if (!task.candidates[i].is_preset) continue;
       auto per_sequence = job.per_sequence(task.candidates[i].config, task.holdout);
+      if (i == def) untuned = per_sequence;
       const Scores s = combined(per_sequence);
-      if (i == out.choice.default_candidate) {
-        out.holdout_default = s;
-        out.holdout_gain = paired_bootstrap(tuned, per_sequence, metric, task.bootstrap);
-      }
       out.presets_holdout.push_back({task.candidates[i].name, s, std::move(per_sequence)});
       if (!best_preset || s.get(metric) > out.presets_holdout[*best_preset].scores.get(metric))
         best_preset = out.presets_holdout.size() - 1;
     }
+    // No preset among the candidates: the default is a combination's own configuration.
+    if (!task.candidates[def].is_preset)
+      untuned = job.per_sequence(task.candidates[def].config, task.holdout);
+    out.holdout_default = combined(untuned);
+    out.holdout_gain = paired_bootstrap(tuned, untuned, metric, task.bootstrap);
     if (best_preset)
       out.holdout_gain_over_best_preset = paired_bootstrap(
           tuned, out.presets_holdout[*best_preset].per_sequence, metric, task.bootstrap);
-    // No preset among the candidates: the default is a combination's own configuration (as in
-    // the folds and on train), scored on the held-out sequences all the same.
-    if (!out.holdout_default) {
-      const auto untuned =
-          job.per_sequence(task.candidates[out.choice.default_candidate].config, task.holdout);
-      out.holdout_default = combined(untuned);
-      out.holdout_gain = paired_bootstrap(tuned, untuned, metric, task.bootstrap);
-    }
   }
   if (task.folds >= 2) {
     std::vector<Scores> mean_default, mean_tuned;
