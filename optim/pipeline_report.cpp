@@ -71,27 +71,18 @@ Json combinations_json(const PipelineTuningOutcome& o) {
   return list;
 }
 
-Json interval_json(const BootstrapInterval& ci) {
-  return to_json(ci);
-}
-
 Json class_json(const PipelineTuningOutcome& o) {
   Json j = choice_json(o, o.choice);
   j["train"] = pair_json(o.choice.train_default, o.choice.train_tuned);
   if (o.holdout_tuned) {
     Json h = pair_json(*o.holdout_default, *o.holdout_tuned);
-    h["gain"] = interval_json(*o.holdout_gain);
+    h["gain"] = to_json(*o.holdout_gain);
     Json presets = Json::object();
-    std::size_t best = 0;
-    const Metric m = o.settings.study.metric;
-    for (std::size_t k = 0; k < o.presets_holdout.size(); ++k) {
-      presets[o.presets_holdout[k].name] = scores_json(o.presets_holdout[k].scores);
-      if (o.presets_holdout[k].scores.get(m) > o.presets_holdout[best].scores.get(m)) best = k;
-    }
+    for (const auto& p : o.presets_holdout) presets[p.name] = scores_json(p.scores);
     h["presets"] = presets;
     if (o.holdout_gain_over_best_preset) {
-      h["gain_over_best_preset"] = interval_json(*o.holdout_gain_over_best_preset);
-      h["gain_over_best_preset"]["preset"] = o.presets_holdout[best].name;
+      h["gain_over_best_preset"] = to_json(*o.holdout_gain_over_best_preset);
+      h["gain_over_best_preset"]["preset"] = o.presets_holdout[o.best_preset_holdout].name;
     }
     j["holdout"] = h;
   }

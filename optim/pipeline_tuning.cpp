@@ -171,6 +171,7 @@ PipelineTuningOutcome run_pipeline_tuning(const PipelineTuningTask& task,
       untuned = job.per_sequence(task.candidates[def].config, task.holdout);
     out.holdout_default = combined(untuned);
     out.holdout_gain = paired_bootstrap(tuned, untuned, metric, task.bootstrap);
+    out.best_preset_holdout = best_preset.value_or(0);
     if (best_preset)
       out.holdout_gain_over_best_preset = paired_bootstrap(
           tuned, out.presets_holdout[*best_preset].per_sequence, metric, task.bootstrap);

@@ -77,6 +77,7 @@ struct PipelineTuningOutcome {
   std::optional<Scores> holdout_default, holdout_tuned;
   std::optional<BootstrapInterval> holdout_gain;  // tuned - default
   std::vector<PresetHoldout> presets_holdout;     // every preset's own configuration
+  std::size_t best_preset_holdout = 0;  // the best of them on the held-out split (first of equals)
   std::optional<BootstrapInterval> holdout_gain_over_best_preset;  // vs the best of those
   std::vector<PipelineFold> folds;
   // Cross-validated: the mean of the folds' held-out scores, and the folds' held-out sequences
