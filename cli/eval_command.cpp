@@ -9,13 +9,16 @@
 
 #include "cli/commands.hpp"
 #include "cli/evaluation_options.hpp"
+#include "cli/terminal.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/eval/results_json.hpp"
 #include "core/eval/tracking_file_evaluation.hpp"
 #include "core/io/input_error.hpp"
 #include "core/io/text_table.hpp"
+#include "optim/track_and_evaluate.hpp"
 #include "results/leaderboard.hpp"
 #include "results/table.hpp"
+#include "trackers/sequence_tracking.hpp"
 
 namespace motbench::cli {
 
@@ -24,7 +27,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct EvalOptions {
-  std::string gt_dir, dataset, data, split = "val", seqmap, tracker_dir, out;
+  std::string gt_dir, dataset, data, split = "val", seqmap, tracker_dir, detections, out;
+  int threads = 0;
   EvaluationOptions evaluation;
   std::string classes;
 };
@@ -94,7 +98,68 @@ std::string table(const Evaluation& e) {
   return out;
 }
 
+// Prints the table (and writes --out) of an evaluation; warnings go to stderr.
+void report(const EvalOptions& o, const FileEvaluation& result,
+            const nlohmann::ordered_json& inputs) {
+  for (const std::string& w : result.warnings) fmt::print(stderr, "motbench: warning: {}\n", w);
+  const EvalSettings& settings = result.evaluation.settings;
+  fmt::print("{} protocol, {} similarity{}, {} sequences\n", settings.protocol.name,
+             similarity_name(settings.similarity.kind),
+             settings.similarity.kind == SimilarityKind::CenterDistance
+                 ? fmt::format(" (d0 {} m)", settings.similarity.zero_distance)
+                 : std::string(),
+             result.evaluation.sequences.size());
+  fmt::print("{}", table(result.evaluation));
+  if (!o.out.empty()) {
+    write_file_atomically(
+        o.out, evaluation_to_json(result.evaluation, inputs, result.warnings).dump(2) + "\n");
+    fmt::print("wrote {}\n", o.out);
+  }
+}
+
+// `--tracker FILE.json`: a tracker (an external one, or a preset file) run on the split's
+// sequences that have `--detections`, evaluated in memory as a leaderboard evaluates it.
+FileEvaluation track_and_evaluate_split(const EvalOptions& o, std::string& protocol) {
+  if (o.dataset.empty() || o.detections.empty())
+    throw UsageError("--tracker FILE.json runs a tracker: give --dataset and --detections");
+  const TrackerConfig config = load_tracker_config(o.tracker_dir);
+  check_runnable(config);
+  const std::unique_ptr<Dataset> dataset =
+      open_dataset(o.dataset, o.data.empty() ? find_data_root() : o.data);
+  if (protocol.empty()) protocol = dataset->protocol();
+  std::vector<std::string> names;
+  for (const std::string& s : dataset->sequences(o.split))
+    if (dataset->has_detections(s, o.detections)) names.push_back(s);
+  if (names.empty())
+    throw InputError(
+        o.dataset, "", "--detections",
+        fmt::format("no sequence of split '{}' has '{}' detections", o.split, o.detections));
+  install_stop_handler();
+  const RunControl control{o.threads, &stop_flag(), {}};
+  const auto sequences = load_dataset_sequences(*dataset, names, {o.detections}, control);
+  const EvalSettings settings = settings_of(o, protocol);
+  const RunRequest request{std::span<const TrackerConfig>(&config, 1),
+                           *sequences,
+                           o.detections,
+                           settings.classes,
+                           {settings},
+                           dataset->convention()};
+  const auto result = sequences ? run_configurations(request, control) : std::nullopt;
+  if (!result) throw std::runtime_error("stopped before every sequence was evaluated");
+  return FileEvaluation{std::move(result->at(0).at(0)), {}};
+}
+
 void run(const EvalOptions& o) {
+  if (o.tracker_dir.ends_with(".json")) {
+    std::string protocol = o.evaluation.protocol;
+    const FileEvaluation result = track_and_evaluate_split(o, protocol);
+    report(o, result,
+           {{"tracker", o.tracker_dir},
+            {"dataset", o.dataset},
+            {"detections", o.detections},
+            {"split", o.split}});
+    return;
+  }
   EvalInputs in;
   in.gt_dir = o.gt_dir;
   in.tracks_dir = o.tracker_dir;
@@ -108,23 +173,10 @@ void run(const EvalOptions& o) {
   const EvalSettings settings = settings_of(o, protocol);
 
   const FileEvaluation result = evaluate_files(in, settings);
-  for (const std::string& w : result.warnings) fmt::print(stderr, "motbench: warning: {}\n", w);
-
   nlohmann::ordered_json inputs = {{"gt", in.gt_dir}, {"tracker", in.tracks_dir}};
   if (in.seqmap) inputs["seqmap"] = *in.seqmap;
   if (!o.dataset.empty()) inputs["dataset"] = o.dataset, inputs["split"] = o.split;
-  fmt::print("{} protocol, {} similarity{}, {} sequences\n", settings.protocol.name,
-             similarity_name(settings.similarity.kind),
-             settings.similarity.kind == SimilarityKind::CenterDistance
-                 ? fmt::format(" (d0 {} m)", settings.similarity.zero_distance)
-                 : std::string(),
-             result.evaluation.sequences.size());
-  fmt::print("{}", table(result.evaluation));
-  if (!o.out.empty()) {
-    write_file_atomically(
-        o.out, evaluation_to_json(result.evaluation, inputs, result.warnings).dump(2) + "\n");
-    fmt::print("wrote {}\n", o.out);
-  }
+  report(o, result, inputs);
 }
 
 }  // namespace
@@ -154,8 +206,16 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--seqmap", opts->seqmap,
                   "Seqmap file (lines 'SEQ empty 000000 NFRAMES'): the sequences and frame counts; "
                   "without it (and without --dataset) every GT/*.txt, frames up to the last seen");
-  cmd->add_option("--tracker,--tracks", opts->tracker_dir, "Tracker folder (TRACKER/SEQ.txt)")
+  cmd->add_option("--tracker,--tracks", opts->tracker_dir,
+                  "Tracker folder (TRACKER/SEQ.txt), or a tracker .json (an external tracker's "
+                  "definition or a preset file): it is run on --detections of the --dataset "
+                  "split and evaluated, nothing written but --out")
       ->required();
+  cmd->add_option("--detections", opts->detections,
+                  "With --tracker FILE.json: the detection source it tracks (kitti: pointrcnn; "
+                  "vod: smurf; synthetic: radar, lidar; any: labels)");
+  cmd->add_option("--threads", opts->threads,
+                  "With --tracker FILE.json: sequences tracked in parallel (default: all cores)");
   add_evaluation_options(*cmd, opts->evaluation);
   cmd->add_option("--classes", opts->classes,
                   "Comma-separated classes (default car,pedestrian,cyclist)");

@@ -25,7 +25,7 @@ struct LeaderboardOptions {
   std::string split = "val";
   std::string out = "out/leaderboard";
   std::string data;
-  std::vector<std::string> tuned;
+  std::vector<std::string> tuned, results;
   int threads = 0;
 };
 
@@ -41,8 +41,9 @@ void run(const LeaderboardOptions& o) {
   plan.datasets = available_datasets(wanted, plan.data_root, &skipped);
   for (const std::string& t : o.tuned)
     for (const std::string& folder : comma_list(t)) plan.tuned.push_back(folder);
+  for (const std::string& r : o.results) plan.results.push_back(ResultsRow::parse(r));
   for (const std::string& s : skipped) fmt::print(stderr, "motbench: skipped {}\n", s);
-  if ((plan.presets.empty() && plan.tuned.empty()) || plan.datasets.empty())
+  if ((plan.presets.empty() && plan.tuned.empty() && plan.results.empty()) || plan.datasets.empty())
     throw UsageError("nothing to run: no preset or no available dataset");
 
   std::unique_ptr<Progress> bar;
@@ -107,7 +108,10 @@ void add_leaderboard_command(CLI::App& app) {
                   "comma-separated: synthetic, kitti, vod or KITTI-layout folders; 'all' = every "
                   "built-in dataset whose data is present")
       ->capture_default_str();
-  cmd->add_option("--presets", o->presets, "comma-separated preset names, or 'all'")
+  cmd->add_option("--presets", o->presets,
+                  "comma-separated preset names or .json files (built-in pipelines or external "
+                  "trackers: a definition with a \"command\", see README), or 'all'; a row is "
+                  "named as given")
       ->capture_default_str();
   cmd->add_option("--split", o->split, "split of every dataset (train, val, all)")
       ->capture_default_str();
@@ -121,6 +125,11 @@ void add_leaderboard_command(CLI::App& app) {
       "tracker.json becomes the row tuned:FOLDER (its base name) on the boards of the dataset "
       "and detections of study.json's tuned_on; refused (exit 2) if tuned on a "
       "sequence such a board shows; an offline study is listed last, never bold");
+  cmd->add_option("--results", o->results,
+                  "NAME=DIR[@DATASET/SOURCE] (repeatable): results any tracker already wrote "
+                  "(DIR/SEQ.txt, KITTI tracking format, the dataset's convention) as the row "
+                  "NAME, on the board of DATASET/SOURCE, or without it on every board all of "
+                  "whose sequences have a file in DIR");
   cmd->add_option("--threads", o->threads, "worker threads (0 = all cores)")->capture_default_str();
   cmd->callback([o] { run(*o); });
 }

@@ -18,7 +18,7 @@
 #include "core/io/input_error.hpp"
 #include "optim/parallel_runner.hpp"
 #include "trackers/config/preset_catalog.hpp"
-#include "trackers/tracker_factory.hpp"
+#include "trackers/sequence_tracking.hpp"
 
 namespace motbench::cli {
 
@@ -58,7 +58,7 @@ void run(const TrackOptions& o) {
   }
   if (o.preset.empty()) throw UsageError("track: give --preset NAME (see --list-presets)");
   const TrackerConfig config = load_tracker_config(o.preset, o.params, o.config);
-  build_tracker(config);  // configuration errors surface before any work
+  check_runnable(config);  // configuration errors surface before any work
   if (o.print_config) {
     fmt::print("{}\n", config.resolved().dump(2));
     if (o.out.empty()) return;
@@ -94,8 +94,8 @@ void run(const TrackOptions& o) {
       names.size(),
       [&](std::size_t i) {
         const Sequence sequence = dataset->load(names[i], {source});
-        MultiClassTracker tracker = build_tracker(config);
-        const PerFrame<TrackedObject> out = tracker.run(sequence, source);
+        const PerFrame<TrackedObject> out =
+            track_sequence(config, sequence, source, dataset->convention());
         write_tracking_results_file((fs::path(o.out) / (names[i] + ".txt")).string(), out,
                                     dataset->convention());
         frames[i] = out.size();
@@ -141,7 +141,9 @@ void add_track_command(CLI::App& app) {
   cmd->add_option("--detections", opts->detections,
                   "Detection source (kitti: pointrcnn; vod: smurf; synthetic: radar, lidar; any: "
                   "labels, results:DIR). Default: the dataset's first source");
-  cmd->add_option("--preset", opts->preset, "Preset name (see --list-presets) or a preset .json");
+  cmd->add_option("--preset", opts->preset,
+                  "Preset name (see --list-presets), a preset .json, or an external tracker's "
+                  ".json (a definition with a \"command\"; README, External trackers)");
   cmd->add_option(
       "--params", opts->params,
       "Parameter set (kitti-pointrcnn, vod-smurf) or a .json file overriding the preset");

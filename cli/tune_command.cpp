@@ -244,6 +244,10 @@ void run(const TuneOptions& o) {
   if (!space)
     throw InputError("--space", "", "space",
                      "preset " + o.preset + " ships no parameter space: give --space FILE");
+  if (o.offline && config.external())
+    throw UsageError(
+        "--offline adds AB3DMOT's track filter to built-in pipelines; an external "
+        "tracker declares \"offline\": true in its definition instead");
   if (o.offline)
     for (Category c : classes)
       space = with_offline_filter(*space, std::string(category_name(c)),
@@ -257,7 +261,7 @@ void run(const TuneOptions& o) {
   const Metric metric = parse_metric(o.metric);
   const std::string out =
       o.out.empty()
-          ? "studies/" + o.preset + "-" +
+          ? "studies/" + std::filesystem::path(o.preset).stem().string() + "-" +
                 (classes.size() == 1 ? std::string(category_name(classes[0])) : std::string("all"))
           : o.out;
   std::filesystem::create_directories(out);
@@ -329,7 +333,7 @@ void run(const TuneOptions& o) {
   write_file_atomically(out + "/study.json", study.dump(2) + "\n");
   write_file_atomically(out + "/params.json", tuned_params_json(tuned, description).dump(2) + "\n");
   nlohmann::ordered_json tracker = tuned;
-  tracker["name"] = o.preset + "-tuned";
+  tracker["name"] = config.name() + "-tuned";
   tracker["description"] = description;
   write_file_atomically(out + "/tracker.json", tracker.dump(2) + "\n");
   write_file_atomically(out + "/summary.md", tuning_summary_markdown(outcomes));
@@ -344,7 +348,8 @@ void run(const TuneOptions& o) {
     if (t.cv_default)
       fmt::print(", cross-validated {:.4f} -> {:.4f}", t.cv_default->get(metric),
                  t.cv_tuned->get(metric));
-    fmt::print(" ({} evaluations, {} new, {:.1f} s)\n", t.study.evaluations.size(),
+    fmt::print(" ({} evaluations{}, {} new, {:.1f} s)\n", t.study.evaluations.size(),
+               t.study.failures() ? fmt::format(", {} failed", t.study.failures()) : "",
                t.fresh_evaluations, t.wall_seconds);
   }
   for (const auto& c : conflicts)
@@ -370,7 +375,12 @@ std::vector<PipelineCandidate> pipeline_candidates(const TuneOptions& o, const D
                                         : leaderboard_presets(comma_list(o.presets));
   for (const auto& preset : names) {
     const std::string params = params_for(preset, dataset.name(), source);
-    const nlohmann::json resolved = load_tracker_config(preset, params).resolved();
+    const TrackerConfig config = load_tracker_config(preset, params);
+    if (config.external())
+      throw UsageError("--presets: " + preset +
+                       " is an external tracker; the pipeline search combines built-in "
+                       "components (tune it with --search preset)");
+    const nlohmann::json& resolved = config.resolved();
     if (!resolved.at("classes").contains(cls)) continue;
     const auto space = default_space(preset, params).value_or(ParameterSpace());
     out.push_back(preset_candidate(preset, params, resolved, space, cls));
@@ -500,7 +510,9 @@ void add_tune_command(CLI::App& app) {
       "track --preset P --params params.json`), tracker.json (the same as one configuration: "
       "`motbench track --preset OUT/tracker.json`), journal-<class>.jsonl "
       "(one evaluation per line; --resume continues it), convergence.svg and summary.md.");
-  cmd->add_option("--preset", o->preset, "tracker preset (a catalogue name or a .json file)")
+  cmd->add_option("--preset", o->preset,
+                  "tracker preset (a catalogue name or a .json file), or an external tracker's "
+                  ".json definition (give --space; its paths point into it, e.g. /config/x)")
       ->capture_default_str();
   cmd->add_option("--params", o->params,
                   "parameter set (catalogue name or .json file) layered on the preset; 'auto' = "

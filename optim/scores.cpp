@@ -8,6 +8,7 @@
 namespace motbench {
 
 double Scores::get(Metric m) const {
+  if (failed()) return kFailedObjective;
   switch (m) {
     case Metric::HOTA:
       return hota;
@@ -54,6 +55,7 @@ Metric parse_metric(std::string_view name, const std::string& source) {
 }
 
 nlohmann::json to_json(const Scores& s) {
+  if (s.failed()) return {{"failed", s.failure}};
   nlohmann::json j = nlohmann::json::object();
   for (Metric m : kAllMetrics) j[std::string(metric_name(m))] = s.get(m);
   return j;
@@ -61,14 +63,21 @@ nlohmann::json to_json(const Scores& s) {
 
 Scores scores_from_json(const nlohmann::json& j, const std::string& file,
                         const std::string& where) {
+  if (j.is_object() && j.contains("failed")) {
+    if (!j["failed"].is_string() || j["failed"].get<std::string>().empty())
+      throw InputError(file, where + "/failed", "failed", "must be the failure's message");
+    Scores failed;
+    failed.failure = j["failed"].get<std::string>();
+    return failed;
+  }
   auto field = [&](Metric m) {
     const std::string key(metric_name(m));
     if (!j.is_object() || !j.contains(key) || !j[key].is_number())
       throw InputError(file, where, key, "missing or not a number");
     return j[key].get<double>();
   };
-  return {field(Metric::HOTA), field(Metric::DetA), field(Metric::AssA), field(Metric::MOTA),
-          field(Metric::IDF1)};
+  return {field(Metric::HOTA), field(Metric::DetA), field(Metric::AssA),
+          field(Metric::MOTA), field(Metric::IDF1), {}};
 }
 
 }  // namespace motbench

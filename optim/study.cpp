@@ -195,6 +195,12 @@ void run_sampling(const SearchAlgorithm& algo, const ParameterSpace& space,
 
 }  // namespace
 
+std::size_t StudyResult::failures() const {
+  return static_cast<std::size_t>(
+      std::count_if(evaluations.begin(), evaluations.end(),
+                    [](const StudyEvaluation& e) { return e.scores.failed(); }));
+}
+
 StudyResult run_study(const ParameterSpace& space, std::span<const double> start,
                       const StudySettings& settings, const std::string& stage,
                       EvaluationCache& cache, const PointEvaluator& evaluate) {

@@ -47,6 +47,8 @@ struct StudyResult {
   double evaluation_seconds = 0;
 
   const StudyEvaluation& best_evaluation() const { return evaluations.at(best); }
+  // Evaluations that failed (an external tracker's error; objective kFailedObjective).
+  std::size_t failures() const;
 };
 
 using PointEvaluator = std::function<Scores(std::span<const double> values)>;

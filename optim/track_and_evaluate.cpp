@@ -2,8 +2,11 @@
 
 #include <algorithm>
 
-#include "trackers/multi_class_tracker.hpp"
-#include "trackers/tracker_factory.hpp"
+#include <exception>
+#include <map>
+#include <tuple>
+
+#include "trackers/sequence_tracking.hpp"
 
 namespace motbench {
 
@@ -13,32 +16,22 @@ nlohmann::json to_json(const WorkUnit& unit) {
           {"class", std::string(category_name(unit.cls))}};
 }
 
-namespace {
-
-bool tracks_class(const TrackerConfig& config, Category cls) {
-  const auto classes = config.classes();
-  return std::find(classes.begin(), classes.end(), cls) != classes.end();
-}
-
-}  // namespace
-
-std::vector<ClassMetrics> track_and_evaluate(const TrackerConfig& config, const Sequence& sequence,
-                                             const std::string& source, Category cls,
-                                             std::span<const EvalSettings> evaluations) {
-  PerFrame<TrackedObject> tracks(sequence.num_frames());
-  if (tracks_class(config, cls)) {
-    // Classes are tracked independently, so a tracker of this class alone reports exactly what
-    // it reports inside the full multi-class tracker (only id numbers differ).
-    std::vector<ClassTracker> one;
-    one.emplace_back(cls, build_pipeline(config.class_node(cls)));
-    MultiClassTracker tracker(std::move(one));
-    tracks = tracker.run(sequence, source);
-  }
+std::vector<ClassMetrics> evaluate_class(const Sequence& sequence,
+                                         const PerFrame<TrackedObject>& tracks, Category cls,
+                                         std::span<const EvalSettings> evaluations) {
   const SequenceView view{sequence.name, sequence.ground_truth, tracks};
   std::vector<ClassMetrics> out;
   for (const EvalSettings& settings : evaluations)
     out.push_back(evaluate_sequence_class(view, cls, settings));
   return out;
+}
+
+std::vector<ClassMetrics> track_and_evaluate(const TrackerConfig& config, const Sequence& sequence,
+                                             const std::string& source, Category cls,
+                                             std::span<const EvalSettings> evaluations,
+                                             FileConvention convention) {
+  return evaluate_class(sequence, track_sequence(config, sequence, source, convention, cls), cls,
+                        evaluations);
 }
 
 std::optional<std::vector<Sequence>> load_dataset_sequences(const Dataset& dataset,
@@ -99,8 +92,70 @@ RunResult combine_request(const RunRequest& request, const std::vector<EvalSetti
 
 }  // namespace
 
+namespace {
+
+// An external tracker that writes every class in one run is run once per (request,
+// configuration, sequence) before the units, which then share its rows.
+struct SharedRun {
+  std::size_t request, configuration, sequence;
+};
+using SharedRunKey = std::tuple<std::size_t, std::size_t, std::size_t>;
+
+bool runs_all_classes_at_once(const TrackerConfig& config, const RunRequest& request) {
+  return config.external() && !config.external()->per_class && request.classes.size() > 1;
+}
+
+std::vector<SharedRun> shared_runs(std::span<const RunRequest> requests) {
+  std::vector<SharedRun> out;
+  for (std::size_t r = 0; r < requests.size(); ++r)
+    for (std::size_t c = 0; c < requests[r].configurations.size(); ++c)
+      if (runs_all_classes_at_once(requests[r].configurations[c], requests[r]))
+        for (std::size_t s = 0; s < requests[r].sequences.size(); ++s) out.push_back({r, c, s});
+  return out;
+}
+
+// Runs `n` jobs; an external tracker's failure is kept per job and the first in job order is
+// thrown once all ran, so the message does not depend on the scheduling.
+bool run_keeping_failures(std::size_t n, const std::function<void(std::size_t)>& job,
+                          const RunControl& control) {
+  std::vector<std::exception_ptr> failures(n);
+  const bool complete = run_parallel(
+      n,
+      [&](std::size_t i) {
+        try {
+          job(i);
+        } catch (const ExternalTrackerFailure&) {
+          failures[i] = std::current_exception();
+        }
+      },
+      control);
+  for (const std::exception_ptr& f : failures)
+    if (f) std::rethrow_exception(f);
+  return complete;
+}
+
+}  // namespace
+
 std::optional<std::vector<RunResult>> run_requests(std::span<const RunRequest> requests,
                                                    const RunControl& control) {
+  RunControl quiet = control;
+  quiet.progress = nullptr;
+  const std::vector<SharedRun> shared = shared_runs(requests);
+  std::vector<PerFrame<TrackedObject>> shared_rows(shared.size());
+  const bool shared_complete = run_keeping_failures(
+      shared.size(),
+      [&](std::size_t i) {
+        const RunRequest& request = requests[shared[i].request];
+        shared_rows[i] = track_sequence(request.configurations[shared[i].configuration],
+                                        request.sequences[shared[i].sequence], request.source,
+                                        request.convention);
+      },
+      quiet);
+  if (!shared_complete) return std::nullopt;
+  std::map<SharedRunKey, const PerFrame<TrackedObject>*> rows_of;
+  for (std::size_t i = 0; i < shared.size(); ++i)
+    rows_of[{shared[i].request, shared[i].configuration, shared[i].sequence}] = &shared_rows[i];
+
   struct Job {
     std::size_t request;
     WorkUnit unit;
@@ -114,14 +169,19 @@ std::optional<std::vector<RunResult>> run_requests(std::span<const RunRequest> r
     for (const WorkUnit& u : work_units(requests[r])) jobs.push_back({r, u});
   }
   std::vector<std::vector<ClassMetrics>> results(jobs.size());
-  const bool complete = run_parallel(
+  const bool complete = run_keeping_failures(
       jobs.size(),
       [&](std::size_t i) {
         const RunRequest& request = requests[jobs[i].request];
         const WorkUnit& u = jobs[i].unit;
-        results[i] = track_and_evaluate(request.configurations[u.configuration],
-                                        request.sequences[u.sequence], request.source, u.cls,
-                                        evaluations[jobs[i].request]);
+        const Sequence& sequence = request.sequences[u.sequence];
+        const auto it = rows_of.find({jobs[i].request, u.configuration, u.sequence});
+        results[i] =
+            it != rows_of.end()
+                ? evaluate_class(sequence, *it->second, u.cls, evaluations[jobs[i].request])
+                : track_and_evaluate(request.configurations[u.configuration], sequence,
+                                     request.source, u.cls, evaluations[jobs[i].request],
+                                     request.convention);
       },
       control);
   if (!complete) return std::nullopt;

@@ -26,12 +26,20 @@ struct WorkUnit {
 };
 nlohmann::json to_json(const WorkUnit& unit);
 
-// Tracks class `cls` of `sequence` from detection source `source` with the class's pipeline of
-// `config` once and evaluates it under each of `evaluations` (one result each, in order). A
-// class the configuration does not track has no tracks.
+// Tracks class `cls` of `sequence` from detection source `source` with `config` (its class
+// pipeline, or its external tracker) once and evaluates it under each of `evaluations` (one
+// result each, in order). A class the configuration does not track has no tracks. Throws
+// ExternalTrackerFailure when an external tracker fails.
+// `convention` is the dataset's file convention, in which an external tracker reads and writes.
 std::vector<ClassMetrics> track_and_evaluate(const TrackerConfig& config, const Sequence& sequence,
                                              const std::string& source, Category cls,
-                                             std::span<const EvalSettings> evaluations);
+                                             std::span<const EvalSettings> evaluations,
+                                             FileConvention convention);
+
+// Class `cls` of rows already tracked, evaluated under each of `evaluations`.
+std::vector<ClassMetrics> evaluate_class(const Sequence& sequence,
+                                         const PerFrame<TrackedObject>& tracks, Category cls,
+                                         std::span<const EvalSettings> evaluations);
 
 // Loads the named sequences in parallel, each once, with those of the detection sources that
 // the dataset has for it (View-of-Delft has SMURF detections for two clips only). Returns
@@ -49,13 +57,18 @@ struct RunRequest {
   // Protocols and similarities each tracking is evaluated under (their class lists are
   // replaced by `classes`).
   std::vector<EvalSettings> evaluations;
+  // The dataset's file convention (Dataset::convention()), in which external trackers read
+  // detections and write results.
+  FileConvention convention = FileConvention::KittiCamera;
 };
 
 // The units of a request in their fixed order: configuration, then sequence, then class.
 std::vector<WorkUnit> work_units(const RunRequest& request);
 
 // Result [configuration][evaluation]: sequences combined in request order, classes in the
-// request's order. Returns nullopt when stopped before every unit ran.
+// request's order. Returns nullopt when stopped before every unit ran. An external tracker
+// that writes every class at once runs once per sequence, its rows shared by the class units;
+// its failure is thrown as ExternalTrackerFailure (the first in unit order).
 using RunResult = std::vector<std::vector<Evaluation>>;
 std::optional<RunResult> run_configurations(const RunRequest& request, const RunControl& control);
 // Several requests as one batch of units on the runner (no idle tail between requests); one

@@ -16,12 +16,14 @@ std::optional<std::shared_ptr<const TrackingData>> load_tracking_data(
     const EvalSettings& evaluation, const RunControl& control) {
   auto loaded = load_dataset_sequences(dataset, names, {source}, control);
   if (!loaded) return std::nullopt;
-  return std::make_shared<const TrackingData>(TrackingData{std::move(*loaded), source, evaluation});
+  return std::make_shared<const TrackingData>(
+      TrackingData{std::move(*loaded), source, evaluation, dataset.convention()});
 }
 
 Scores scores_of(const ClassMetrics& metrics) {
-  return {curve_mean(metrics.hota.hota), curve_mean(metrics.hota.det_a),
-          curve_mean(metrics.hota.ass_a), metrics.clear.mota, metrics.identity.idf1};
+  return {curve_mean(metrics.hota.hota),  curve_mean(metrics.hota.det_a),
+          curve_mean(metrics.hota.ass_a), metrics.clear.mota,
+          metrics.identity.idf1,          {}};
 }
 
 // run_configurations takes a contiguous span of sequences: each list of names asked for (the
@@ -57,7 +59,13 @@ TrackingObjective::TrackingObjective(std::shared_ptr<const TrackingData> data, C
 
 Scores TrackingObjective::operator()(const nlohmann::json& config,
                                      const std::vector<std::string>& sequences) const {
-  return scores_of(evaluation(config, sequences).combined.at(0));
+  try {
+    return scores_of(evaluation(config, sequences).combined.at(0));
+  } catch (const ExternalTrackerFailure& e) {
+    Scores failed;
+    failed.failure = e.what();
+    return failed;
+  }
 }
 
 std::vector<ClassMetrics> TrackingObjective::per_sequence(
@@ -75,7 +83,8 @@ Evaluation TrackingObjective::evaluation(const nlohmann::json& config,
                            *subset,
                            data_->source,
                            {cls_},
-                           {data_->evaluation}};
+                           {data_->evaluation},
+                           data_->convention};
   RunControl control = control_;
   control.progress = nullptr;  // studies report evaluations, not units
   const auto result = run_configurations(request, control);

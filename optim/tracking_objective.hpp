@@ -30,6 +30,7 @@ struct TrackingData {
   std::vector<Sequence> sequences;
   std::string source;
   EvalSettings evaluation;
+  FileConvention convention = FileConvention::KittiCamera;  // the dataset's
 };
 
 // Loads `names` (each once, in parallel) with detection source `source`. Nothing when stopped.
@@ -46,9 +47,11 @@ class TrackingObjective {
 
   // Tracks `cls` of `sequences` (names of loaded sequences, in the order given) with `config`
   // (a resolved tracker configuration, used as the only layer). Throws InputError for an
-  // unknown sequence or a bad configuration, TrackingStopped when stopped.
+  // unknown sequence or a bad configuration, TrackingStopped when stopped. An external
+  // tracker's failure is a failed Scores (Scores::failure), so a study records it and goes on.
   Scores operator()(const nlohmann::json& config, const std::vector<std::string>& sequences) const;
   // The class's metrics of each sequence, in the order given (for bootstrap intervals).
+  // Throws ExternalTrackerFailure.
   std::vector<ClassMetrics> per_sequence(const nlohmann::json& config,
                                          const std::vector<std::string>& sequences) const;
 

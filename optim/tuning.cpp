@@ -90,7 +90,7 @@ Scores mean_scores(const std::vector<Scores>& scores) {
     m.idf1 += s.idf1;
   }
   const double n = static_cast<double>(scores.size());
-  return {m.hota / n, m.deta / n, m.assa / n, m.mota / n, m.idf1 / n};
+  return {m.hota / n, m.deta / n, m.assa / n, m.mota / n, m.idf1 / n, {}};
 }
 
 nlohmann::json tuning_identity(const TuningTask& task) {
@@ -142,6 +142,11 @@ TuningOutcome run_tuning(const TuningTask& task, const Objective& objective,
   out.holdout = task.holdout;
   out.default_values = job.defaults();
   out.train_default = job.score("train", task.train, std::nullopt);
+  if (out.train_default.failed())
+    throw std::runtime_error(
+        "the configuration's own values fail on the training sequences, "
+        "so there is nothing to tune from:\n" +
+        out.train_default.failure);
   out.study = job.study("train", task.train, task.settings);
   const auto tuned = job.tuned_point(out.study, out.train_default);
   out.tuned_is_default = !tuned;
@@ -151,7 +156,7 @@ TuningOutcome run_tuning(const TuningTask& task, const Objective& objective,
   if (!task.holdout.empty()) {
     out.holdout_default = job.score("holdout", task.holdout, std::nullopt);
     out.holdout_tuned = job.score("holdout", task.holdout, tuned);
-    if (per_sequence)
+    if (per_sequence && !out.holdout_default->failed() && !out.holdout_tuned->failed())
       out.holdout_gain = paired_bootstrap(per_sequence(out.tuned_config, task.holdout),
                                           per_sequence(task.config, task.holdout),
                                           task.settings.metric, task.bootstrap);

@@ -57,6 +57,7 @@ Json class_study_json(const TuningOutcome& o) {
   j["splits"] = {{"train", o.train}, {"holdout", o.holdout}, {"folds", o.folds.size()}};
   j["space"] = o.space.to_json();
   j["evaluations"] = o.study.evaluations.size();
+  j["failed_evaluations"] = o.study.failures();
   j["fresh_evaluations"] = o.fresh_evaluations;
   j["optimiser_calls"] = o.study.calls;
   j["runs"] = o.study.runs;
@@ -152,8 +153,8 @@ std::string tuning_summary_markdown(const std::vector<TuningOutcome>& outcomes) 
       md += fmt::format("| {} | {} | {:.6g} | {:.6g} |\n", o.cls, o.space.parameters()[i].name,
                         o.default_values[i], o.tuned_values[i]);
   md +=
-      "\n## Evaluations\n\n| class | evaluations | new this run | stop | wall s | baseline "
-      "best train | baseline holdout |\n|---|---|---|---|---|---|---|\n";
+      "\n## Evaluations\n\n| class | evaluations | failed | new this run | stop | wall s | "
+      "baseline best train | baseline holdout |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& o : outcomes) {
     std::string base_train = "-", base_holdout = "-";
     if (o.baseline) {
@@ -162,9 +163,9 @@ std::string tuning_summary_markdown(const std::vector<TuningOutcome>& outcomes) 
       if (o.baseline->holdout)
         base_holdout = fmt::format("{:.4f}", o.baseline->holdout->get(o.settings.metric));
     }
-    md += fmt::format("| {} | {} | {} | {} | {:.1f} | {} | {} |\n", o.cls,
-                      o.study.evaluations.size(), o.fresh_evaluations, o.study.stop_reason,
-                      o.wall_seconds, base_train, base_holdout);
+    md += fmt::format("| {} | {} | {} | {} | {} | {:.1f} | {} | {} |\n", o.cls,
+                      o.study.evaluations.size(), o.study.failures(), o.fresh_evaluations,
+                      o.study.stop_reason, o.wall_seconds, base_train, base_holdout);
   }
   for (const auto& o : outcomes)
     if (o.tuned_is_default)

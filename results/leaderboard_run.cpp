@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <iterator>
 #include <memory>
 
@@ -14,6 +15,7 @@
 #include "optim/track_and_evaluate.hpp"
 #include "results/leaderboard_study.hpp"
 #include "trackers/config/preset_catalog.hpp"
+#include "trackers/sequence_tracking.hpp"
 
 namespace motbench {
 
@@ -67,6 +69,29 @@ std::vector<std::string> available_datasets(const std::vector<std::string>& name
     }
   }
   return out;
+}
+
+ResultsRow ResultsRow::parse(const std::string& value, const std::string& option) {
+  const std::size_t eq = value.find('=');
+  ResultsRow r;
+  if (eq == std::string::npos || eq == 0 || eq + 1 == value.size())
+    throw InputError(option, "", "results",
+                     "expected NAME=DIR or NAME=DIR@DATASET/SOURCE, got '" + value + "'");
+  r.name = value.substr(0, eq);
+  r.folder = value.substr(eq + 1);
+  if (const std::size_t at = r.folder.rfind('@'); at != std::string::npos) {
+    const std::string board = r.folder.substr(at + 1);
+    const std::size_t slash = board.rfind('/');
+    if (slash == std::string::npos || slash == 0 || slash + 1 == board.size())
+      throw InputError(option, "", "results",
+                       "expected @DATASET/SOURCE after the folder, got '@" + board + "'");
+    r.dataset = board.substr(0, slash);
+    r.source = board.substr(slash + 1);
+    r.folder = r.folder.substr(0, at);
+  }
+  if (!std::filesystem::is_directory(r.folder))
+    throw InputError(r.folder, "", "results", "not a folder (" + option + " " + value + ")");
+  return r;
 }
 
 namespace {
@@ -132,6 +157,7 @@ struct BoardInput {
   std::vector<BoardRow> rows;          // parallel to configs
   std::vector<Sequence> sequences;
   std::vector<NamedEvaluation> evaluations;
+  FileConvention convention = FileConvention::KittiCamera;  // the dataset's
 };
 
 // The study folders, read and checked; two folders of one base name would make one row.
@@ -167,10 +193,36 @@ std::vector<Category> untracked_classes(const TrackerConfig& config) {
   return out;
 }
 
+// Whether a results row belongs on the board: the one it names, or any whose every sequence
+// has a file in its folder.
+bool shows_results(const ResultsRow& r, const BoardInput& b) {
+  if (!r.dataset.empty()) return r.dataset == b.dataset && r.source == b.source;
+  return std::all_of(b.sequences.begin(), b.sequences.end(), [&](const Sequence& s) {
+    return std::filesystem::is_regular_file(std::filesystem::path(r.folder) / (s.name + ".txt"));
+  });
+}
+
+TrackerConfig results_config(const ResultsRow& r) {
+  return TrackerConfig(
+      {ConfigLayer{"--results " + r.name, {{"name", r.name}, {"results", r.folder}}}});
+}
+
+// Two rows of one name on a board would be indistinguishable.
+void check_unique_rows(const BoardInput& b) {
+  for (std::size_t i = 0; i < b.rows.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (b.rows[i].name == b.rows[j].name)
+        throw InputError("", "", "name",
+                         fmt::format("two rows of the {} / {} board are named {}; give the "
+                                     "trackers different names",
+                                     b.dataset, b.source, b.rows[i].name));
+}
+
 RunRequest request_of(const BoardInput& b) {
   std::vector<EvalSettings> settings;
   for (const NamedEvaluation& e : b.evaluations) settings.push_back(e.settings);
-  return RunRequest{b.configs, b.sequences, b.source, kTrackedClasses, std::move(settings)};
+  return RunRequest{b.configs,       b.sequences,         b.source,
+                    kTrackedClasses, std::move(settings), b.convention};
 }
 
 }  // namespace
@@ -228,7 +280,8 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
                                      {"zero_distance", e.settings.similarity.zero_distance},
                                      {"min_height", e.settings.min_height}});
     for (const std::string& source : sources) {
-      BoardInput b{dataset->name(), source, {}, {}, sequences_with(*loaded, source), named};
+      BoardInput b{dataset->name(),      source, {}, {}, sequences_with(*loaded, source), named,
+                   dataset->convention()};
       if (b.sequences.empty()) continue;
       nlohmann::ordered_json source_info{{"params", default_params(dataset->name(), source)},
                                          {"sequences", nlohmann::ordered_json::object()},
@@ -236,15 +289,21 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
       for (const Sequence& s : b.sequences) source_info["sequences"][s.name] = s.num_frames();
       for (const std::string& preset : plan.presets) {
         b.configs.push_back(preset_config(preset, dataset->name(), source));
-        b.rows.push_back({preset, std::nullopt, offline_tracker(b.configs.back())});
-        source_info["configurations"][preset] = b.configs.back().resolved();
+        b.rows.push_back({preset, std::nullopt, is_offline(b.configs.back())});
       }
       for (const TunedStudy& study : studies)
         if (shown_on(study, b.dataset, source)) {
           b.configs.push_back(study.config);
           b.rows.push_back({study.name, study.tuned_on, study.offline});
-          source_info["configurations"][study.name] = study.config.resolved();
         }
+      for (const ResultsRow& r : plan.results)
+        if (shows_results(r, b)) {
+          b.configs.push_back(results_config(r));
+          b.rows.push_back({r.name, std::nullopt, false});
+        }
+      check_unique_rows(b);
+      for (std::size_t c = 0; c < b.configs.size(); ++c)
+        source_info["configurations"][b.rows[c].name] = b.configs[c].resolved();
       info["sources"][source] = std::move(source_info);
       boards.push_back(std::move(b));
     }

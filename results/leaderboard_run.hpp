@@ -16,14 +16,29 @@
 
 namespace motbench {
 
+// `--results NAME=DIR[@DATASET/SOURCE]`: a row NAME read from DIR on the board of that dataset
+// and source, or without them on every board all of whose sequences have a file in DIR.
+struct ResultsRow {
+  std::string name, folder;
+  std::string dataset, source;  // both empty: every board the folder covers
+
+  // Parses the option's value; InputError naming `option` when it is not of that form.
+  static ResultsRow parse(const std::string& value, const std::string& option = "--results");
+};
+
 struct LeaderboardPlan {
   std::vector<std::string> datasets;  // "synthetic", "kitti", "vod" or KITTI-layout folders
-  std::vector<std::string> presets;   // tracker presets, in row order
+  // Tracker presets (catalogue names or .json files, external trackers too), in row order; a
+  // row is named as the preset is given (a file by its path).
+  std::vector<std::string> presets;
   std::string split = "val";
   std::string data_root;  // where kitti/ and vod/ are (find_data_root())
   // `motbench tune` output folders (results/leaderboard_study.hpp): each is a row
   // "tuned:<folder>" after the presets on the boards of its tuned_on dataset and detections.
   std::vector<std::string> tuned;
+  // Folders of results any tracker already wrote (FOLDER/SEQ.txt), each a row after the
+  // presets (and studies).
+  std::vector<ResultsRow> results;
 };
 
 // The detection sources a leaderboard uses for a dataset (synthetic: labels, lidar, radar;

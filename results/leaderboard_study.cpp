@@ -9,7 +9,7 @@
 #include "core/io/input_error.hpp"
 #include "core/io/json_document.hpp"
 #include "core/io/text_table.hpp"
-#include "trackers/tracker_factory.hpp"
+#include "trackers/sequence_tracking.hpp"
 
 namespace motbench {
 
@@ -67,10 +67,6 @@ TunedOn tuned_on_of(const std::string& file, const nlohmann::json& study) {
 
 }  // namespace
 
-bool offline_tracker(const TrackerConfig& config) {
-  return build_tracker(config).offline();
-}
-
 TunedStudy read_tuned_study(const std::string& folder) {
   std::error_code ec;
   if (!fs::is_directory(folder, ec))
@@ -87,7 +83,7 @@ TunedStudy read_tuned_study(const std::string& folder) {
   TrackerConfig config = load_tracker_config(tracker_file, "");
   // The configuration has the last word: a study that says "online" but filters its tracks
   // with later frames is still offline (and building the tracker checks the file now).
-  offline = offline || offline_tracker(config);
+  offline = offline || is_offline(config);
   return TunedStudy{folder, "tuned:" + base_name(folder), std::move(config), std::move(on),
                     offline};
 }

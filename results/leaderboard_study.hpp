@@ -24,9 +24,6 @@ struct TunedStudy {
 // "sequences": [string, ...]} with at least one sequence), or an "offline" that is not a boolean.
 TunedStudy read_tuned_study(const std::string& folder);
 
-// Whether a tracker's output depends on later frames (a class has an offline track filter).
-bool offline_tracker(const TrackerConfig& config);
-
 // Whether the study's row belongs on the board of (dataset, source).
 bool shown_on(const TunedStudy& study, const std::string& dataset, const std::string& source);
 

@@ -3,6 +3,10 @@
 # each executable links only the library part it tests (see motbench_test_links below).
 include(GoogleTest)
 file(GLOB_RECURSE all_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# tests/programs holds programs the tests run (not test suites), one executable per file.
+list(FILTER all_test_sources EXCLUDE REGEX "/programs/")
+add_executable(motbench-test-external-tracker programs/external_tracker.cpp)
+target_link_libraries(motbench-test-external-tracker PRIVATE motbench::trackers motbench_warnings)
 set(test_dirs "")
 foreach(src ${all_test_sources})
   get_filename_component(d ${src} DIRECTORY)
@@ -23,7 +27,9 @@ foreach(dir ${test_dirs})
   target_link_libraries(test_${suite} PRIVATE ${lib} motbench::core_io GTest::gtest GTest::gtest_main motbench_warnings)
   target_include_directories(test_${suite} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_${suite} PRIVATE
-    MOTBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTBENCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    MOTBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTBENCH_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    MOTBENCH_EXTERNAL_TRACKER="$<TARGET_FILE:motbench-test-external-tracker>")
+  add_dependencies(test_${suite} motbench-test-external-tracker)
   gtest_discover_tests(test_${suite} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${suite}."
     PROPERTIES ENVIRONMENT "MOTBENCH_EXE=$<TARGET_FILE:motbench>")
 endforeach()

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <set>
+#include <tuple>
+
 #include "core/data/frame_order.hpp"
 #include "core/data/ground_truth_file.hpp"
 #include "core/io/input_error.hpp"
@@ -10,7 +13,7 @@
 namespace motbench {
 
 std::string format_tracking_results(const PerFrame<TrackedObject>& frames,
-                                    FileConvention convention) {
+                                    FileConvention convention, NumberFormat format) {
   std::string out;
   for (std::size_t f = 0; f < frames.size(); ++f) {
     for (const TrackedObject& o : frames[f]) {
@@ -22,7 +25,7 @@ std::string format_tracking_results(const PerFrame<TrackedObject>& frames,
       r.image_box = image_box_or_unknown(o.image_box);
       set_box(r, o.box, convention);
       r.score = o.score;
-      out += format_kitti_tracking_row(r);
+      out += format_kitti_tracking_row(r, format);
     }
   }
   return out;
@@ -33,15 +36,16 @@ void write_tracking_results_file(const std::string& path, const PerFrame<Tracked
   write_file_atomically(path, format_tracking_results(frames, convention));
 }
 
-PerFrame<Detection> parse_tracking_results_as_detections(const std::string& path,
-                                                         std::string_view content,
-                                                         std::size_t num_frames,
-                                                         FileConvention convention) {
+namespace {
+
+// Every row of a results file, checked, with its category and box in the tracking frame.
+template <class Visit>
+void visit_results_rows(const std::string& path, std::string_view content, std::size_t num_frames,
+                        FileConvention convention, Visit visit) {
   KittiTrackingReadOptions options;
   options.require_score = true;
   options.require_sorted_frames = true;
   const std::vector<KittiTrackingRow> rows = parse_kitti_tracking(path, content, options);
-  PerFrame<Detection> frames(num_frames);
   long previous = -1;
   for (const KittiTrackingRow& r : rows) {
     const std::string line = std::to_string(r.line);
@@ -53,14 +57,52 @@ PerFrame<Detection> parse_tracking_results_as_detections(const std::string& path
       throw InputError(path, line, "type",
                        fmt::format("unknown class '{}' for the {} convention", r.type,
                                    convention_name(convention)));
-    Detection d;
-    d.category = *category;
-    d.box = box_of(r, convention);
-    d.score = *r.score;
-    d.image_box = known_image_box(r.image_box);
-    d.alpha = r.alpha;
-    frames[static_cast<std::size_t>(r.frame)].push_back(d);
+    visit(r, *category, box_of(r, convention));
   }
+}
+
+}  // namespace
+
+PerFrame<Detection> parse_tracking_results_as_detections(const std::string& path,
+                                                         std::string_view content,
+                                                         std::size_t num_frames,
+                                                         FileConvention convention) {
+  PerFrame<Detection> frames(num_frames);
+  visit_results_rows(path, content, num_frames, convention,
+                     [&](const KittiTrackingRow& r, Category category, const Box& box) {
+                       Detection d;
+                       d.category = category;
+                       d.box = box;
+                       d.score = *r.score;
+                       d.image_box = known_image_box(r.image_box);
+                       d.alpha = r.alpha;
+                       frames[static_cast<std::size_t>(r.frame)].push_back(d);
+                     });
+  return frames;
+}
+
+PerFrame<TrackedObject> read_tracking_results(const std::string& path, std::size_t num_frames,
+                                              FileConvention convention) {
+  PerFrame<TrackedObject> frames(num_frames);
+  std::set<std::tuple<int, Category, int>> seen;  // frame, class, id
+  visit_results_rows(path, read_text_file(path), num_frames, convention,
+                     [&](const KittiTrackingRow& r, Category category, const Box& box) {
+                       const std::string line = std::to_string(r.line);
+                       if (r.track_id < 0)
+                         throw InputError(path, line, "id", "a track id must be 0 or more");
+                       if (!seen.emplace(r.frame, category, r.track_id).second)
+                         throw InputError(path, line, "id",
+                                          fmt::format("track id {} occurs twice in frame {}",
+                                                      r.track_id, r.frame));
+                       TrackedObject o;
+                       o.track_id = r.track_id;
+                       o.category = category;
+                       o.box = box;
+                       o.score = *r.score;
+                       o.image_box = known_image_box(r.image_box);
+                       o.alpha = r.alpha;
+                       frames[static_cast<std::size_t>(r.frame)].push_back(o);
+                     });
   return frames;
 }
 

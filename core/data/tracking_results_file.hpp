@@ -16,7 +16,8 @@ namespace motbench {
 // occlusion 0, the object's alpha, its 2D box carried from the matched detection (or -1 -1 -1
 // -1), the 3D box in the convention, score last.
 std::string format_tracking_results(const PerFrame<TrackedObject>& frames,
-                                    FileConvention convention);
+                                    FileConvention convention,
+                                    NumberFormat format = NumberFormat::Fixed6);
 void write_tracking_results_file(const std::string& path, const PerFrame<TrackedObject>& frames,
                                  FileConvention convention);
 
@@ -24,6 +25,11 @@ void write_tracking_results_file(const std::string& path, const PerFrame<Tracked
 // id is dropped, an image box of -1 is "unknown". Throws InputError naming file, line and
 // field: not 18 columns, bad numbers, size <= 0, unknown class, frames out of order or beyond
 // `num_frames`.
+// A tracker's results file read back as tracked objects, with the same checks, and also: a
+// track id below 0, or one id twice in a frame for one class, is an error.
+PerFrame<TrackedObject> read_tracking_results(const std::string& path, std::size_t num_frames,
+                                              FileConvention convention);
+
 PerFrame<Detection> read_tracking_results_as_detections(const std::string& path,
                                                         std::size_t num_frames,
                                                         FileConvention convention);

@@ -78,7 +78,8 @@ TEST(TrackAndEvaluate, OneClassAloneEqualsTheMultiClassTracker) {
   const SequenceView view{seq.name, seq.ground_truth, tracks};
   for (Category cls : run.settings.classes) {
     const std::vector<EvalSettings> both{run.settings, run.iou};
-    const auto alone = track_and_evaluate(run.configs[0], seq, "radar", cls, both);
+    const auto alone =
+        track_and_evaluate(run.configs[0], seq, "radar", cls, both, FileConvention::KittiCamera);
     ASSERT_EQ(alone.size(), 2u);
     for (std::size_t e = 0; e < 2; ++e) {
       const ClassMetrics together = evaluate_sequence_class(view, cls, both[e]);

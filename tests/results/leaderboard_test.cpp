@@ -36,7 +36,7 @@ struct BoardRun {
 };
 
 BoardRun run_synthetic(int threads) {
-  LeaderboardPlan plan{{"synthetic"}, kPresets, "val", "", {}};
+  LeaderboardPlan plan{{"synthetic"}, kPresets, "val", "", {}, {}};
   BoardRun r;
   auto board = run_leaderboard(plan, RunControl{threads, nullptr, {}}, {}, r.info);
   EXPECT_TRUE(board.has_value());
@@ -194,7 +194,7 @@ TEST(Leaderboard, WrittenFilesAndWellFormedHtmlWithEveryTable) {
 }
 
 TEST(Leaderboard, AnUnknownPresetIsAnInputError) {
-  LeaderboardPlan plan{{"synthetic"}, {"no-such-preset"}, "val", "", {}};
+  LeaderboardPlan plan{{"synthetic"}, {"no-such-preset"}, "val", "", {}, {}};
   nlohmann::ordered_json info;
   EXPECT_THROW(run_leaderboard(plan, {}, {}, info), InputError);
 }

@@ -18,6 +18,7 @@
 #include "results/leaderboard_run.hpp"
 #include "results/leaderboard_study.hpp"
 #include "trackers/config/tracker_config.hpp"
+#include "trackers/sequence_tracking.hpp"
 
 namespace motbench {
 namespace {
@@ -61,7 +62,7 @@ struct BoardRun {
 };
 
 BoardRun run_board(const std::vector<std::string>& presets, const std::vector<std::string>& tuned) {
-  const LeaderboardPlan plan{{"synthetic"}, presets, "val", "", tuned};
+  const LeaderboardPlan plan{{"synthetic"}, presets, "val", "", tuned, {}};
   BoardRun r;
   auto board = run_leaderboard(plan, RunControl{2, nullptr, {}}, {}, r.info);
   EXPECT_TRUE(board.has_value());
@@ -393,7 +394,7 @@ TEST(TunedRows, TheBestPresetIsTheFirstRankedPresetRowWithTheHighestHota) {
 TEST(TunedRows, AStudyTunedOnAShownSequenceIsRefusedBeforeTracking) {
   const fs::path dir =
       write_study("leaky", tuned_ab3dmot(), study_json("lidar", {"0003", "0009", "0011"}, false));
-  const LeaderboardPlan plan{{"synthetic"}, {"ab3dmot"}, "val", "", {dir.string()}};
+  const LeaderboardPlan plan{{"synthetic"}, {"ab3dmot"}, "val", "", {dir.string()}, {}};
   bool started = false;
   LeaderboardProgress progress;
   progress.start = [&](const std::string&, std::size_t) { started = true; };
@@ -491,7 +492,7 @@ TEST(TunedRows, AnOfflineTrackFilterMakesAStudyOfflineWhateverStudyJsonSays) {
   const TunedStudy study = read_tuned_study(dir.string() + "/");
   EXPECT_EQ(study.name, "tuned:filtered");
   EXPECT_TRUE(study.offline);
-  EXPECT_FALSE(offline_tracker(load_tracker_config("ab3dmot", "vod-smurf")));
+  EXPECT_FALSE(is_offline(load_tracker_config("ab3dmot", "vod-smurf")));
 }
 
 // The error's file, JSON path and field.
@@ -554,7 +555,7 @@ TEST(TunedRows, ABadStudyFolderIsAnInputErrorNamingFileAndField) {
   const fs::path b = write_study("b/same", tracker, good);
   nlohmann::ordered_json info;
   try {
-    run_leaderboard({{"synthetic"}, {"ab3dmot"}, "val", "", {a.string(), b.string()}}, {}, {},
+    run_leaderboard({{"synthetic"}, {"ab3dmot"}, "val", "", {a.string(), b.string()}, {}}, {}, {},
                     info);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {

@@ -30,6 +30,11 @@ inline std::string motbench_exe() {
   return std::string(MOTBENCH_BINARY_DIR) + "/cli/motbench";
 }
 
+// The test suite's own external tracker program (tests/programs/external_tracker.cpp).
+inline std::string external_tracker_exe() {
+  return MOTBENCH_EXTERNAL_TRACKER;
+}
+
 }  // namespace motbench::test
 
 #define MOTBENCH_REQUIRE_DIR(path)                                                 \

@@ -59,6 +59,10 @@ ConfigLayer parse_layer(const std::string& origin, std::string_view text) {
 }  // namespace
 
 TrackerConfig::TrackerConfig(std::vector<ConfigLayer> layers) : layers_(std::move(layers)) {
+  if (!layers_.empty() && ExternalTracker::defines(layers_.front().value)) {
+    resolve_external();
+    return;
+  }
   json base = json::object();
   json classes = json::object();
   resolved_ = json::object();
@@ -90,11 +94,28 @@ TrackerConfig::TrackerConfig(std::vector<ConfigLayer> layers) : layers_(std::mov
                      "the configuration tracks no class");
 }
 
+void TrackerConfig::resolve_external() {
+  json definition = json::object();
+  for (const ConfigLayer& layer : layers_) {
+    if (!layer.value.is_object())
+      throw InputError(layer.origin, "/", "", "a tracker configuration must be a JSON object");
+    if (layer.value.contains("pipeline"))
+      throw InputError(
+          layer.origin, "/pipeline", "pipeline",
+          "an external tracker (" + layers_.front().origin + ") takes no built-in pipeline");
+    definition.merge_patch(layer.value);
+  }
+  external_ = std::make_shared<const ExternalTracker>(
+      ExternalTracker::parse(definition, layers_.front().origin));
+  resolved_ = external_->to_json();
+}
+
 std::string TrackerConfig::name() const {
   return resolved_.at("name").get<std::string>();
 }
 
 std::vector<Category> TrackerConfig::classes() const {
+  if (external_) return external_->classes;
   std::vector<Category> out;
   for (Category c : kTrackedCategories)
     if (resolved_["classes"].contains(std::string(category_name(c)))) out.push_back(c);
@@ -102,6 +123,9 @@ std::vector<Category> TrackerConfig::classes() const {
 }
 
 ConfigNode TrackerConfig::class_node(Category c) const {
+  if (external_)
+    throw InputError(origin_of("/command"), "/command", "command",
+                     "external tracker " + external_->name + " has no built-in pipeline");
   const std::string name(category_name(c));
   return ConfigNode(resolved_.at("classes").at(name), "/classes/" + name, this);
 }

@@ -10,7 +10,12 @@
 // {"name", "description", "classes": {<class>: <full pipeline>}} — itself a valid layer, and
 // what `motbench track --print-config` shows. Errors name the layer that set a value and the
 // path in the resolved form ("/classes/car/life/min_hits").
+//
+// A first layer with a "command" defines an external tracker instead
+// (trackers/external/external_tracker.hpp): later layers are merge-patched onto its definition
+// (a "pipeline" is refused), and the resolved form is the definition with every field set.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +23,7 @@
 
 #include "core/data/category.hpp"
 #include "trackers/config/config_node.hpp"
+#include "trackers/external/external_tracker.hpp"
 
 namespace motbench {
 
@@ -36,14 +42,20 @@ class TrackerConfig : public ConfigOrigins {
   std::string name() const;
   // Tracked classes in the fixed order car, pedestrian, cyclist.
   std::vector<Category> classes() const;
-  // The pipeline of one class; its errors name the layer and the resolved path.
+  // The pipeline of one class; its errors name the layer and the resolved path. InputError
+  // for an external tracker, which has none.
   ConfigNode class_node(Category c) const;
+  // The external tracker this configuration defines, or null for built-in pipelines.
+  const ExternalTracker* external() const { return external_.get(); }
 
   std::string origin_of(const std::string& path) const override;
 
  private:
+  void resolve_external();
+
   std::vector<ConfigLayer> layers_;
   nlohmann::json resolved_;
+  std::shared_ptr<const ExternalTracker> external_;
 };
 
 // A layer read from a JSON file; InputError when unreadable or not JSON.
