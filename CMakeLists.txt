@@ -54,6 +54,10 @@ if(MOTBENCH_FUZZ)
   target_link_options(motbench_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Installed headers keep their source-tree paths below include/motbench/
+# (cmake/MotbenchLibrary.cmake).
+include(GNUInstallDirs)
+set(MOTBENCH_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/motbench)
 include(cmake/MotbenchLibrary.cmake)
 include(cmake/EmbedJsonFiles.cmake)
 
@@ -72,3 +76,6 @@ endif()
 if(MOTBENCH_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# cmake --install: executables, libraries, public headers and the CMake package.
+include(cmake/MotbenchInstall.cmake)

@@ -1,4 +1,7 @@
-motbench_library(optim motbench::trackers NLopt::nlopt_cxx TBB::tbb)
+# Internal: the embedded pipeline catalogues (reached through pipeline_space.hpp) and the
+# study's own optimiser plumbing (reached through study.hpp by algorithm name).
+motbench_library(optim motbench::trackers NLopt::nlopt_cxx TBB::tbb INTERNAL_HEADERS
+  default_pipeline_space.hpp search_algorithm.hpp sobol_sequence.hpp)
 
 # The default parameter spaces are compiled in (optim/default_space.hpp).
 motbench_embed_json_files(motbench_optim ROOT ${CMAKE_CURRENT_SOURCE_DIR}/spaces
