@@ -3,11 +3,77 @@
 
 #include <cstdio>
 #include <exception>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
 
+#include "cli/build_commit.hpp"
 #include "cli/commands.hpp"
 #include "cli/huge_page_heap.hpp"
 #include "core/io/input_error.hpp"
 #include "core/version.hpp"
+
+namespace {
+
+// Each command with the one line `motbench --help` lists for it, as git and cargo do; the
+// command's own description (its paragraph) stays in `motbench COMMAND --help`.
+struct Command {
+  void (*add)(CLI::App&);
+  const char* summary;
+};
+
+constexpr Command kCommands[] = {
+    {motbench::cli::add_data_command, "Describe a dataset: splits, sequences, objects, detections"},
+    {motbench::cli::add_simulate_command,
+     "Write synthetic scenes (or real labels) with simulated detections in KITTI layout"},
+    {motbench::cli::add_sensor_fit_command,
+     "Estimate a sensor model from real detections against ground truth"},
+    {motbench::cli::add_track_command,
+     "Track a dataset's detections with a tracker configuration, write KITTI results"},
+    {motbench::cli::add_eval_command,
+     "Evaluate KITTI tracking results: TrackEval's HOTA, CLEAR and Identity per class"},
+    {motbench::cli::add_leaderboard_command,
+     "Track and evaluate every preset on every dataset: per-class HOTA leaderboards"},
+    {motbench::cli::add_tune_command,
+     "Tune a tracker per class and score it on held-out sequences"},
+    {motbench::cli::add_bench_command, "Run the latency benchmarks and the regression gate"},
+};
+
+// Lists a subcommand by its summary when it has one, else by its description.
+class SummaryFormatter : public CLI::Formatter {
+ public:
+  static constexpr std::size_t kSummaryColumn = 16;  // the longest name, "leaderboard", and space
+  std::map<std::string, std::string> summaries;
+
+  std::string make_subcommand(const CLI::App* sub) const override {
+    const auto it = summaries.find(sub->get_name());
+    if (it == summaries.end()) return CLI::Formatter::make_subcommand(sub);
+    std::stringstream out;
+    CLI::detail::format_help(out, sub->get_display_name(true), it->second, kSummaryColumn);
+    return out.str();
+  }
+};
+
+std::string version_text() {
+  return fmt::format("motbench {} (commit {})", motbench::kVersion, motbench::cli::build_commit());
+}
+
+void add_commands(CLI::App& app) {
+  auto formatter = std::make_shared<SummaryFormatter>();
+  formatter->label("SUBCOMMAND", "COMMAND");
+  app.formatter(formatter);
+  for (const Command& c : kCommands) {
+    c.add(app);
+    CLI::App* command = app.get_subcommands({}).back();
+    command->group("Commands");
+    formatter->summaries[command->get_name()] = c.summary;
+  }
+  // Set after the commands are added: a subcommand inherits its parent's footer.
+  app.footer("'motbench COMMAND --help' describes a command and its options.");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   motbench::cli::use_huge_pages_for_heap();
@@ -15,16 +81,9 @@ int main(int argc, char** argv) {
       "motbench: 3D multi-object tracking by detection on imaging radar and lidar.\n"
       "Tunes trackers, produces per-class HOTA leaderboards, tracks latency.",
       "motbench"};
-  app.set_version_flag("--version", motbench::kVersion);
+  app.set_version_flag("--version", version_text());
   app.require_subcommand(1);
-  motbench::cli::add_data_command(app);
-  motbench::cli::add_simulate_command(app);
-  motbench::cli::add_sensor_fit_command(app);
-  motbench::cli::add_track_command(app);
-  motbench::cli::add_eval_command(app);
-  motbench::cli::add_leaderboard_command(app);
-  motbench::cli::add_tune_command(app);
-  motbench::cli::add_bench_command(app);
+  add_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

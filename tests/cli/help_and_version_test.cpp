@@ -1,0 +1,123 @@
+// `motbench --help` lists every command with one line (the paragraphs stay in COMMAND --help);
+// `motbench --version` names the version and the commit of the sources, which
+// cmake/write_build_commit.cmake asks of git ("unknown" outside a checkout).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/version.hpp"
+#include "run_motbench.hpp"
+
+namespace motbench {
+namespace {
+
+namespace fs = std::filesystem;
+using test::run_motbench;
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// The lines after "Commands:" up to the next empty line.
+std::vector<std::string> command_lines(const std::string& help) {
+  std::istringstream in(help);
+  std::vector<std::string> lines;
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line == "Commands:") {
+      inside = true;
+    } else if (inside) {
+      if (line.empty()) break;
+      lines.push_back(line);
+    }
+  }
+  return lines;
+}
+
+// Standard output of a shell command, without the final newline.
+std::string output_of(const std::string& command) {
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(::popen(command.c_str(), "r"), ::pclose);
+  std::string out;
+  char buffer[256];
+  while (pipe && std::fgets(buffer, sizeof buffer, pipe.get())) out += buffer;
+  while (!out.empty() && out.back() == '\n') out.pop_back();
+  return out;
+}
+
+TEST(Help, ListsEveryCommandOnOneLine) {
+  const auto r = run_motbench("--help");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<std::string> lines = command_lines(r.out);
+  const std::vector<std::string> names = {"data", "simulate",    "sensor-fit", "track",
+                                          "eval", "leaderboard", "tune",       "bench"};
+  ASSERT_EQ(lines.size(), names.size()) << r.out;
+  const std::regex entry(R"(  ([a-z-]+) +([A-Z].{10,}[a-z]))");
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(lines[i], m, entry)) << lines[i];
+    EXPECT_EQ(m[1].str(), names[i]);
+    EXPECT_LE(lines[i].size(), 100u) << lines[i];
+    EXPECT_EQ(lines[i].find(m[2].str()), 16u) << "summaries start in one column: " << lines[i];
+  }
+  EXPECT_TRUE(has(r.out, "Usage: motbench [OPTIONS] COMMAND")) << r.out;
+  EXPECT_TRUE(has(r.out, "'motbench COMMAND --help' describes a command and its options."));
+  // The paragraphs are not in the list.
+  EXPECT_FALSE(has(r.out, "Example:")) << r.out;
+  EXPECT_FALSE(has(r.out, "The configuration is layered")) << r.out;
+}
+
+TEST(Help, CommandHelpKeepsItsParagraph) {
+  const auto track = run_motbench("track --help");
+  ASSERT_EQ(track.exit_code, 0) << track.err;
+  EXPECT_TRUE(has(track.out, "The configuration is layered: the preset, then")) << track.out;
+  EXPECT_TRUE(has(track.out, "Example: motbench track --dataset kitti")) << track.out;
+  EXPECT_TRUE(has(track.out, "Usage: motbench track [OPTIONS]")) << track.out;
+  const auto tune = run_motbench("tune --help");
+  ASSERT_EQ(tune.exit_code, 0) << tune.err;
+  EXPECT_TRUE(has(tune.out, "held-out split")) << tune.out;
+  EXPECT_TRUE(has(tune.out, "--budget")) << tune.out;
+}
+
+TEST(Version, NamesTheVersionAndTheCommit) {
+  const auto r = run_motbench("--version");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::regex line(R"(motbench (\S+) \(commit (\S+)\)\n)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_match(r.out, m, line)) << r.out;
+  EXPECT_EQ(m[1].str(), kVersion);
+  EXPECT_TRUE(std::regex_match(m[1].str(), std::regex(R"(\d+\.\d+\.\d+)"))) << m[1];
+  const std::string source = MOTBENCH_SOURCE_DIR;
+  if (!fs::exists(source + "/.git")) {
+    EXPECT_EQ(m[2].str(), "unknown");
+    return;
+  }
+  // git's own answer, without --dirty: the working tree may have changed since the build.
+  const std::string described = output_of("git -C '" + source + "' describe --always");
+  ASSERT_FALSE(described.empty());
+  EXPECT_EQ(m[2].str().substr(0, described.size()), described) << r.out;
+  const std::string rest = m[2].str().substr(described.size());
+  EXPECT_TRUE(rest.empty() || rest == "-dirty") << r.out;
+}
+
+// The commit script itself: outside a git checkout (a release tarball) the commit is "unknown".
+TEST(Version, CommitOfSourcesWithoutGitIsUnknown) {
+  const fs::path dir = test::fresh_dir("version_without_git");
+  fs::create_directories(dir / "sources");
+  const fs::path out = dir / "build_commit.cpp";
+  const std::string command = "cmake -DSOURCE_DIR='" + (dir / "sources").string() + "' -DOUT='" +
+                              out.string() + "' -P '" + MOTBENCH_SOURCE_DIR +
+                              "/cmake/write_build_commit.cmake'";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const std::string generated = test::read_whole_file(out);
+  EXPECT_TRUE(has(generated, "build_commit() { return \"unknown\"; }")) << generated;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace motbench
