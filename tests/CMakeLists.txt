@@ -9,6 +9,12 @@ add_executable(motbench-test-external-tracker programs/external_tracker.cpp)
 target_link_libraries(motbench-test-external-tracker PRIVATE motbench::trackers motbench_warnings)
 set(test_dirs "")
 foreach(src ${all_test_sources})
+  # tests/downstream is a project of its own, built against the installed package
+  # (ci/install-check).
+  file(RELATIVE_PATH rel_src ${CMAKE_CURRENT_SOURCE_DIR} ${src})
+  if(rel_src MATCHES "^downstream/")
+    continue()
+  endif()
   get_filename_component(d ${src} DIRECTORY)
   list(APPEND test_dirs ${d})
 endforeach()
