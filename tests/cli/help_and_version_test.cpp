@@ -18,11 +18,8 @@ namespace motbench {
 namespace {
 
 namespace fs = std::filesystem;
+using test::contains;
 using test::run_motbench;
-
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 // The lines after "Commands:" up to the next empty line.
 std::vector<std::string> command_lines(const std::string& help) {
@@ -65,23 +62,23 @@ TEST(Help, ListsEveryCommandOnOneLine) {
     EXPECT_LE(lines[i].size(), 100u) << lines[i];
     EXPECT_EQ(lines[i].find(m[2].str()), 16u) << "summaries start in one column: " << lines[i];
   }
-  EXPECT_TRUE(has(r.out, "Usage: motbench [OPTIONS] COMMAND")) << r.out;
-  EXPECT_TRUE(has(r.out, "'motbench COMMAND --help' describes a command and its options."));
+  EXPECT_TRUE(contains(r.out, "Usage: motbench [OPTIONS] COMMAND")) << r.out;
+  EXPECT_TRUE(contains(r.out, "'motbench COMMAND --help' describes a command and its options."));
   // The paragraphs are not in the list.
-  EXPECT_FALSE(has(r.out, "Example:")) << r.out;
-  EXPECT_FALSE(has(r.out, "The configuration is layered")) << r.out;
+  EXPECT_FALSE(contains(r.out, "Example:")) << r.out;
+  EXPECT_FALSE(contains(r.out, "The configuration is layered")) << r.out;
 }
 
 TEST(Help, CommandHelpKeepsItsParagraph) {
   const auto track = run_motbench("track --help");
   ASSERT_EQ(track.exit_code, 0) << track.err;
-  EXPECT_TRUE(has(track.out, "The configuration is layered: the preset, then")) << track.out;
-  EXPECT_TRUE(has(track.out, "Example: motbench track --dataset kitti")) << track.out;
-  EXPECT_TRUE(has(track.out, "Usage: motbench track [OPTIONS]")) << track.out;
+  EXPECT_TRUE(contains(track.out, "The configuration is layered: the preset, then")) << track.out;
+  EXPECT_TRUE(contains(track.out, "Example: motbench track --dataset kitti")) << track.out;
+  EXPECT_TRUE(contains(track.out, "Usage: motbench track [OPTIONS]")) << track.out;
   const auto tune = run_motbench("tune --help");
   ASSERT_EQ(tune.exit_code, 0) << tune.err;
-  EXPECT_TRUE(has(tune.out, "held-out split")) << tune.out;
-  EXPECT_TRUE(has(tune.out, "--budget")) << tune.out;
+  EXPECT_TRUE(contains(tune.out, "held-out split")) << tune.out;
+  EXPECT_TRUE(contains(tune.out, "--budget")) << tune.out;
 }
 
 TEST(Version, NamesTheVersionAndTheCommit) {
@@ -115,7 +112,7 @@ TEST(Version, CommitOfSourcesWithoutGitIsUnknown) {
                               "/cmake/write_build_commit.cmake'";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   const std::string generated = test::read_whole_file(out);
-  EXPECT_TRUE(has(generated, "build_commit() { return \"unknown\"; }")) << generated;
+  EXPECT_TRUE(contains(generated, "build_commit() { return \"unknown\"; }")) << generated;
   fs::remove_all(dir);
 }
 

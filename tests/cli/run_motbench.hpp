@@ -45,6 +45,11 @@ inline CommandResult run_motbench(const std::string& arguments) {
   return r;
 }
 
+// Whether `text` (a command's output) holds `part`.
+inline bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
 // A fresh, empty temporary folder for one test.
 inline std::filesystem::path fresh_dir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /
