@@ -49,8 +49,10 @@ std::vector<Category> parse_classes(const std::string& list) {
   return out;
 }
 
-// Ground truth folder, sequences and default protocol of `--dataset NAME|DIR --split S`.
-void resolve_dataset(const EvalOptions& o, EvalInputs& in, std::string& protocol) {
+// Ground truth folder, sequences and default protocol of `--dataset NAME|DIR --split S`; returns
+// the convention its files are written in (a folder `simulate --from vod` wrote is in the KITTI
+// camera frame with KITTI type names, though evaluated under the vod protocol's rules).
+FileConvention resolve_dataset(const EvalOptions& o, EvalInputs& in, std::string& protocol) {
   if (o.dataset == "synthetic")
     throw UsageError(
         "--dataset synthetic has no label files; export it first ('motbench simulate')");
@@ -67,6 +69,7 @@ void resolve_dataset(const EvalOptions& o, EvalInputs& in, std::string& protocol
     in.sequences = std::move(entries);
   }
   if (protocol.empty()) protocol = dataset->protocol();
+  return dataset->convention();
 }
 
 EvalSettings settings_of(const EvalOptions& o, const std::string& protocol_name) {
@@ -165,12 +168,14 @@ void run(const EvalOptions& o) {
   in.tracks_dir = o.tracker_dir;
   if (!o.seqmap.empty()) in.seqmap = o.seqmap;
   std::string protocol = o.evaluation.protocol;
-  if (!o.dataset.empty()) resolve_dataset(o, in, protocol);
+  std::optional<FileConvention> files;
+  if (!o.dataset.empty()) files = resolve_dataset(o, in, protocol);
   if (in.gt_dir.empty()) throw UsageError("give the ground truth: --gt DIR or --dataset NAME|DIR");
   if (!fs::is_directory(o.tracker_dir))
     throw InputError(o.tracker_dir, "", "--tracker", "not a folder");
   if (protocol.empty()) protocol = "kitti";
-  const EvalSettings settings = settings_of(o, protocol);
+  EvalSettings settings = settings_of(o, protocol);
+  if (files) settings.protocol.convention = *files;
 
   const FileEvaluation result = evaluate_files(in, settings);
   nlohmann::ordered_json inputs = {{"gt", in.gt_dir}, {"tracker", in.tracks_dir}};

@@ -216,6 +216,55 @@ TEST(SensorFitCommand, FitsSmurfAndTheModelDrivesSimulate) {
   fs::remove_all(dir);
 }
 
+// An exported folder evaluates from its files as the leaderboard evaluates it in memory: the
+// files are in the KITTI camera frame (with Misc for View-of-Delft's ignored classes) though the
+// folder's protocol is vod, and eval reads them in the folder's convention.
+void expect_files_evaluate_as_in_memory(const fs::path& dir) {
+  const auto t = run_motbench("track --dataset " + dir.string() +
+                              " --detections radar --preset ab3dmot --params vod-smurf --split val "
+                              "--out " +
+                              (dir / "tracks").string());
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  const auto e = run_motbench("eval --dataset " + dir.string() + " --split val --tracker " +
+                              (dir / "tracks").string() + " --out " + (dir / "eval.json").string());
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const auto lb = run_motbench("leaderboard --datasets " + dir.string() +
+                               " --presets ab3dmot --out " + (dir / "lb").string());
+  ASSERT_EQ(lb.exit_code, 0) << lb.err;
+  const nlohmann::json eval = nlohmann::json::parse(read_whole_file(dir / "eval.json"));
+  const nlohmann::json board = nlohmann::json::parse(read_whole_file(dir / "lb/leaderboard.json"));
+  std::size_t compared = 0;
+  for (const auto& b : board["boards"])
+    if (b["source"] == "radar")
+      for (const char* cls : {"car", "pedestrian", "cyclist"}) {
+        const double in_memory = b["rows"][0]["classes"][cls]["HOTA"].get<double>();
+        EXPECT_GT(in_memory, 0.02) << cls;
+        EXPECT_NEAR(eval["classes"][cls]["HOTA"].get<double>(), in_memory, 1e-6) << cls;
+        ++compared;
+      }
+  EXPECT_EQ(compared, 3u);
+}
+
+TEST(SimulateCommand, AnExportEvaluatesFromItsFilesAsInMemory) {
+  const fs::path dir = test::fresh_dir("simulate_eval");
+  ASSERT_EQ(run_motbench("simulate --sensor radar --sequences 3 --frames 60 --objects 40 --out " +
+                         dir.string())
+                .exit_code,
+            0);
+  expect_files_evaluate_as_in_memory(dir);
+  fs::remove_all(dir);
+}
+
+TEST(SimulateCommand, AViewOfDelftExportEvaluatesFromItsFiles) {
+  MOTBENCH_REQUIRE_DIR(test::data_dir() + "/vod");
+  const fs::path dir = test::fresh_dir("simulate_vod_eval");
+  const auto r = run_motbench("simulate --from vod --split val --sensor radar --data " +
+                              test::data_dir() + " --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_files_evaluate_as_in_memory(dir);  // Misc rows used to stop eval (issue 17)
+  fs::remove_all(dir);
+}
+
 TEST(SimulateCommand, HelpDocumentsEveryOption) {
   const auto r = run_motbench("simulate --help");
   EXPECT_EQ(r.exit_code, 0);
