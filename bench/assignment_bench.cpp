@@ -5,6 +5,9 @@
 // components. Costs are seeded, so every run solves the same problems.
 #include <benchmark/benchmark.h>
 
+#include "bench/counted_iterations.hpp"
+#include "bench/measured_loop.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <numeric>
@@ -67,7 +70,7 @@ void BM_LinearAssignment(benchmark::State& state, bool gated) {
   const CostProblem p = make_problem(static_cast<int>(state.range(0)), gated);
   AssignmentWorkspace ws;
   std::vector<int> row_to_col;
-  for (auto _ : state) {
+  for (auto _ : bench::measured(state)) {
     benchmark::DoNotOptimize(solve_linear_assignment(p.matrix, p.n, p.n, row_to_col, ws));
     benchmark::ClobberMemory();
   }
@@ -79,7 +82,7 @@ void BM_GatedAssignment(benchmark::State& state, bool gated) {
   const CostProblem p = make_problem(static_cast<int>(state.range(0)), gated);
   AssignmentWorkspace ws;
   std::vector<int> row_to_col;
-  for (auto _ : state) {
+  for (auto _ : bench::measured(state)) {
     solve_gated_assignment(p.pairs, p.n, p.n, 1.0, row_to_col, ws);
     benchmark::DoNotOptimize(row_to_col.data());
     benchmark::ClobberMemory();
@@ -98,7 +101,7 @@ void run_assigner(benchmark::State& state, bool gated, MakeAssigner make) {
   const AssociationProblem problem{tracks, detections, pairs, 1.0};
   auto assigner = make();
   std::vector<Match> matches;
-  for (auto _ : state) {
+  for (auto _ : bench::measured(state)) {
     assigner->assign(problem, matches);
     benchmark::DoNotOptimize(matches.data());
     benchmark::ClobberMemory();
@@ -120,22 +123,26 @@ void BM_DetectionOrderGreedyAssigner(benchmark::State& state, bool gated) {
   run_assigner(state, gated, [] { return std::make_unique<GreedyAssigner>(true); });
 }
 
-#define MOTBENCH_ASSIGNMENT_BENCHMARK(fn) \
-  BENCHMARK_CAPTURE(fn, dense, false)     \
-      ->RangeMultiplier(4)                \
-      ->Range(4, 1024)                    \
-      ->Unit(benchmark::kMicrosecond);    \
-  BENCHMARK_CAPTURE(fn, gated, true)      \
-      ->RangeMultiplier(4)                \
-      ->Range(4, 1024)                    \
-      ->Unit(benchmark::kMicrosecond)
+// `counted`: the iterations of an instruction count (bench/counted_iterations.hpp). The
+// Hungarian's are many so that the gate's self-test can add work to it in steps of 0.5 %.
+#define MOTBENCH_ASSIGNMENT_BENCHMARK(fn, counted_iterations) \
+  BENCHMARK_CAPTURE(fn, dense, false)                         \
+      ->RangeMultiplier(4)                                    \
+      ->Range(4, 1024)                                        \
+      ->Unit(benchmark::kMicrosecond)                         \
+      ->Apply(bench::counted<counted_iterations>);            \
+  BENCHMARK_CAPTURE(fn, gated, true)                          \
+      ->RangeMultiplier(4)                                    \
+      ->Range(4, 1024)                                        \
+      ->Unit(benchmark::kMicrosecond)                         \
+      ->Apply(bench::counted<counted_iterations>)
 
-MOTBENCH_ASSIGNMENT_BENCHMARK(BM_LinearAssignment);
-MOTBENCH_ASSIGNMENT_BENCHMARK(BM_GatedAssignment);
-MOTBENCH_ASSIGNMENT_BENCHMARK(BM_HungarianAssigner);
-MOTBENCH_ASSIGNMENT_BENCHMARK(BM_HungarianAssignerAllPairs);
-MOTBENCH_ASSIGNMENT_BENCHMARK(BM_GreedyAssigner);
-MOTBENCH_ASSIGNMENT_BENCHMARK(BM_DetectionOrderGreedyAssigner);
+MOTBENCH_ASSIGNMENT_BENCHMARK(BM_LinearAssignment, 20);
+MOTBENCH_ASSIGNMENT_BENCHMARK(BM_GatedAssignment, 20);
+MOTBENCH_ASSIGNMENT_BENCHMARK(BM_HungarianAssigner, 200);
+MOTBENCH_ASSIGNMENT_BENCHMARK(BM_HungarianAssignerAllPairs, 20);
+MOTBENCH_ASSIGNMENT_BENCHMARK(BM_GreedyAssigner, 20);
+MOTBENCH_ASSIGNMENT_BENCHMARK(BM_DetectionOrderGreedyAssigner, 20);
 
 }  // namespace
 }  // namespace motbench

@@ -3,6 +3,9 @@
 // on a shared, noisy machine.
 #include <benchmark/benchmark.h>
 
+#include "bench/counted_iterations.hpp"
+#include "bench/measured_loop.hpp"
+
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -13,7 +16,7 @@ void BM_Calibration(benchmark::State& state) {
   std::array<double, 512> table{};
   for (std::size_t i = 0; i < table.size(); ++i) table[i] = 1.0 + 1e-3 * static_cast<double>(i);
   std::uint32_t idx = 1;
-  for (auto _ : state) {
+  for (auto _ : motbench::bench::measured(state)) {
     double acc = 0;
     for (int i = 0; i < 256; ++i) {
       idx = idx * 1664525u + 1013904223u;  // LCG: data-dependent loads like a tracker's
@@ -23,6 +26,6 @@ void BM_Calibration(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_Calibration);
+BENCHMARK(BM_Calibration)->Apply(motbench::bench::counted<1000>);
 
 }  // namespace

@@ -4,6 +4,9 @@
 // reading them is its own benchmark (the larger part of a `motbench eval` run).
 #include <benchmark/benchmark.h>
 
+#include "bench/counted_iterations.hpp"
+#include "bench/measured_loop.hpp"
+
 #include <filesystem>
 #include <random>
 #include <string>
@@ -21,7 +24,7 @@ namespace fs = std::filesystem;
 void BM_EvaluateSequence(benchmark::State& state, const LoadedSequence& seq,
                          const EvalSettings& settings) {
   const SequenceView view = seq.view();
-  for (auto _ : state) benchmark::DoNotOptimize(evaluate_sequence(view, settings));
+  for (auto _ : bench::measured(state)) benchmark::DoNotOptimize(evaluate_sequence(view, settings));
   state.counters["frames"] = static_cast<double>(view.num_frames());
   state.SetItemsProcessed(state.iterations());
 }
@@ -69,7 +72,7 @@ const LoadedSequence& synthetic_sequence() {
 void BM_ReadTrackingFile(benchmark::State& state, const std::string& path) {
   const Protocol protocol = kitti_protocol();
   std::size_t rows = 0;
-  for (auto _ : state) {
+  for (auto _ : bench::measured(state)) {
     const PerFrame<GroundTruthObject> frames = read_ground_truth_file(path, protocol, 1059);
     rows = 0;
     for (const auto& f : frames) rows += f.size();
@@ -94,7 +97,8 @@ EvalSettings with(const Protocol& p, SimilarityKind kind, double min_height) {
       benchmark::RegisterBenchmark(
           ("BM_EvaluateSequence/kitti_0000_" + std::string(similarity_name(k))).c_str(),
           [s](benchmark::State& st) { BM_EvaluateSequence(st, kitti_sequence(), s); })
-          ->Unit(benchmark::kMillisecond);
+          ->Unit(benchmark::kMillisecond)
+          ->Apply(bench::counted<2>);
     }
   }
   const std::string gt_0019 =
@@ -109,7 +113,8 @@ EvalSettings with(const Protocol& p, SimilarityKind kind, double min_height) {
     benchmark::RegisterBenchmark(
         ("BM_EvaluateSequence/synthetic_0000_" + std::string(similarity_name(k))).c_str(),
         [s](benchmark::State& st) { BM_EvaluateSequence(st, synthetic_sequence(), s); })
-        ->Unit(benchmark::kMillisecond);
+        ->Unit(benchmark::kMillisecond)
+        ->Apply(bench::counted<2>);
   }
   return true;
 }();

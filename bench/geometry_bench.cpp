@@ -1,6 +1,9 @@
 // Per-pair cost of the overlap kernels on realistic car- and pedestrian-sized pairs.
 #include <benchmark/benchmark.h>
 
+#include "bench/counted_iterations.hpp"
+#include "bench/measured_loop.hpp"
+
 #include <random>
 #include <vector>
 
@@ -28,7 +31,7 @@ using KernelFn = double (*)(const Box&, const Box&);
 void BM_Kernel(benchmark::State& state, KernelFn kernel, double l, double w, double h) {
   const auto pairs = realistic_pairs(l, w, h);
   std::size_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : bench::measured(state)) {
     const auto& [a, b] = pairs[i++ & 1023];
     benchmark::DoNotOptimize(kernel(a, b));
   }
@@ -47,11 +50,13 @@ double giou_3d_fn(const Box& a, const Box& b) {
   return giou_3d(a, b);
 }
 
-BENCHMARK_CAPTURE(BM_Kernel, bev_iou_car, bev_iou_fn, 4.2, 1.8, 1.6);
-BENCHMARK_CAPTURE(BM_Kernel, bev_iou_pedestrian, bev_iou_fn, 0.8, 0.6, 1.7);
-BENCHMARK_CAPTURE(BM_Kernel, iou_3d_car, iou_3d_fn, 4.2, 1.8, 1.6);
-BENCHMARK_CAPTURE(BM_Kernel, giou_3d_car, giou_3d_fn, 4.2, 1.8, 1.6);
-BENCHMARK_CAPTURE(BM_Kernel, giou_3d_pedestrian, giou_3d_fn, 0.8, 0.6, 1.7);
+BENCHMARK_CAPTURE(BM_Kernel, bev_iou_car, bev_iou_fn, 4.2, 1.8, 1.6)->Apply(bench::counted<1024>);
+BENCHMARK_CAPTURE(BM_Kernel, bev_iou_pedestrian, bev_iou_fn, 0.8, 0.6, 1.7)
+    ->Apply(bench::counted<1024>);
+BENCHMARK_CAPTURE(BM_Kernel, iou_3d_car, iou_3d_fn, 4.2, 1.8, 1.6)->Apply(bench::counted<1024>);
+BENCHMARK_CAPTURE(BM_Kernel, giou_3d_car, giou_3d_fn, 4.2, 1.8, 1.6)->Apply(bench::counted<1024>);
+BENCHMARK_CAPTURE(BM_Kernel, giou_3d_pedestrian, giou_3d_fn, 0.8, 0.6, 1.7)
+    ->Apply(bench::counted<1024>);
 
 }  // namespace
 }  // namespace motbench

@@ -4,6 +4,9 @@
 // hot in registers.
 #include <benchmark/benchmark.h>
 
+#include "bench/counted_iterations.hpp"
+#include "bench/measured_loop.hpp"
+
 #include <array>
 #include <vector>
 
@@ -62,7 +65,7 @@ void BM_KalmanPredict_ConstantVelocity(benchmark::State& state) {
   const ConstantVelocityKf kf = ab3dmot_filter();
   std::vector<Track> tracks = cv_tracks(kf);
   std::size_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : bench::measured(state)) {
     Track& t = tracks[i++ % kTracks];
     kf.predict(cv_x(t), cv_p(t), 1.0);
     benchmark::ClobberMemory();
@@ -76,7 +79,7 @@ void BM_KalmanUpdate_ConstantVelocity(benchmark::State& state) {
   ConstantVelocityKf::Measurement y;
   y << 0.2, -0.1, 0.05, 0.02, 0.1, -0.05, 0.02;
   std::size_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : bench::measured(state)) {
     Track& t = tracks[i++ % kTracks];
     kf.update(cv_x(t), cv_p(t), y);
     benchmark::ClobberMemory();
@@ -97,7 +100,7 @@ void BM_KalmanPredict_ConstantAcceleration(benchmark::State& state) {
   std::vector<ConstantAccelerationKf::Covariance> P;
   std::vector<ConstantAccelerationKf::State> x = ca_states(kf, P);
   std::size_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : bench::measured(state)) {
     const std::size_t k = i++ % kTracks;
     kf.predict(x[k], P[k], 0.1);
     benchmark::ClobberMemory();
@@ -112,7 +115,7 @@ void BM_KalmanUpdate_ConstantAcceleration(benchmark::State& state) {
   ConstantAccelerationKf::Measurement y;
   y << 0.2, -0.1, 0.05, 0.1, -0.05, 0.02, 0.02;
   std::size_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : bench::measured(state)) {
     const std::size_t k = i++ % kTracks;
     kf.update(x[k], P[k], y);
     benchmark::ClobberMemory();
@@ -120,10 +123,10 @@ void BM_KalmanUpdate_ConstantAcceleration(benchmark::State& state) {
   set_counters(state);
 }
 
-BENCHMARK(BM_KalmanPredict_ConstantVelocity);
-BENCHMARK(BM_KalmanUpdate_ConstantVelocity);
-BENCHMARK(BM_KalmanPredict_ConstantAcceleration);
-BENCHMARK(BM_KalmanUpdate_ConstantAcceleration);
+BENCHMARK(BM_KalmanPredict_ConstantVelocity)->Apply(bench::counted<1024>);
+BENCHMARK(BM_KalmanUpdate_ConstantVelocity)->Apply(bench::counted<1024>);
+BENCHMARK(BM_KalmanPredict_ConstantAcceleration)->Apply(bench::counted<1024>);
+BENCHMARK(BM_KalmanUpdate_ConstantAcceleration)->Apply(bench::counted<1024>);
 
 }  // namespace
 }  // namespace motbench

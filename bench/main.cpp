@@ -1,54 +1,31 @@
 // motbench-bench: the Google Benchmark suites, with Google Benchmark's usual flags, plus the
-// latency regression gate:
-//   --latency-check=FILE      run with repetitions, compare medians / calibration with FILE
-//   --latency-update          with --latency-check: rewrite FILE from this run instead
-//   --latency-widen           with --latency-check: keep in FILE, per benchmark, the slower
-//                             of its ratio and this run's (a baseline valid on both machines)
-//   --latency-tolerance=X     failing factor (default 1.5)
+// latency regression gate (ci/latency-check runs both steps):
+//   --instructions=FILE         count instructions per iteration under Callgrind (each counted
+//                               benchmark for its fixed iterations, only its measured loop) and
+//     --instructions-dumps=P    write them to FILE; P is Valgrind's --callgrind-out-file
+//     --instructions-self-test=REGEX:PERCENT
+//                               then count the benchmarks matching REGEX again with PERCENT %
+//                               extra iterations inside the count (the gate must catch them)
+//   --latency-check=FILE        time the benchmarks natively and compare the counts of
+//     --instructions-from=C     C with the baseline FILE of this toolchain (the gate)
+//     --latency-update          store this run as FILE's baseline of this toolchain instead
+//     --latency-tolerance=PCT   fail above PCT % more instructions (default 3)
+//   --latency-compare=DIR       compare the runs in DIR/base and DIR/head (ci/latency-check
+//                               --against): instruction change, time change, U test
 #include <benchmark/benchmark.h>
 #include <fmt/core.h>
 
 #include <unistd.h>
 
-#include <cstring>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "bench/instruction_run.hpp"
+#include "bench/latency_check.hpp"
+#include "bench/latency_compare.hpp"
 #include "bench/tracker_step_bench.hpp"
-#include "core/io/input_error.hpp"
-#include "core/io/json_document.hpp"
-#include "core/io/text_table.hpp"
-#include "results/latency_report.hpp"
 
 namespace {
-
-// Forwards to the console and keeps the median (or the single run) of every benchmark, in ns.
-class CollectingReporter : public benchmark::ConsoleReporter {
- public:
-  motbench::Timings timings;
-  std::vector<std::string> errors;  // benchmarks that failed to run: the gate fails on them
-
-  explicit CollectingReporter(bool color) : ConsoleReporter(color ? OO_Defaults : OO_Tabular) {}
-
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const auto& run : runs) {
-      if (run.error_occurred) {
-        errors.push_back(run.benchmark_name() + ": " + run.error_message);
-        continue;
-      }
-      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
-      const bool single = run.run_type == Run::RT_Iteration && run.repetitions <= 1;
-      if (!median && !single) continue;
-      const double ns = run.GetAdjustedCPUTime() *
-                        benchmark::GetTimeUnitMultiplier(benchmark::kNanosecond) /
-                        benchmark::GetTimeUnitMultiplier(run.time_unit);
-      timings[run.run_name.function_name +
-              (run.run_name.args.empty() ? "" : "/" + run.run_name.args)] = ns;
-    }
-  }
-};
 
 bool take_flag(std::string_view arg, std::string_view name, std::string& value) {
   if (arg.substr(0, name.size()) != name) return false;
@@ -58,78 +35,66 @@ bool take_flag(std::string_view arg, std::string_view name, std::string& value) 
   return true;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::string check_file, update, widen, tolerance_text = "1.5";
-  std::vector<char*> args;
-  std::vector<std::string> extra = {"--benchmark_repetitions=7", "--benchmark_min_time=0.05",
-                                    "--benchmark_enable_random_interleaving=true",
-                                    "--benchmark_report_aggregates_only=true"};
-  for (int i = 0; i < argc; ++i) {
-    const std::string_view a = argv[i];
-    if (take_flag(a, "--latency-check", check_file) || take_flag(a, "--latency-update", update) ||
-        take_flag(a, "--latency-widen", widen) ||
-        take_flag(a, "--latency-tolerance", tolerance_text))
-      continue;
-    args.push_back(argv[i]);
-  }
-  if (!check_file.empty()) {
-    // The gate's defaults come first so that flags given on the command line override them.
-    for (auto& e : extra) args.insert(args.begin() + 1, e.data());
-  }
-  // Google Benchmark's --benchmark_color does not reach a reporter passed in: decide here.
+// Google Benchmark's --benchmark_color does not reach a reporter passed in: decide here.
+bool color_of(const std::vector<char*>& args) {
   bool color = ::isatty(STDOUT_FILENO) != 0;
   for (const char* a : args)
     if (const std::string_view v = a; v.starts_with("--benchmark_color=")) {
       const std::string_view value = v.substr(std::string_view("--benchmark_color=").size());
       color = value == "true" || value == "yes" || value == "1" || (value == "auto" && color);
     }
+  return color;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string instructions, dumps, self_test, check, counts, update, tolerance = "3", compare;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (take_flag(a, "--instructions", instructions) ||
+        take_flag(a, "--instructions-dumps", dumps) ||
+        take_flag(a, "--instructions-self-test", self_test) ||
+        take_flag(a, "--latency-check", check) || take_flag(a, "--instructions-from", counts) ||
+        take_flag(a, "--latency-update", update) ||
+        take_flag(a, "--latency-tolerance", tolerance) ||
+        take_flag(a, "--latency-compare", compare))
+      continue;
+    args.push_back(argv[i]);
+  }
+  if (!compare.empty()) return motbench::bench::run_latency_compare(compare);
+  // The modes' defaults come first so that flags given on the command line override them.
+  std::vector<std::string> defaults;
+  if (!instructions.empty())  // one run per benchmark; uncounted ones run a single iteration
+    defaults = {"--benchmark_repetitions=1", "--benchmark_min_time=1e-9"};
+  else if (!check.empty())
+    defaults = {"--benchmark_repetitions=3", "--benchmark_min_time=0.05",
+                "--benchmark_enable_random_interleaving=true",
+                "--benchmark_report_aggregates_only=true"};
+  for (auto& d : defaults) args.insert(args.begin() + 1, d.data());
+  const bool color = color_of(args);
   motbench::bench::register_tracker_step_benchmarks();
   int n = static_cast<int>(args.size());
   benchmark::Initialize(&n, args.data());
   if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 2;
-  if (check_file.empty()) {
-    // Plain runs keep Google Benchmark's own reporters (--benchmark_format=json and so on).
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-  }
-  CollectingReporter reporter(color);
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
   try {
-    const double tolerance = std::stod(tolerance_text);
-    const auto read_baseline = [&] {
-      return motbench::baseline_from_json(
-          motbench::parse_json_document(check_file, motbench::read_text_file(check_file)),
-          check_file);
-    };
-    if (!update.empty() || !widen.empty()) {
-      if (!reporter.errors.empty()) {
-        for (const std::string& e : reporter.errors) fmt::print("benchmark error: {}\n", e);
-        fmt::print("latency baseline NOT written: {} benchmark(s) failed\n",
-                   reporter.errors.size());
-        return 1;
-      }
-      const motbench::Timings written =
-          update.empty() ? motbench::widen_baseline(read_baseline(), reporter.timings)
-                         : reporter.timings;
-      motbench::write_file_atomically(check_file,
-                                      motbench::baseline_to_json(written).dump(2) + "\n");
-      fmt::print("latency baseline {} {} ({} benchmarks)\n",
-                 update.empty() ? "widened in" : "written to", check_file, written.size());
-      return 0;
+    if (!instructions.empty()) {
+      motbench::bench::InstructionRun run{instructions, dumps, std::nullopt};
+      if (!self_test.empty()) run.self_test = motbench::bench::parse_self_test(self_test);
+      return motbench::bench::run_instruction_count(run);
     }
-    const auto baseline = read_baseline();
-    const auto report = motbench::compare_latency(baseline, reporter.timings, tolerance);
-    fmt::print("\n{}", motbench::format_latency_report(report, tolerance));
-    for (const std::string& e : reporter.errors) fmt::print("benchmark error: {}\n", e);
-    const bool passed = report.passed() && reporter.errors.empty();
-    fmt::print("latency check: {}\n", passed ? "passed" : "FAILED");
-    return passed ? 0 : 1;
+    if (!check.empty()) {
+      if (counts.empty()) throw std::invalid_argument("--latency-check needs --instructions-from");
+      return motbench::bench::run_latency_check(
+          {check, counts, !update.empty(), std::stod(tolerance) / 100, color});
+    }
   } catch (const std::exception& e) {
     fmt::print(stderr, "motbench-bench: {}\n", e.what());
     return 2;
   }
+  // Plain runs keep Google Benchmark's own reporters (--benchmark_format=json and so on).
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
 }

@@ -3,6 +3,9 @@
 // (constant density), each reported about three times with small offsets and random scores.
 #include <benchmark/benchmark.h>
 
+#include "bench/counted_iterations.hpp"
+#include "bench/measured_loop.hpp"
+
 #include <cmath>
 #include <random>
 #include <vector>
@@ -29,7 +32,7 @@ void BM_Nms(benchmark::State& state) {
   }
   NonMaximumSuppression nms(NmsOptions{0.1, NmsHeightOverlap::Exact});
   std::size_t kept = 0;
-  for (auto _ : state) {
+  for (auto _ : bench::measured(state)) {
     kept = nms.keep(boxes, scores).size();
     benchmark::DoNotOptimize(kept);
   }
@@ -37,7 +40,12 @@ void BM_Nms(benchmark::State& state) {
   state.counters["kept"] = static_cast<double>(kept);
 }
 
-BENCHMARK(BM_Nms)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Nms)
+    ->Arg(10)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMicrosecond)
+    ->Apply(bench::counted<64>);
 
 }  // namespace
 }  // namespace motbench

@@ -4,6 +4,9 @@
 // once per frame (outside the timed loop), then one 7 x 7 quadratic form per pair.
 #include <benchmark/benchmark.h>
 
+#include "bench/counted_iterations.hpp"
+#include "bench/measured_loop.hpp"
+
 #include <random>
 #include <string>
 #include <vector>
@@ -49,7 +52,7 @@ void BM_SimilarityPerPair(benchmark::State& state, const std::string& preset) {
   pipeline.similarity->prepare(ptrs, detections, motion);
   const Similarity& similarity = *pipeline.similarity;
   std::size_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : bench::measured(state)) {
     const std::size_t pair = i++ & (kTracks * kTracks - 1);
     benchmark::DoNotOptimize(similarity.cost(pair / kTracks, pair % kTracks));
   }
@@ -58,8 +61,10 @@ void BM_SimilarityPerPair(benchmark::State& state, const std::string& preset) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK_CAPTURE(BM_SimilarityPerPair, mahalanobis, std::string("ab3dmot-mh"));
-BENCHMARK_CAPTURE(BM_SimilarityPerPair, association_log_likelihood, std::string("ab3dmot-all"));
+BENCHMARK_CAPTURE(BM_SimilarityPerPair, mahalanobis, std::string("ab3dmot-mh"))
+    ->Apply(bench::counted<4096>);
+BENCHMARK_CAPTURE(BM_SimilarityPerPair, association_log_likelihood, std::string("ab3dmot-all"))
+    ->Apply(bench::counted<4096>);
 
 }  // namespace
 }  // namespace motbench

@@ -12,6 +12,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench/counted_iterations.hpp"
+#include "bench/measured_loop.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -159,11 +162,11 @@ void BM_TrackerStep(benchmark::State& state, const std::string& preset, const st
     };
     replay_warmup();
     std::size_t reported = 0;
-    for (auto _ : state) {
+    for (auto _ : measured(state)) {
       if (k == n) {
-        state.PauseTiming();
+        pause_measurement(state);
         replay_warmup();
-        state.ResumeTiming();
+        resume_measurement(state);
       }
       out.clear();
       tracker.step(context_of(r, k), r.detections[k], out);
@@ -193,14 +196,16 @@ void register_tracker_step_benchmarks() {
       benchmark::RegisterBenchmark(
           ("BM_TrackerStep/" + preset + "/kitti_" + kKittiSequence + "_car").c_str(),
           BM_TrackerStep, preset, tuned ? kKittiParams : "", "kitti")
-          ->Unit(benchmark::kMicrosecond);
+          ->Unit(benchmark::kMicrosecond)
+          ->Apply(counted<32>);
     }
     const bool synthetic_tuned = params_json(kSyntheticParams, preset).has_value();
     for (int objects : kSyntheticObjects) {
       benchmark::RegisterBenchmark(
           ("BM_TrackerStep/" + preset + "/synthetic_" + std::to_string(objects)).c_str(),
           BM_TrackerStep, preset, synthetic_tuned ? kSyntheticParams : "", std::to_string(objects))
-          ->Unit(benchmark::kMicrosecond);
+          ->Unit(benchmark::kMicrosecond)
+          ->Apply(counted<32>);
     }
   }
 }
