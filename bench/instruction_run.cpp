@@ -3,6 +3,8 @@
 #include <benchmark/benchmark.h>
 #include <fmt/core.h>
 
+#include <tbb/global_control.h>
+
 #include <stdexcept>
 
 #include "bench/callgrind.hpp"
@@ -46,6 +48,9 @@ int run_instruction_count(const InstructionRun& run) {
     fmt::print(stderr, "motbench-bench: --instructions needs --instructions-dumps=PREFIX\n");
     return 2;
   }
+  // One thread: TBB's workers (the evaluation's classes run in parallel) would add their
+  // scheduling and spinning to the count, which then varies from run to run.
+  const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
   instruction_count_settings().enabled = true;
   fix_counted_iterations();
   InstructionCounts counts, extra;
