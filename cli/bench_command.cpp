@@ -27,8 +27,10 @@ void add_bench_command(CLI::App& app) {
       "Run the latency benchmarks (Google Benchmark). Every other argument goes to "
       "motbench-bench:\n"
       "Google Benchmark's flags (--benchmark_filter=REGEX, --benchmark_format=json,\n"
-      "--benchmark_out=FILE, --benchmark_repetitions=N, ...) and the regression gate\n"
-      "(--latency-check=bench/baseline.json [--latency-update] [--latency-tolerance=1.5]).");
+      "--benchmark_out=FILE, --benchmark_repetitions=N, ...) and the regression gate's\n"
+      "steps (--instructions=FILE under Callgrind, --latency-check=bench/baseline.json\n"
+      "--instructions-from=FILE [--latency-update] [--latency-tolerance=3]; see bench/main.cpp).\n"
+      "The gate itself is ci/latency-check.");
   cmd->allow_extras();
   cmd->prefix_command();
   cmd->callback([cmd] {
