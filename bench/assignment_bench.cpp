@@ -5,15 +5,14 @@
 // components. Costs are seeded, so every run solves the same problems.
 #include <benchmark/benchmark.h>
 
-#include "bench/counted_iterations.hpp"
-#include "bench/measured_loop.hpp"
-
 #include <algorithm>
 #include <limits>
 #include <numeric>
 #include <random>
 #include <vector>
 
+#include "bench/counted_iterations.hpp"
+#include "bench/measured_loop.hpp"
 #include "core/assign/linear_assignment.hpp"
 #include "trackers/association/greedy.hpp"
 #include "trackers/association/hungarian.hpp"

@@ -1,14 +1,14 @@
-// BM_Calibration: a fixed arithmetic-and-memory kernel that every latency figure is divided by,
-// so that the regression gate compares ratios measured in the same process, not absolute times
-// on a shared, noisy machine.
+// BM_Calibration: a fixed arithmetic-and-memory kernel that every time of the latency report is
+// divided by, so that the report compares ratios measured in the same process, not absolute
+// times on a shared, noisy machine (the gate itself counts instructions).
 #include <benchmark/benchmark.h>
-
-#include "bench/counted_iterations.hpp"
-#include "bench/measured_loop.hpp"
 
 #include <array>
 #include <cmath>
 #include <cstdint>
+
+#include "bench/counted_iterations.hpp"
+#include "bench/measured_loop.hpp"
 
 namespace {
 

@@ -4,14 +4,13 @@
 // reading them is its own benchmark (the larger part of a `motbench eval` run).
 #include <benchmark/benchmark.h>
 
-#include "bench/counted_iterations.hpp"
-#include "bench/measured_loop.hpp"
-
 #include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "bench/counted_iterations.hpp"
+#include "bench/measured_loop.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/eval/evaluation.hpp"
 #include "core/eval/tracking_file_evaluation.hpp"

@@ -1,12 +1,11 @@
 // Per-pair cost of the overlap kernels on realistic car- and pedestrian-sized pairs.
 #include <benchmark/benchmark.h>
 
-#include "bench/counted_iterations.hpp"
-#include "bench/measured_loop.hpp"
-
 #include <random>
 #include <vector>
 
+#include "bench/counted_iterations.hpp"
+#include "bench/measured_loop.hpp"
 #include "core/geometry/overlap.hpp"
 
 namespace motbench {

@@ -4,12 +4,11 @@
 // hot in registers.
 #include <benchmark/benchmark.h>
 
-#include "bench/counted_iterations.hpp"
-#include "bench/measured_loop.hpp"
-
 #include <array>
 #include <vector>
 
+#include "bench/counted_iterations.hpp"
+#include "bench/measured_loop.hpp"
 #include "core/filters/constant_acceleration_kf.hpp"
 #include "core/filters/constant_velocity_kf.hpp"
 #include "trackers/track.hpp"

@@ -3,13 +3,12 @@
 // (constant density), each reported about three times with small offsets and random scores.
 #include <benchmark/benchmark.h>
 
-#include "bench/counted_iterations.hpp"
-#include "bench/measured_loop.hpp"
-
 #include <cmath>
 #include <random>
 #include <vector>
 
+#include "bench/counted_iterations.hpp"
+#include "bench/measured_loop.hpp"
 #include "trackers/preprocessing/nms.hpp"
 
 namespace motbench {

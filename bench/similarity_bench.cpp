@@ -4,13 +4,12 @@
 // once per frame (outside the timed loop), then one 7 x 7 quadratic form per pair.
 #include <benchmark/benchmark.h>
 
-#include "bench/counted_iterations.hpp"
-#include "bench/measured_loop.hpp"
-
 #include <random>
 #include <string>
 #include <vector>
 
+#include "bench/counted_iterations.hpp"
+#include "bench/measured_loop.hpp"
 #include "trackers/config/tracker_config.hpp"
 #include "trackers/tracker_factory.hpp"
 

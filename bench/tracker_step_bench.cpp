@@ -12,9 +12,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include "bench/counted_iterations.hpp"
-#include "bench/measured_loop.hpp"
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -25,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "bench/counted_iterations.hpp"
+#include "bench/measured_loop.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/sim/random.hpp"
 #include "core/sim/scenario.hpp"
