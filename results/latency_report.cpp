@@ -209,11 +209,15 @@ SelfTestResult check_self_test(const InstructionCounts& baseline, const Instruct
   const LatencyReport report = compare_latency(baseline, with_extra, {}, {}, tolerance);
   SelfTestResult result;
   result.failing = report.failing();
-  std::vector<std::string> expected;
+  // Expected: what fails without the extra work (a real regression, if any), plus the
+  // benchmarks of `extra`.
+  std::vector<std::string> expected = compare_latency(baseline, now, {}, {}, tolerance).failing();
   for (const auto& [name, c] : extra) expected.push_back(name);
+  std::sort(expected.begin(), expected.end());
+  expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
   std::vector<std::string> failing_sorted = result.failing;
   std::sort(failing_sorted.begin(), failing_sorted.end());
-  result.caught = !expected.empty() && failing_sorted == expected;
+  result.caught = !extra.empty() && failing_sorted == expected;
   for (const LatencyRow& r : report.rows)
     if (extra.count(r.name)) result.rows.push_back(r);
   return result;

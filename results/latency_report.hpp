@@ -77,9 +77,10 @@ LatencyReport compare_latency(const InstructionCounts& baseline, const Instructi
                               const Timings& time_baseline, const Timings& times, double tolerance);
 
 // The gate's self-test: `now` with the counts of `extra` (a run that added a known amount of
-// work to some benchmarks) must fail on exactly the benchmarks of `extra`.
+// work to some benchmarks) must fail on exactly the benchmarks of `extra` — besides those that
+// fail in `now` already (a real regression).
 struct SelfTestResult {
-  bool caught = false;               // failing == the names of `extra`, and not empty
+  bool caught = false;  // failing == now's failing + the names of `extra`, and extra not empty
   std::vector<std::string> failing;  // what the gate named
   std::vector<LatencyRow> rows;      // the rows of the benchmarks of `extra`
 };

@@ -72,12 +72,16 @@ TEST(LatencyReport, TheSelfTestIsCaughtOnlyWhenTheGateNamesExactlyItsBenchmarks)
   EXPECT_NEAR(caught.rows[0].instruction_ratio, 1.05, 1e-12);
   // +2 % on A: not caught.
   EXPECT_FALSE(check_self_test(kBaseline, now, {{"BM_A", {100, 1020.0}}}, 0.03).caught);
-  // Caught on A, but B fails too (a real regression beside): the gate did not name exactly A.
+  // B fails already (a real regression): the self-test still names A on top of it.
   InstructionCounts slower_b = now;
   slower_b["BM_B"] = {32, 300.0};
   const SelfTestResult both = check_self_test(kBaseline, slower_b, {{"BM_A", {100, 1050.0}}}, 0.03);
-  EXPECT_FALSE(both.caught);
+  EXPECT_TRUE(both.caught);
   EXPECT_EQ(both.failing, (std::vector<std::string>{"BM_B", "BM_A"}));
+  // Extra work on two benchmarks, one of them too little to be caught: not caught.
+  EXPECT_FALSE(
+      check_self_test(kBaseline, now, {{"BM_A", {100, 1050.0}}, {"BM_B", {32, 202.0}}}, 0.03)
+          .caught);
   EXPECT_FALSE(check_self_test(kBaseline, now, {}, 0.03).caught);
 }
 
