@@ -181,3 +181,123 @@ void solve_gated_assignment(std::span<const AssignmentPair> pairs, int rows, int
 }
 
 }  // namespace motbench
+
+namespace motbench {
+
+namespace {
+
+// The directed graph of tight cells of a wide solve (nr <= nc, every row assigned): row i ->
+// column j for a tight unassigned cell (i could take j), column j -> its row (that row must
+// move on), a free column -> Z and Z -> an assigned column of zero dual (it may be left free).
+// A directed cycle is an alternating cycle or path: another optimal assignment.
+class TightGraph {
+ public:
+  TightGraph(const double* cost, int nr, int nc, const AssignmentWorkspace& ws, double tolerance)
+      : cost_(cost), nr_(nr), nc_(nc), ws_(ws), tolerance_(tolerance) {}
+
+  int size() const { return nr_ + nc_ + 1; }
+  int z() const { return nr_ + nc_; }
+  bool is_row(int v) const { return v < nr_; }
+  bool is_col(int v) const { return v >= nr_ && v < nr_ + nc_; }
+
+  // An unassigned cell of zero reduced cost (the duals keep every reduced cost >= 0).
+  bool tight(int i, int j) const {
+    return ws_.col4row[i] != j && cost_[i * nc_ + j] - ws_.u[i] - ws_.v[j] <= tolerance_;
+  }
+  // The first column j >= k that row v (or Z) leads to, or -1.
+  int successor(int v, int k) const {
+    if (is_row(v)) {
+      for (int j = k; j < nc_; ++j)
+        if (tight(v, j)) return j;
+      return -1;
+    }
+    for (int j = k; j < nc_; ++j)
+      if (ws_.row4col[j] >= 0 && -ws_.v[j] <= tolerance_) return j;
+    return -1;
+  }
+  const double* cost_;
+  int nr_, nc_;
+  const AssignmentWorkspace& ws_;
+  double tolerance_;
+};
+
+// Strongly connected components (Tarjan, iterative): afterwards ws.scc_low holds one id per
+// component for each node.
+void strong_components(const TightGraph& g, AssignmentWorkspace& ws) {
+  const int n = g.size();
+  ws.scc_index.assign(n, -1);
+  ws.scc_low.assign(n, 0);
+  ws.scc_on_stack.assign(n, 0);
+  ws.scc_next.assign(n, 0);
+  ws.scc_stack.clear();
+  ws.scc_call.clear();
+  int counter = 0;
+  // The next successor of v from position k (advanced); a column has exactly one.
+  auto next_of = [&](int v, int& k) -> int {
+    if (g.is_col(v)) {
+      if (k > 0) return -1;
+      k = 1;
+      const int r = g.ws_.row4col[v - g.nr_];
+      return r >= 0 ? r : g.z();
+    }
+    const int j = g.successor(v, k);
+    if (j < 0) return -1;
+    k = j + 1;
+    return g.nr_ + j;
+  };
+  for (int s = 0; s < n; ++s) {
+    if (ws.scc_index[s] >= 0) continue;
+    ws.scc_call.push_back(s);
+    ws.scc_index[s] = ws.scc_low[s] = counter++;
+    ws.scc_stack.push_back(s), ws.scc_on_stack[s] = 1;
+    while (!ws.scc_call.empty()) {
+      const int v = ws.scc_call.back();
+      const int w = next_of(v, ws.scc_next[v]);
+      if (w >= 0) {
+        if (ws.scc_index[w] < 0) {
+          ws.scc_index[w] = ws.scc_low[w] = counter++;
+          ws.scc_stack.push_back(w), ws.scc_on_stack[w] = 1;
+          ws.scc_call.push_back(w);
+        } else if (ws.scc_on_stack[w]) {
+          ws.scc_low[v] = std::min(ws.scc_low[v], ws.scc_index[w]);
+        }
+        continue;
+      }
+      ws.scc_call.pop_back();
+      if (!ws.scc_call.empty())
+        ws.scc_low[ws.scc_call.back()] = std::min(ws.scc_low[ws.scc_call.back()], ws.scc_low[v]);
+      if (ws.scc_low[v] == ws.scc_index[v]) {
+        for (;;) {
+          const int x = ws.scc_stack.back();
+          ws.scc_stack.pop_back(), ws.scc_on_stack[x] = 0;
+          ws.scc_low[x] = ws.scc_index[v];
+          if (x == v) break;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+bool has_other_nonzero_optimum(std::span<const double> cost, int rows, int cols,
+                               AssignmentWorkspace& ws, double tolerance) {
+  if (rows == 0 || cols == 0) return false;
+  // The solve ran on the wide orientation (the transpose of a tall matrix).
+  const bool tall = rows > cols;
+  const double* wide = tall ? ws.transposed.data() : cost.data();
+  const int nr = tall ? cols : rows, nc = tall ? rows : cols;
+  const TightGraph g(wide, nr, nc, ws, tolerance);
+  strong_components(g, ws);
+  const std::vector<int>& component = ws.scc_low;
+  // A nonzero cell on a cycle: a tight unassigned one, or an assigned one (column -> row).
+  for (int i = 0; i < nr; ++i)
+    for (int j = 0; j < nc; ++j) {
+      if (wide[i * nc + j] == 0) continue;
+      const bool arc = ws.col4row[i] == j || g.tight(i, j);
+      if (arc && component[i] == component[nr + j]) return true;
+    }
+  return false;
+}
+
+}  // namespace motbench

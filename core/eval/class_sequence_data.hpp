@@ -1,7 +1,8 @@
 #pragma once
 // ClassSequenceData: one class of one sequence after the protocol's preprocessing, what every
 // metric reads (TrackEval's per-class `data`): per frame the kept ground-truth and tracker ids,
-// relabelled 0 … n-1 in ascending order of the original ids, and their similarities.
+// relabelled 0 … n-1 in ascending order of the original ids, and their similarities (only the
+// nonzero ones are stored: a pair of similarity 0 takes part in no metric's matching).
 
 #include <algorithm>
 #include <span>
@@ -16,7 +17,7 @@ namespace motbench {
 
 struct ClassSequenceData {
   std::vector<std::vector<int>> gt_ids, tracker_ids;  // one entry per frame
-  std::vector<ScoreMatrix> similarity;                // gt x tracker, one per frame
+  std::vector<SparseScoreMatrix> similarity;          // gt x tracker, one per frame
   int num_gt_ids = 0, num_tracker_ids = 0;
   long num_gt_dets = 0, num_tracker_dets = 0;
 

@@ -1,0 +1,217 @@
+// The evaluator as it was before its similarities and matchings became sparse: every frame's
+// full gt x tracker matrix, every metric matching on it. Kept as the oracle of the sparse
+// evaluator (dense_equivalence_test.cpp), which must give the same numbers to 1e-12.
+#include "core/eval/dense_oracle.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "core/io/input_error.hpp"
+
+namespace motbench::dense_oracle {
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// The similarity at which the preprocessing matching accepts a pair (TrackEval: 0.5).
+constexpr double kMatchThreshold = 0.5;
+// View-of-Delft: a DontCare box forgives a tracker box whose (h, w, l, x, y, z) is within
+// 1 m, i.e. Euclidean similarity with zero distance 2 m above 0.5.
+constexpr double kNearbyZeroDistance = 2.0;
+
+struct FrameBuffers {
+  std::vector<const GroundTruthObject*> gt, regions;
+  std::vector<const TrackedObject*> tracks;
+  std::vector<GroundTruthObject> rounded_gt;  // copies with rounded boxes (camera_frame_decimals)
+  std::vector<TrackedObject> rounded_tracks;
+  std::vector<GroundTruthObject> rounded_regions;
+  std::vector<char> gt_is_distractor, remove_track, matched;
+  std::vector<Eigen::Index> keep_rows, keep_cols;
+  std::vector<int> sorted_ids;
+  ScoreMatrix sim, matching;
+  MinCostMatching solver;
+};
+
+bool is_distractor(Category c, const std::vector<Category>& distractors) {
+  return std::find(distractors.begin(), distractors.end(), c) != distractors.end();
+}
+
+bool too_hidden(const GroundTruthObject& g, const Protocol& p) {
+  if (g.occlusion > p.max_occlusion + kEps) return true;
+  return p.max_truncation && static_cast<int>(g.truncation) > *p.max_truncation + kEps;
+}
+
+void hwlxyz(const Box& b, double out[6]) {
+  out[0] = b.h, out[1] = b.w, out[2] = b.l, out[3] = b.x, out[4] = b.y, out[5] = b.z;
+}
+
+bool in_ignore_region(const TrackedObject& t, const std::vector<const GroundTruthObject*>& regions,
+                      IgnoreRule rule) {
+  if (rule == IgnoreRule::ImageRegion) {
+    if (!t.image_box) return false;
+    for (const GroundTruthObject* r : regions)
+      if (r->image_box && image_box_ioa(*t.image_box, *r->image_box) > 0.5 + kEps) return true;
+    return false;
+  }
+  double a[6], b[6];
+  hwlxyz(t.box, a);
+  for (const GroundTruthObject* r : regions) {
+    hwlxyz(r->box, b);
+    if (euclidean_similarity(a, b, 6, kNearbyZeroDistance) > 0.5 + kEps) return true;
+  }
+  return false;
+}
+
+// Marks in buf.remove_track the tracker boxes the protocol removes in this frame.
+void mark_removed_tracks(FrameBuffers& buf, const EvalSettings& s) {
+  const Eigen::Index ng = buf.sim.rows(), nt = buf.sim.cols();
+  buf.remove_track.assign(static_cast<std::size_t>(nt), 0);
+  std::vector<char>& matched = buf.matched;
+  matched.assign(static_cast<std::size_t>(nt), 0);
+  if (ng > 0 && nt > 0) {
+    // The solver minimises: the similarities below the threshold zeroed, negated.
+    buf.matching.resize(ng, nt);
+    for (Eigen::Index k = 0; k < buf.matching.size(); ++k) {
+      const double v = buf.sim.data()[k];
+      buf.matching.data()[k] = -(v < kMatchThreshold - kEps ? 0.0 : v);
+    }
+    for (const AssignedPair& m : buf.solver.solve_nonzero(buf.matching)) {
+      if (!(-buf.matching(m.row, m.col) > 0 + kEps)) continue;
+      matched[m.col] = 1;
+      const GroundTruthObject& g = *buf.gt[m.row];
+      if (buf.gt_is_distractor[m.row] || too_hidden(g, s.protocol)) buf.remove_track[m.col] = 1;
+    }
+  }
+  for (Eigen::Index j = 0; j < nt; ++j) {
+    if (matched[j]) continue;
+    const TrackedObject& t = *buf.tracks[j];
+    const bool too_small = t.image_box && t.image_box->height() <= s.min_height + kEps;
+    if (too_small || in_ignore_region(t, buf.regions, s.protocol.ignore_rule))
+      buf.remove_track[j] = 1;
+  }
+}
+
+// Points the frame's objects at copies whose boxes are rounded as the protocol's files round them.
+void round_boxes(FrameBuffers& buf, int decimals) {
+  auto redirect = [decimals](auto& pointers, auto& copies) {
+    copies.clear();
+    copies.reserve(pointers.size());
+    for (const auto* p : pointers) {
+      copies.push_back(*p);
+      copies.back().box = camera_frame_rounded(p->box, decimals);
+    }
+    for (std::size_t k = 0; k < pointers.size(); ++k) pointers[k] = &copies[k];
+  };
+  redirect(buf.gt, buf.rounded_gt);
+  redirect(buf.tracks, buf.rounded_tracks);
+  std::vector<GroundTruthObject>& regions = buf.rounded_regions;
+  redirect(buf.regions, regions);
+}
+
+// Relabels ids (all >= 0) to 0 … n-1 in ascending order; returns n. Track ids are mostly small
+// numbers, so a table over 0 … max id replaces sorting every occurrence; sparse ids are sorted.
+int relabel(std::vector<std::vector<int>>& ids_per_frame) {
+  std::size_t occurrences = 0;
+  int max_id = -1;
+  for (const auto& ids : ids_per_frame) {
+    occurrences += ids.size();
+    for (int id : ids) max_id = std::max(max_id, id);
+  }
+  const auto range = static_cast<std::size_t>(max_id) + 1;
+  if (range <= 4 * occurrences + 1024) {
+    std::vector<int> label(range, -1);
+    for (const auto& ids : ids_per_frame)
+      for (int id : ids) label[static_cast<std::size_t>(id)] = 0;
+    int n = 0;
+    for (int& l : label)
+      if (l == 0) l = n++;
+    for (auto& ids : ids_per_frame)
+      for (int& id : ids) id = label[static_cast<std::size_t>(id)];
+    return n;
+  }
+  std::vector<int> unique;
+  unique.reserve(occurrences);
+  for (const auto& ids : ids_per_frame) unique.insert(unique.end(), ids.begin(), ids.end());
+  std::sort(unique.begin(), unique.end());
+  unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
+  for (auto& ids : ids_per_frame)
+    for (int& id : ids)
+      id = static_cast<int>(std::lower_bound(unique.begin(), unique.end(), id) - unique.begin());
+  return static_cast<int>(unique.size());
+}
+
+void check_unique(const std::vector<int>& ids, std::vector<int>& sorted, std::string_view sequence,
+                  std::size_t frame, const char* side) {
+  sorted.assign(ids.begin(), ids.end());
+  std::sort(sorted.begin(), sorted.end());
+  const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
+  if (dup != sorted.end())
+    throw InputError(std::string(sequence), fmt::format("frame {}", frame), "id",
+                     fmt::format("{} id {} occurs more than once in one frame", side, *dup));
+}
+
+}  // namespace
+
+DenseSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSettings& s) {
+  const std::vector<Category> distractors = s.protocol.distractors(cls);
+  const std::size_t num_frames = seq.num_frames();
+  DenseSequenceData data;
+  data.gt_ids.resize(num_frames);
+  data.tracker_ids.resize(num_frames);
+  data.similarity.resize(num_frames);
+  FrameBuffers buf;
+  for (std::size_t t = 0; t < num_frames; ++t) {
+    buf.gt.clear(), buf.regions.clear(), buf.tracks.clear(), buf.gt_is_distractor.clear();
+    if (t < seq.ground_truth.size())
+      for (const GroundTruthObject& g : seq.ground_truth[t]) {
+        if (g.category == Category::DontCare) {
+          buf.regions.push_back(&g);
+        } else if (g.track_id >= 0 &&
+                   (g.category == cls || is_distractor(g.category, distractors))) {
+          buf.gt.push_back(&g);
+          buf.gt_is_distractor.push_back(g.category != cls);
+        }
+      }
+    if (t < seq.tracks.size())
+      for (const TrackedObject& o : seq.tracks[t])
+        if (o.track_id >= 0 && o.category == cls) buf.tracks.push_back(&o);
+    if (s.protocol.camera_frame_decimals) round_boxes(buf, *s.protocol.camera_frame_decimals);
+    fill_similarity(s.similarity, buf.gt, buf.tracks, buf.sim);
+    mark_removed_tracks(buf, s);
+
+    std::vector<Eigen::Index>& keep_rows = buf.keep_rows;
+    std::vector<Eigen::Index>& keep_cols = buf.keep_cols;
+    keep_rows.clear(), keep_cols.clear();
+    for (std::size_t i = 0; i < buf.gt.size(); ++i) {
+      const GroundTruthObject& g = *buf.gt[i];
+      if (!buf.gt_is_distractor[i] && !too_hidden(g, s.protocol)) {
+        keep_rows.push_back(static_cast<Eigen::Index>(i));
+        data.gt_ids[t].push_back(g.track_id);
+      }
+    }
+    for (std::size_t j = 0; j < buf.tracks.size(); ++j)
+      if (!buf.remove_track[j]) {
+        keep_cols.push_back(static_cast<Eigen::Index>(j));
+        data.tracker_ids[t].push_back(buf.tracks[j]->track_id);
+      }
+    ScoreMatrix& out = data.similarity[t];
+    out.resize(static_cast<Eigen::Index>(keep_rows.size()),
+               static_cast<Eigen::Index>(keep_cols.size()));
+    for (std::size_t i = 0; i < keep_rows.size(); ++i)
+      for (std::size_t j = 0; j < keep_cols.size(); ++j)
+        out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+            buf.sim(keep_rows[i], keep_cols[j]);
+    check_unique(data.tracker_ids[t], buf.sorted_ids, seq.name, t, "tracker");
+    check_unique(data.gt_ids[t], buf.sorted_ids, seq.name, t, "ground-truth");
+    data.num_gt_dets += static_cast<long>(data.gt_ids[t].size());
+    data.num_tracker_dets += static_cast<long>(data.tracker_ids[t].size());
+  }
+  data.num_gt_ids = relabel(data.gt_ids);
+  data.num_tracker_ids = relabel(data.tracker_ids);
+  return data;
+}
+
+}  // namespace motbench::dense_oracle
