@@ -3,10 +3,10 @@
 // cmake/write_build_commit.cmake asks of git ("unknown" outside a checkout).
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -54,13 +54,16 @@ TEST(Help, ListsEveryCommandOnOneLine) {
   const std::vector<std::string> names = {"data", "simulate",    "sensor-fit", "track",
                                           "eval", "leaderboard", "tune",       "bench"};
   ASSERT_EQ(lines.size(), names.size()) << r.out;
-  const std::regex entry(R"(  ([a-z-]+) +([A-Z].{10,}[a-z]))");
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    std::smatch m;
-    ASSERT_TRUE(std::regex_match(lines[i], m, entry)) << lines[i];
-    EXPECT_EQ(m[1].str(), names[i]);
-    EXPECT_LE(lines[i].size(), 100u) << lines[i];
-    EXPECT_EQ(lines[i].find(m[2].str()), 16u) << "summaries start in one column: " << lines[i];
+    const std::string& line = lines[i];
+    // "  NAME   Summary...": two spaces, the name, blanks, the summary from column 16.
+    ASSERT_GT(line.size(), 28u) << line;
+    EXPECT_EQ(line.substr(0, 2 + names[i].size() + 1), "  " + names[i] + " ") << line;
+    EXPECT_EQ(line.find_first_not_of(' ', 2 + names[i].size()), 16u)
+        << "summaries start in one column: " << line;
+    EXPECT_TRUE(std::isupper(static_cast<unsigned char>(line[16]))) << line;
+    EXPECT_TRUE(std::islower(static_cast<unsigned char>(line.back()))) << line;
+    EXPECT_LE(line.size(), 100u) << line;
   }
   EXPECT_TRUE(contains(r.out, "Usage: motbench [OPTIONS] COMMAND")) << r.out;
   EXPECT_TRUE(contains(r.out, "'motbench COMMAND --help' describes a command and its options."));
@@ -84,21 +87,32 @@ TEST(Help, CommandHelpKeepsItsParagraph) {
 TEST(Version, NamesTheVersionAndTheCommit) {
   const auto r = run_motbench("--version");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::regex line(R"(motbench (\S+) \(commit (\S+)\)\n)");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_match(r.out, m, line)) << r.out;
-  EXPECT_EQ(m[1].str(), kVersion);
-  EXPECT_TRUE(std::regex_match(m[1].str(), std::regex(R"(\d+\.\d+\.\d+)"))) << m[1];
+  // "motbench VERSION (commit COMMIT)\n"
+  const std::string prefix = "motbench ", middle = " (commit ", suffix = ")\n";
+  ASSERT_TRUE(r.out.starts_with(prefix) && r.out.ends_with(suffix)) << r.out;
+  const std::size_t at = r.out.find(middle);
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const std::string version = r.out.substr(prefix.size(), at - prefix.size());
+  const std::string commit =
+      r.out.substr(at + middle.size(), r.out.size() - suffix.size() - at - middle.size());
+  EXPECT_EQ(version, kVersion);
+  // Three dot-separated numbers.
+  int dots = 0;
+  for (char c : version) {
+    dots += c == '.';
+    EXPECT_TRUE(c == '.' || std::isdigit(static_cast<unsigned char>(c))) << version;
+  }
+  EXPECT_EQ(dots, 2) << version;
   const std::string source = MOTBENCH_SOURCE_DIR;
   if (!fs::exists(source + "/.git")) {
-    EXPECT_EQ(m[2].str(), "unknown");
+    EXPECT_EQ(commit, "unknown");
     return;
   }
   // git's own answer, without --dirty: the working tree may have changed since the build.
   const std::string described = output_of("git -C '" + source + "' describe --always");
   ASSERT_FALSE(described.empty());
-  EXPECT_EQ(m[2].str().substr(0, described.size()), described) << r.out;
-  const std::string rest = m[2].str().substr(described.size());
+  EXPECT_EQ(commit.substr(0, described.size()), described) << r.out;
+  const std::string rest = commit.substr(described.size());
   EXPECT_TRUE(rest.empty() || rest == "-dirty") << r.out;
 }
 
