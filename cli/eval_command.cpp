@@ -11,11 +11,13 @@
 #include "cli/evaluation_options.hpp"
 #include "cli/terminal.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
+#include "core/eval/metric_registry.hpp"
 #include "core/eval/results_json.hpp"
 #include "core/eval/tracking_file_evaluation.hpp"
 #include "core/io/input_error.hpp"
 #include "core/io/text_table.hpp"
 #include "optim/track_and_evaluate.hpp"
+#include "results/board_layout.hpp"
 #include "results/leaderboard.hpp"
 #include "results/table.hpp"
 #include "trackers/sequence_tracking.hpp"
@@ -31,6 +33,7 @@ struct EvalOptions {
   int threads = 0;
   EvaluationOptions evaluation;
   std::string classes;
+  std::string metrics;
 };
 
 std::vector<Category> parse_classes(const std::string& list) {
@@ -75,12 +78,17 @@ FileConvention resolve_dataset(const EvalOptions& o, EvalInputs& in, std::string
 EvalSettings settings_of(const EvalOptions& o, const std::string& protocol_name) {
   EvalSettings s = evaluation_settings(o.evaluation, protocol_name);
   if (!o.classes.empty()) s.classes = parse_classes(o.classes);
+  if (!o.metrics.empty()) s.metrics = parse_metric_list(o.metrics, "--metrics");
   return s;
 }
 
-// The leaderboard's eight columns, formatted as its tables format them.
-std::string table(const Evaluation& e) {
-  const std::vector<Column> columns = leaderboard_columns();
+// The reported columns of a board layout, formatted as the leaderboard's tables format them.
+std::string table(const Evaluation& e, const BoardLayout& full_layout) {
+  BoardLayout layout{full_layout.name, {}};
+  for (const MetricField* f : full_layout.fields)
+    if (e.settings.reports(f->metric)) layout.fields.push_back(f);
+  if (layout.fields.empty()) return "";
+  const std::vector<Column> columns = layout.columns();
   auto line = [&columns](std::string_view name, auto cell) {
     std::string out = fmt::format("{:<12}", name);
     for (std::size_t k = 0; k < columns.size(); ++k)
@@ -89,7 +97,8 @@ std::string table(const Evaluation& e) {
   };
   std::string out = line("class", [&](std::size_t k) { return columns[k].name; });
   auto row = [&](std::string_view name, const ClassMetrics& m) {
-    const auto values = leaderboard_values(m);
+    if (!layout.shows(m)) return;
+    const auto values = layout.values(m);
     out += line(name, [&](std::size_t k) { return format_cell(columns[k], values[k]); });
   };
   for (std::size_t c = 0; c < e.settings.classes.size(); ++c)
@@ -112,7 +121,13 @@ void report(const EvalOptions& o, const FileEvaluation& result,
                  ? fmt::format(" (d0 {} m)", settings.similarity.zero_distance)
                  : std::string(),
              result.evaluation.sequences.size());
-  fmt::print("{}", table(result.evaluation));
+  fmt::print("{}", table(result.evaluation, trackeval_layout()));
+  if (settings.reports("samota")) {
+    const SamotaSettings& a = settings.samota;
+    fmt::print("AB3DMOT evaluate.py, {} IoU {:g}\n",
+               a.dimension == SamotaDimension::ThreeD ? "3D" : "2D", a.min_overlap);
+    fmt::print("{}", table(result.evaluation, ab3dmot_layout()));
+  }
   if (!o.out.empty()) {
     write_file_atomically(
         o.out, evaluation_to_json(result.evaluation, inputs, result.warnings).dump(2) + "\n");
@@ -191,10 +206,12 @@ void add_eval_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "eval",
       "Evaluate tracker output (KITTI tracking results: TRACKER/SEQ.txt, 18 columns, score last)\n"
-      "against ground truth with TrackEval's HOTA, CLEAR and Identity metrics, per class.\n"
-      "Prints HOTA DetA AssA LocA MOTA MOTP IDSW IDF1 per class (percent; IDSW a count); --out\n"
-      "writes every field (TrackEval's names, fractions), combined, per sequence and the 19\n"
-      "per-alpha curves.\n"
+      "against ground truth with TrackEval's HOTA, CLEAR and Identity metrics, per class, and\n"
+      "on request AB3DMOT's sAMOTA / AMOTA / AMOTP (its evaluate.py, exactly).\n"
+      "Prints HOTA DetA AssA LocA MOTA MOTP IDSW IDF1 per class (percent; IDSW a count), and\n"
+      "sAMOTA AMOTA AMOTP MOTA IDS FRAG with samota; --out writes every field (TrackEval's\n"
+      "names, fractions), combined, per sequence and the 19 per-alpha curves, and per class an\n"
+      "object \"sAMOTA\" (evaluate.py's names; its recall rows under \"curves\").\n"
       "A missing tracker file counts as an empty one (warning). Bad input: one line naming\n"
       "file, line and field, exit code 2.\n"
       "Example: motbench eval --dataset kitti --split val --tracker out/ab3dmot --sim 3d-iou "
@@ -224,6 +241,13 @@ void add_eval_command(CLI::App& app) {
   add_evaluation_options(*cmd, opts->evaluation);
   cmd->add_option("--classes", opts->classes,
                   "Comma-separated classes (default car,pedestrian,cyclist)");
+  cmd->add_option("--metrics", opts->metrics, [] {
+    std::string help = "Comma-separated metrics reported (default hota,clear,identity):";
+    for (const MetricEntry& m : metric_registry())
+      if (m.selectable) help += fmt::format(" {} ({});", m.name, m.description);
+    help.back() = '.';
+    return help;
+  }());
   cmd->add_option("--out,--json", opts->out, "Write the full results as JSON (atomically)");
   cmd->callback([opts] { run(*opts); });
 }

@@ -19,6 +19,12 @@ void add_evaluation_options(CLI::App& cmd, EvaluationOptions& o) {
   cmd.add_option("--min-height", o.min_height,
                  "Unmatched tracker boxes this many px tall or less are removed (kitti 25; -1 "
                  "disables the rule, for 3D-only trackers)");
+  cmd.add_option("--samota-dim", o.samota_dimension,
+                 "AB3DMOT's sAMOTA (with --metrics ...,samota or --metric sAMOTA): 3d (3D box "
+                 "IoU, the default) or 2d (image box IoU)");
+  cmd.add_option("--samota-iou", o.samota_iou,
+                 "IoU a pair needs for sAMOTA, in (0, 1] (default 0.25 for 3d, 0.5 for 2d; "
+                 "AB3DMOT also reports 0.5 and 0.7)");
 }
 
 EvalSettings evaluation_settings(const EvaluationOptions& o, const std::string& default_protocol) {
@@ -39,6 +45,18 @@ EvalSettings evaluation_settings(const EvaluationOptions& o, const std::string& 
     s.similarity.zero_distance = *o.zero_distance;
   }
   if (o.min_height) s.min_height = *o.min_height;
+  if (!o.samota_dimension.empty()) {
+    const std::optional<SamotaDimension> dim = parse_samota_dimension(o.samota_dimension);
+    if (!dim)
+      throw UsageError(
+          fmt::format("--samota-dim: unknown dimension '{}' (3d, 2d)", o.samota_dimension));
+    s.samota = default_samota_settings(*dim);
+  }
+  if (o.samota_iou) {
+    if (!(*o.samota_iou > 0 && *o.samota_iou <= 1))
+      throw UsageError(fmt::format("--samota-iou: {} is outside (0, 1]", *o.samota_iou));
+    s.samota.min_overlap = *o.samota_iou;
+  }
   return s;
 }
 

@@ -136,6 +136,9 @@ StudyInputs open_inputs(const TuneOptions& o) {
   in.train = resolve_sequences(*in.dataset, o.train, "--train");
   if (o.folds < 2) in.holdout = resolve_sequences(*in.dataset, o.holdout, "--holdout");
   in.evaluation = evaluation_settings(o.evaluation, in.dataset->protocol());
+  // A study of an optional metric's field (sAMOTA) has that metric evaluated too.
+  const std::string metric(metric_family(parse_metric(o.metric)));
+  if (!in.evaluation.reports(metric)) in.evaluation.metrics.push_back(metric);
   return in;
 }
 
@@ -556,7 +559,9 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--restarts", o->restarts, "optimiser runs sharing the budget")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--metric", o->metric, "maximised: HOTA, DetA, AssA, MOTA or IDF1")
+  cmd->add_option("--metric", o->metric,
+                  "maximised: " + metric_choices() +
+                      " (sAMOTA: AB3DMOT's, 3D IoU 0.25 unless --samota-dim / --samota-iou)")
       ->capture_default_str();
   cmd->add_option("--space", o->space,
                   "parameter space JSON file (default: the preset's, optim/spaces/)");

@@ -21,8 +21,9 @@ EvaluationCache::Result EvaluationCache::get(const std::string& stage,
   const Scores scores = evaluate();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (double v : {scores.hota, scores.deta, scores.assa, scores.mota, scores.idf1})
-    if (!std::isfinite(v)) throw std::runtime_error("the objective returned a non-finite score");
+  for (const std::optional<double>& v : scores.values)
+    if (v && !std::isfinite(*v))
+      throw std::runtime_error("the objective returned a non-finite score");
   if (journal_) journal_->append({stage, point, scores, seconds});
   ++fresh_;
   Result r{scores, seconds, true};

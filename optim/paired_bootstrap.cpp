@@ -28,6 +28,16 @@ double metric_of(std::span<const ClassMetrics> parts, Metric metric) {
   return scores_of(combine_class_metrics(parts)).get(metric);
 }
 
+// The sequences' metrics with only what `metric` reads: sAMOTA's kept boxes are dropped unless
+// the interval is of sAMOTA, so resampling costs what it did before sAMOTA existed (an sAMOTA
+// interval runs evaluate.py's passes once per resample).
+std::vector<ClassMetrics> needed_for(std::span<const ClassMetrics> parts, Metric metric) {
+  std::vector<ClassMetrics> out(parts.begin(), parts.end());
+  if (metric != Metric::sAMOTA)
+    for (ClassMetrics& m : out) m.samota.reset();
+  return out;
+}
+
 // Hyndman and Fan's type 7 on sorted values, for p in [0, 1].
 double quantile_type7(const std::vector<double>& sorted, double p) {
   const double h = static_cast<double>(sorted.size() - 1) * p;
@@ -38,16 +48,18 @@ double quantile_type7(const std::vector<double>& sorted, double p) {
 
 }  // namespace
 
-BootstrapInterval paired_bootstrap(std::span<const ClassMetrics> a, std::span<const ClassMetrics> b,
-                                   Metric metric, const BootstrapSettings& settings) {
-  if (a.size() != b.size())
+BootstrapInterval paired_bootstrap(std::span<const ClassMetrics> all_a,
+                                   std::span<const ClassMetrics> all_b, Metric metric,
+                                   const BootstrapSettings& settings) {
+  if (all_a.size() != all_b.size())
     throw std::invalid_argument("paired_bootstrap: a and b must hold the same sequences");
-  if (a.empty()) throw std::invalid_argument("paired_bootstrap: no sequence");
+  if (all_a.empty()) throw std::invalid_argument("paired_bootstrap: no sequence");
   if (!(settings.level > 0 && settings.level < 1))
     throw std::invalid_argument("paired_bootstrap: level must be in (0, 1)");
   if (settings.resamples < 2)
     throw std::invalid_argument("paired_bootstrap: at least 2 resamples are needed");
 
+  const std::vector<ClassMetrics> a = needed_for(all_a, metric), b = needed_for(all_b, metric);
   const std::size_t n = a.size();
   BootstrapInterval ci;
   ci.estimate = metric_of(a, metric) - metric_of(b, metric);

@@ -20,12 +20,6 @@ std::optional<std::shared_ptr<const TrackingData>> load_tracking_data(
       TrackingData{std::move(*loaded), source, evaluation, dataset.convention()});
 }
 
-Scores scores_of(const ClassMetrics& metrics) {
-  return {curve_mean(metrics.hota.hota),  curve_mean(metrics.hota.det_a),
-          curve_mean(metrics.hota.ass_a), metrics.clear.mota,
-          metrics.identity.idf1,          {}};
-}
-
 // run_configurations takes a contiguous span of sequences: each list of names asked for (the
 // training split, a fold, ...) gets its own copy, made on first use. Studies ask for a handful.
 struct TrackingObjective::Subsets {

@@ -38,9 +38,6 @@ std::optional<std::shared_ptr<const TrackingData>> load_tracking_data(
     const Dataset& dataset, std::vector<std::string> names, const std::string& source,
     const EvalSettings& evaluation, const RunControl& control);
 
-// HOTA, DetA, AssA (means over alpha, as core/eval's results JSON), MOTA and IDF1 of one class.
-Scores scores_of(const ClassMetrics& metrics);
-
 class TrackingObjective {
  public:
   TrackingObjective(std::shared_ptr<const TrackingData> data, Category cls, RunControl control);

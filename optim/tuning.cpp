@@ -80,17 +80,7 @@ class Job {
 }  // namespace
 
 Scores mean_scores(const std::vector<Scores>& scores) {
-  Scores m;
-  if (scores.empty()) return m;
-  for (const auto& s : scores) {
-    m.hota += s.hota;
-    m.deta += s.deta;
-    m.assa += s.assa;
-    m.mota += s.mota;
-    m.idf1 += s.idf1;
-  }
-  const double n = static_cast<double>(scores.size());
-  return {m.hota / n, m.deta / n, m.assa / n, m.mota / n, m.idf1 / n, {}};
+  return mean_of(scores);
 }
 
 nlohmann::json tuning_identity(const TuningTask& task) {

@@ -27,7 +27,8 @@ Json parameters_json(const ParameterSpace& space, const std::vector<double>& val
 
 Json scores_json(const Scores& s) {
   Json j;
-  for (Metric m : kAllMetrics) j[std::string(metric_name(m))] = s.get(m);
+  for (Metric m : all_metrics())
+    if (s.has(m)) j[std::string(metric_name(m))] = s.get(m);
   return j;
 }
 
@@ -126,14 +127,22 @@ std::string tuning_summary_markdown(const std::vector<TuningOutcome>& outcomes) 
       first.preset, first.settings.algorithm, first.settings.max_evaluations,
       first.settings.restarts, first.settings.seed, metric_name(first.settings.metric),
       first.data.dump());
-  md +=
-      "| class | split | HOTA default | HOTA tuned | gain | DetA tuned | AssA tuned | MOTA tuned "
-      "| IDF1 tuned |\n|---|---|---|---|---|---|---|---|---|\n";
+  // The maximised metric's default, tuned and gain, then every other evaluated study field.
+  const Metric chosen = first.settings.metric;
+  std::vector<Metric> others;
+  for (const Metric m : all_metrics())
+    if (m != chosen && first.train_tuned.has(m)) others.push_back(m);
+  md += fmt::format("| class | split | {0} default | {0} tuned | gain |", metric_name(chosen));
+  for (const Metric m : others) md += fmt::format(" {} tuned |", metric_name(m));
+  md += "\n|---|---|---|---|---|";
+  for (std::size_t i = 0; i < others.size(); ++i) md += "---|";
+  md += "\n";
   const auto row = [&](const std::string& cls, const std::string& split, const Scores& d,
                        const Scores& t) {
-    md +=
-        fmt::format("| {} | {} | {:.4f} | {:.4f} | {:+.4f} | {:.4f} | {:.4f} | {:.4f} | {:.4f} |\n",
-                    cls, split, d.hota, t.hota, t.hota - d.hota, t.deta, t.assa, t.mota, t.idf1);
+    md += fmt::format("| {} | {} | {:.4f} | {:.4f} | {:+.4f} |", cls, split, d.get(chosen),
+                      t.get(chosen), t.get(chosen) - d.get(chosen));
+    for (const Metric m : others) md += fmt::format(" {:.4f} |", t.get(m));
+    md += "\n";
   };
   for (const auto& o : outcomes) {
     row(o.cls, "train", o.train_default, o.train_tuned);

@@ -8,6 +8,7 @@
 
 #include "core/eval/results_json.hpp"
 #include "core/io/text_table.hpp"
+#include "results/board_layout.hpp"
 #include "results/leaderboard_gain.hpp"
 #include "results/svg_chart.hpp"
 
@@ -29,6 +30,11 @@ std::vector<std::optional<double>> paper_values(const ClassMetrics& m) {
   return {v[0], v[1], v[2], v[4], v[5]};
 }
 
+// Whether a cell was evaluated with AB3DMOT's metrics (its board gains their tables).
+bool has_ab3dmot_values(const LeaderboardCell& c) {
+  return !c.result.combined.empty() && ab3dmot_layout().shows(c.result.combined.front());
+}
+
 // What the line under each board with tuned rows says (preset_gain_lines).
 std::string gain_legend() {
   return fmt::format(
@@ -40,8 +46,12 @@ std::string gain_legend() {
 
 // The sentences under a page's title: how to read values, bold, and any tuned or offline rows.
 std::string legend(const Leaderboard& lb) {
-  std::string s = "Values in %, except IDSW (a count). Best of each column in bold.";
   const auto any = [&](auto pred) { return std::any_of(lb.cells.begin(), lb.cells.end(), pred); };
+  std::string s = any(has_ab3dmot_values)
+                      ? "Values in %, except IDSW, IDS and FRAG (counts). Best of each column in "
+                        "bold. AB3DMOT tables: its evaluate.py (sAMOTA, AMOTA, AMOTP over its "
+                        "recall points; MOTA, IDS, FRAG at its best-MOTA threshold)."
+                      : "Values in %, except IDSW (a count). Best of each column in bold.";
   if (any([](const LeaderboardCell& c) { return c.tuned_on.has_value(); }))
     s += " Rows named tuned:FOLDER are studies of motbench tune, tracked with their "
          "tracker.json, on the boards of the dataset and detections they were tuned on (never on "
@@ -108,6 +118,14 @@ nlohmann::ordered_json classes_json(
     for (std::size_t i = 0; i < columns.size(); ++i)
       row[columns[i].name] = values[i] ? nlohmann::ordered_json(*values[i]) : nullptr;
     if (gains) row["gain_over_best_preset"] = avg ? nullptr : to_json((*gains)[k]);
+    const ClassMetrics& m = avg ? e.class_averaged : e.combined[k];
+    if (ab3dmot_layout().shows(m)) {
+      const auto ab3dmot = ab3dmot_layout().values(m);
+      const auto ab3dmot_columns = ab3dmot_layout().columns();
+      nlohmann::ordered_json cell = nlohmann::ordered_json::object();
+      for (std::size_t i = 0; i < ab3dmot.size(); ++i) cell[ab3dmot_columns[i].name] = *ab3dmot[i];
+      row[ab3dmot_layout().name] = std::move(cell);
+    }
     classes[avg ? std::string("average") : class_label(e, k)] = std::move(row);
   }
   return classes;
@@ -115,15 +133,12 @@ nlohmann::ordered_json classes_json(
 
 }  // namespace
 
+std::vector<Column> leaderboard_columns() {
+  return trackeval_layout().columns();
+}
+
 std::vector<std::optional<double>> leaderboard_values(const ClassMetrics& m) {
-  return {curve_mean(m.hota.hota),
-          curve_mean(m.hota.det_a),
-          curve_mean(m.hota.ass_a),
-          curve_mean(m.hota.loc_a),
-          m.clear.mota,
-          m.clear.motp,
-          m.clear.idsw,
-          m.identity.idf1};
+  return trackeval_layout().values(m);
 }
 
 std::string row_label(const LeaderboardCell& cell) {
@@ -180,6 +195,31 @@ std::vector<Table> per_class_tables(const Leaderboard& lb, const std::string& da
       t.unranked.push_back(c->offline);
       t.values.push_back(
           leaderboard_values(k < n_classes ? c->result.combined[k] : c->result.class_averaged));
+    }
+    tables.push_back(std::move(t));
+  }
+  return tables;
+}
+
+std::vector<Table> ab3dmot_tables(const Leaderboard& lb, const BoardKey& key) {
+  const auto cells = board_cells(lb, key);
+  std::vector<Table> tables;
+  if (cells.empty() || !std::all_of(cells.begin(), cells.end(), [](const LeaderboardCell* c) {
+        return has_ab3dmot_values(*c);
+      }))
+    return tables;
+  const Evaluation& first = cells.front()->result;
+  const SamotaSettings& s = first.settings.samota;
+  for (std::size_t k = 0; k < first.settings.classes.size(); ++k) {
+    Table t;
+    t.title = fmt::format("{} — {} — AB3DMOT evaluate.py, {} IoU {:g}", title_of(key),
+                          class_label(first, k),
+                          s.dimension == SamotaDimension::ThreeD ? "3D" : "2D", s.min_overlap);
+    t.columns = ab3dmot_layout().columns();
+    for (const auto* c : cells) {
+      t.rows.push_back(row_label(*c));
+      t.unranked.push_back(c->offline);
+      t.values.push_back(ab3dmot_layout().values(c->result.combined[k]));
     }
     tables.push_back(std::move(t));
   }
@@ -269,6 +309,7 @@ std::string leaderboard_markdown(const Leaderboard& lb) {
     s += "## " + title_of(key) + "\n\n";
     for (const auto& t : per_class_tables(lb, key.dataset, key.source, key.evaluation))
       s += to_markdown(t) + "\n";
+    for (const auto& t : ab3dmot_tables(lb, key)) s += to_markdown(t) + "\n";
     for (const std::string& line : preset_gain_lines(lb, key)) s += line + "\n\n";
     const std::pair<std::string, std::string> de{key.dataset, key.evaluation};
     if (std::find(paper.begin(), paper.end(), de) == paper.end()) paper.push_back(de);
@@ -287,6 +328,10 @@ std::string leaderboard_markdown(const Leaderboard& lb) {
 std::string leaderboard_csv(const Leaderboard& lb) {
   std::string s = "dataset,source,split,evaluation,class,tracker";
   for (const auto& c : leaderboard_columns()) s += "," + c.name;
+  const bool ab3dmot = std::any_of(lb.cells.begin(), lb.cells.end(), has_ab3dmot_values);
+  if (ab3dmot)
+    for (const auto& c : ab3dmot_layout().columns())
+      s += "," + ab3dmot_layout().name + " " + c.name;
   s += "\n";
   for (const auto& key : board_keys(lb)) {
     for (const auto* c : board_cells(lb, key)) {
@@ -296,8 +341,12 @@ std::string leaderboard_csv(const Leaderboard& lb) {
         s +=
             fmt::format("{},{},{},{},{},{}", c->dataset, c->source, c->split, c->evaluation,
                         avg ? std::string("average") : class_label(e, k), csv_field(row_label(*c)));
-        for (const auto& v : leaderboard_values(avg ? e.class_averaged : e.combined[k]))
+        const ClassMetrics& m = avg ? e.class_averaged : e.combined[k];
+        for (const auto& v : leaderboard_values(m))
           s += v ? fmt::format(",{:.17g}", *v) : std::string(",");
+        if (ab3dmot)
+          for (const auto& v : ab3dmot_layout().values(m))
+            s += v ? fmt::format(",{:.17g}", *v) : std::string(",");
         s += "\n";
       }
     }
@@ -333,13 +382,16 @@ nlohmann::ordered_json leaderboard_json(const Leaderboard& lb) {
                       {"evaluation", key.evaluation},
                       {"rows", std::move(rows)}});
   }
-  return {{"columns",
-           [&] {
-             std::vector<std::string> names;
-             for (const auto& c : columns) names.push_back(c.name);
-             return names;
-           }()},
-          {"boards", std::move(boards)}};
+  const auto names = [](const std::vector<Column>& cols) {
+    std::vector<std::string> out;
+    for (const auto& c : cols) out.push_back(c.name);
+    return out;
+  };
+  nlohmann::ordered_json out = {{"columns", names(columns)}};
+  if (std::any_of(lb.cells.begin(), lb.cells.end(), has_ab3dmot_values))
+    out[ab3dmot_layout().name + "_columns"] = names(ab3dmot_layout().columns());
+  out["boards"] = std::move(boards);
+  return out;
 }
 
 std::string leaderboard_html(const Leaderboard& lb, const nlohmann::ordered_json& run_info) {
@@ -362,6 +414,7 @@ std::string leaderboard_html(const Leaderboard& lb, const nlohmann::ordered_json
     const auto cells = board_cells(lb, key);
     for (const auto& t : per_class_tables(lb, key.dataset, key.source, key.evaluation))
       s += html_table(t);
+    for (const auto& t : ab3dmot_tables(lb, key)) s += html_table(t);
     // HOTA per tracker and class, and HOTA over alpha (class average).
     s += to_svg(
         hota_bar_chart(class_hota_table(lb, key), "HOTA per tracker and class — " + title_of(key)));

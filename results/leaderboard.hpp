@@ -54,6 +54,8 @@ struct BoardKey {
   bool operator==(const BoardKey&) const = default;
 };
 
+// The standard leaderboard columns (trackeval_layout): HOTA DetA AssA LocA MOTA MOTP IDSW IDF1.
+std::vector<Column> leaderboard_columns();
 // The eight leaderboard values of one class's metrics (fractions; IDSW a count).
 std::vector<std::optional<double>> leaderboard_values(const ClassMetrics& m);
 
@@ -65,6 +67,9 @@ std::string detection_kind(const std::string& source);
 // (every table below orders and ranks rows so).
 std::vector<Table> per_class_tables(const Leaderboard& lb, const std::string& dataset,
                                     const std::string& source, const std::string& evaluation);
+// AB3DMOT's layout (ab3dmot_layout) per class, for a board whose cells were evaluated with its
+// metrics (KITTI's 3d-iou boards); empty otherwise.
+std::vector<Table> ab3dmot_tables(const Leaderboard& lb, const BoardKey& key);
 // HOTA per class and the class average, rows trackers: what the terminal shows at the end.
 Table class_hota_table(const Leaderboard& lb, const BoardKey& key);
 // Table 4: rows "tracker / Label|Lidar|Radar", columns HOTA DetA AssA MOTA MOTP (class

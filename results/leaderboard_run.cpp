@@ -121,9 +121,12 @@ NamedEvaluation evaluation_with(const Protocol& protocol, SimilarityKind kind, d
 std::vector<NamedEvaluation> leaderboard_evaluations(const Dataset& dataset) {
   const Protocol protocol = *find_protocol(dataset.protocol());
   const EvalSettings d = default_settings(protocol);
-  if (dataset.name() == "kitti")
-    return {evaluation_with(protocol, SimilarityKind::ImageIou, d.min_height),
-            evaluation_with(protocol, SimilarityKind::Iou3d, -1)};
+  if (dataset.name() == "kitti") {
+    // The 3D board also shows AB3DMOT's metrics (its evaluate.py defaults: 3D IoU 0.25).
+    NamedEvaluation iou3d = evaluation_with(protocol, SimilarityKind::Iou3d, -1);
+    iou3d.settings.metrics.push_back("samota");
+    return {evaluation_with(protocol, SimilarityKind::ImageIou, d.min_height), std::move(iou3d)};
+  }
   if (dataset.name() == "synthetic")
     return {evaluation_with(protocol, SimilarityKind::Iou3d, d.min_height),
             evaluation_with(protocol, SimilarityKind::CenterDistance, d.min_height)};

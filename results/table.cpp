@@ -18,11 +18,6 @@ std::optional<std::size_t> Table::best_row(std::size_t column) const {
   return best;
 }
 
-std::vector<Column> leaderboard_columns() {
-  return {{"HOTA"}, {"DetA"}, {"AssA"}, {"LocA"}, {"MOTA"}, {"MOTP"}, {"IDSW", false, false},
-          {"IDF1"}};
-}
-
 std::string format_cell(const Column& c, const std::optional<double>& v) {
   if (!v) return "–";
   if (!std::isfinite(*v)) return "nan";

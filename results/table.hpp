@@ -32,9 +32,6 @@ struct Table {
   std::optional<std::size_t> best_row(std::size_t column) const;
 };
 
-// The standard leaderboard columns: HOTA DetA AssA LocA MOTA MOTP IDSW IDF1.
-std::vector<Column> leaderboard_columns();
-
 std::string to_markdown(const Table& t);
 std::string to_csv(const Table& t);
 nlohmann::json to_json(const Table& t);

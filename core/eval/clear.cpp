@@ -30,7 +30,55 @@ void finalise(Clear& r) {
   r.motal = (r.tp - r.fp - safe_log_idsw) / gt;
 }
 
+using enum FieldKind;
+using enum Combination;
+
+constexpr FieldOf<Clear> kFields[] = {
+    stored_field<Clear, &Clear::mota>(
+        {"MOTA", Fraction, FromTotals, true, true, "1 - (FN + FP + IDSW) / gt detections"}),
+    stored_field<Clear, &Clear::motp>(
+        {"MOTP", Fraction, FromTotals, true, false, "mean similarity of the matched pairs"}),
+    stored_field<Clear, &Clear::moda>(
+        {"MODA", Fraction, FromTotals, true, false, "1 - (FN + FP) / gt detections"}),
+    stored_field<Clear, &Clear::smota>(
+        {"sMOTA", Fraction, FromTotals, true, false, "(MOTP_sum - FP - IDSW) / gt detections"}),
+    stored_field<Clear, &Clear::recall>(
+        {"CLR_Re", Fraction, FromTotals, true, false, "TP / gt detections"}),
+    stored_field<Clear, &Clear::precision>(
+        {"CLR_Pr", Fraction, FromTotals, true, false, "TP / tracker detections"}),
+    stored_field<Clear, &Clear::mtr>(
+        {"MTR", Fraction, FromTotals, true, false, "share of gt ids matched in > 80 % of frames"}),
+    stored_field<Clear, &Clear::ptr>(
+        {"PTR", Fraction, FromTotals, false, false, "share of gt ids matched in 20-80 %"}),
+    stored_field<Clear, &Clear::mlr>(
+        {"MLR", Fraction, FromTotals, false, false, "share of gt ids matched in < 20 %"}),
+    stored_field<Clear, &Clear::motal>(
+        {"MOTAL", Fraction, FromTotals, true, false, "MOTA with log10(IDSW) for IDSW"}),
+    stored_field<Clear, &Clear::f1>(
+        {"CLR_F1", Fraction, FromTotals, true, false, "TP / (TP + (FN + FP) / 2)"}),
+    stored_field<Clear, &Clear::idsw>({"IDSW", Count, Summed, false, false, "identity switches"}),
+    stored_field<Clear, &Clear::tp>({"CLR_TP", Count, Summed, true, false, "matched pairs"}),
+    stored_field<Clear, &Clear::fn>(
+        {"CLR_FN", Count, Summed, false, false, "unmatched gt detections"}),
+    stored_field<Clear, &Clear::fp>(
+        {"CLR_FP", Count, Summed, false, false, "unmatched tracker detections"}),
+    stored_field<Clear, &Clear::mt>({"MT", Count, Summed, true, false, "mostly tracked gt ids"}),
+    stored_field<Clear, &Clear::pt>({"PT", Count, Summed, false, false, "partly tracked gt ids"}),
+    stored_field<Clear, &Clear::ml>({"ML", Count, Summed, false, false, "mostly lost gt ids"}),
+    stored_field<Clear, &Clear::frag>(
+        {"Frag", Count, Summed, false, false, "fragmentations (a gt id tracked again)"}),
+    stored_field<Clear, &Clear::motp_sum>(
+        {"MOTP_sum", Real, Summed, true, false, "sum of the matched pairs' similarities"}),
+    stored_field<Clear, &Clear::frames>({"CLR_Frames", Count, Summed, true, false, "frames"}),
+    stored_field<Clear, &Clear::fp_per_frame>(
+        {"FP_per_frame", Real, FromTotals, false, false, "FP / frames"}),
+};
+
 }  // namespace
+
+MetricTable<Clear> clear_table() {
+  return {"clear", "TrackEval's CLEAR MOT metrics: MOTA, MOTP, IDSW, Frag, MT/PT/ML", kFields};
+}
 
 Clear evaluate_clear(const ClassSequenceData& data, double threshold) {
   Clear r;

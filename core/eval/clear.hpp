@@ -5,6 +5,7 @@
 #include <span>
 
 #include "core/eval/class_sequence_data.hpp"
+#include "core/eval/metric_field.hpp"
 
 namespace motbench {
 
@@ -23,5 +24,7 @@ Clear evaluate_clear(const ClassSequenceData& data, double threshold = 0.5);
 Clear combine_clear(std::span<const Clear> parts);
 // Class average: scores averaged over classes, counts summed.
 Clear average_clear(std::span<const Clear> classes);
+// Its fields, with TrackEval's names, in the order of its output.
+MetricTable<Clear> clear_table();
 
 }  // namespace motbench

@@ -2,6 +2,29 @@
 
 namespace motbench {
 
+namespace {
+
+constexpr FieldKind kCount = FieldKind::Count;
+constexpr Combination kSummed = Combination::Summed;
+
+constexpr FieldOf<Count> kFields[] = {
+    stored_field<Count, &Count::gt_dets>(
+        {"num_gt_dets", kCount, kSummed, true, false, "gt detections kept"}),
+    stored_field<Count, &Count::tracker_dets>(
+        {"num_tracker_dets", kCount, kSummed, true, false, "tracker detections kept"}),
+    stored_field<Count, &Count::gt_ids>(
+        {"num_gt_ids", kCount, kSummed, true, false, "gt ids kept"}),
+    stored_field<Count, &Count::tracker_ids>(
+        {"num_tracker_ids", kCount, kSummed, true, false, "tracker ids kept"}),
+};
+
+}  // namespace
+
+MetricTable<Count> count_table() {
+  return {"count", "TrackEval's Count: detections and ids of each side after preprocessing",
+          kFields};
+}
+
 Count evaluate_count(const ClassSequenceData& data) {
   return Count{data.num_tracker_dets, data.num_gt_dets, data.num_tracker_ids, data.num_gt_ids};
 }

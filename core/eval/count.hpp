@@ -5,6 +5,7 @@
 #include <span>
 
 #include "core/eval/class_sequence_data.hpp"
+#include "core/eval/metric_field.hpp"
 
 namespace motbench {
 
@@ -15,5 +16,7 @@ struct Count {
 Count evaluate_count(const ClassSequenceData& data);
 // Over sequences and over classes alike: sums.
 Count combine_count(std::span<const Count> parts);
+// Its fields, with TrackEval's names, in the order of its output.
+MetricTable<Count> count_table();
 
 }  // namespace motbench

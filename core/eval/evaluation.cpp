@@ -4,11 +4,18 @@
 
 #include <stdexcept>
 
+#include "core/eval/metric_registry.hpp"
+
 namespace motbench {
 
 ClassMetrics evaluate_sequence_class(const SequenceView& sequence, Category cls,
                                      const EvalSettings& settings) {
-  return evaluate_class_metrics(preprocess(sequence, cls, settings));
+  // TrackEval's metrics share its preprocessing; they are skipped when none is reported.
+  ClassMetrics out;
+  if (reports_trackeval_metric(settings))
+    out = evaluate_class_metrics(preprocess(sequence, cls, settings));
+  if (settings.reports("samota")) out.samota = evaluate_samota(sequence, cls, settings.samota);
+  return out;
 }
 
 SequenceMetrics evaluate_sequence(const SequenceView& sequence, const EvalSettings& settings,
@@ -36,14 +43,17 @@ Evaluation combine_sequences(const EvalSettings& settings, std::vector<SequenceM
       throw std::invalid_argument("combine_sequences: sequence " + s.name + " has " +
                                   std::to_string(s.classes.size()) + " classes, expected " +
                                   std::to_string(nc));
-  for (std::size_t c = 0; c < nc; ++c) {
+  // Classes side by side, each into its own slot (sAMOTA's passes make a class's combination
+  // as costly as its evaluation).
+  e.combined.resize(nc);
+  tbb::parallel_for(std::size_t{0}, nc, [&](std::size_t c) {
     std::vector<ClassMetrics> parts;
     parts.reserve(e.sequences.size());
     for (const SequenceMetrics& s : e.sequences) parts.push_back(s.classes[c]);
-    e.combined.push_back(combine_class_metrics(parts));
-  }
+    e.combined[c] = combine_class_metrics(parts);
+  });
   e.class_averaged = average_class_metrics(e.combined);
-  e.detection_averaged = combine_class_metrics(e.combined);
+  e.detection_averaged = detection_average_class_metrics(e.combined);
   return e;
 }
 

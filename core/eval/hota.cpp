@@ -48,7 +48,87 @@ struct PairMatch {
   double similarity = 0;
 };
 
+constexpr int kAlphaHalf = 9;  // alpha = 0.5
+
+constexpr HotaCurve kCurves[] = {
+    {"HOTA", &Hota::hota},    {"DetA", &Hota::det_a},   {"AssA", &Hota::ass_a},
+    {"LocA", &Hota::loc_a},   {"DetRe", &Hota::det_re}, {"DetPr", &Hota::det_pr},
+    {"AssRe", &Hota::ass_re}, {"AssPr", &Hota::ass_pr}, {"HOTA_TP", &Hota::tp},
+    {"HOTA_FN", &Hota::fn},   {"HOTA_FP", &Hota::fp},   {"OWTA", &Hota::owta}};
+
+template <AlphaArray Hota::*Curve>
+double mean_of(const Hota& h) {
+  return curve_mean(h.*Curve);
+}
+
+template <AlphaArray Hota::*Curve>
+double at_half(const Hota& h) {
+  return (h.*Curve)[kAlphaHalf];
+}
+
+using enum FieldKind;
+using enum Combination;
+
+constexpr FieldOf<Hota> kFields[] = {
+    {{"HOTA", Fraction, PerAlpha, true, true, "sqrt(DetA * AssA), mean over alpha"},
+     &mean_of<&Hota::hota>},
+    {{"DetA", Fraction, PerAlpha, true, true, "TP / (TP + FN + FP), mean over alpha"},
+     &mean_of<&Hota::det_a>},
+    {{"AssA", Fraction, PerAlpha, true, true, "mean association IoU of the TPs, mean over alpha"},
+     &mean_of<&Hota::ass_a>},
+    {{"LocA", Fraction, PerAlpha, true, false, "mean similarity of the TPs, mean over alpha"},
+     &mean_of<&Hota::loc_a>},
+    {{"DetRe", Fraction, PerAlpha, true, false, "TP / (TP + FN), mean over alpha"},
+     &mean_of<&Hota::det_re>},
+    {{"DetPr", Fraction, PerAlpha, true, false, "TP / (TP + FP), mean over alpha"},
+     &mean_of<&Hota::det_pr>},
+    {{"AssRe", Fraction, PerAlpha, true, false, "association recall, mean over alpha"},
+     &mean_of<&Hota::ass_re>},
+    {{"AssPr", Fraction, PerAlpha, true, false, "association precision, mean over alpha"},
+     &mean_of<&Hota::ass_pr>},
+    {{"OWTA", Fraction, PerAlpha, true, false, "sqrt(DetRe * AssA), mean over alpha"},
+     &mean_of<&Hota::owta>},
+    {{"HOTA_05", Fraction, PerAlpha, true, false, "HOTA at alpha 0.5"}, &at_half<&Hota::hota>},
+    {{"DetA_05", Fraction, PerAlpha, true, false, "DetA at alpha 0.5"}, &at_half<&Hota::det_a>},
+    {{"AssA_05", Fraction, PerAlpha, true, false, "AssA at alpha 0.5"}, &at_half<&Hota::ass_a>},
+    {{"LocA_05", Fraction, PerAlpha, true, false, "LocA at alpha 0.5"}, &at_half<&Hota::loc_a>},
+    {{"DetRe_05", Fraction, PerAlpha, true, false, "DetRe at alpha 0.5"}, &at_half<&Hota::det_re>},
+    {{"DetPr_05", Fraction, PerAlpha, true, false, "DetPr at alpha 0.5"}, &at_half<&Hota::det_pr>},
+    {{"AssRe_05", Fraction, PerAlpha, true, false, "AssRe at alpha 0.5"}, &at_half<&Hota::ass_re>},
+    {{"AssPr_05", Fraction, PerAlpha, true, false, "AssPr at alpha 0.5"}, &at_half<&Hota::ass_pr>},
+    {{"HOTA_TP_05", Count, Summed, true, false, "TPs at alpha 0.5"}, &at_half<&Hota::tp>},
+    {{"HOTA_FN_05", Count, Summed, false, false, "FNs at alpha 0.5"}, &at_half<&Hota::fn>},
+    {{"HOTA_FP_05", Count, Summed, false, false, "FPs at alpha 0.5"}, &at_half<&Hota::fp>},
+    stored_field<Hota, &Hota::hota0>(
+        {"HOTA(0)", Fraction, PerAlpha, true, false, "HOTA at the lowest alpha"}),
+    stored_field<Hota, &Hota::loc_a0>(
+        {"LocA(0)", Fraction, PerAlpha, true, false, "LocA at the lowest alpha"}),
+    stored_field<Hota, &Hota::hota_loc_a0>(
+        {"HOTALocA(0)", Fraction, PerAlpha, true, false, "HOTA(0) * LocA(0)"}),
+};
+
 }  // namespace
+
+double curve_mean(const AlphaArray& v) {
+  // numpy's pairwise_sum for 8 <= n <= 128: eight running sums, combined as a tree, then the rest.
+  double r[8];
+  for (int j = 0; j < 8; ++j) r[j] = v[j];
+  constexpr int kBlocked = kNumAlphas - kNumAlphas % 8;
+  for (int i = 8; i < kBlocked; i += 8)
+    for (int j = 0; j < 8; ++j) r[j] += v[i + j];
+  double s = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
+  for (int i = kBlocked; i < kNumAlphas; ++i) s += v[i];
+  return s / kNumAlphas;
+}
+
+MetricTable<Hota> hota_table() {
+  return {"hota", "TrackEval's HOTA family: HOTA, DetA, AssA, LocA, ... over alpha 0.05 ... 0.95",
+          kFields};
+}
+
+std::span<const HotaCurve> hota_curves() {
+  return kCurves;
+}
 
 double hota_alpha(int k) {
   return 0.05 + k * 0.05;

@@ -7,6 +7,7 @@
 #include <span>
 
 #include "core/eval/class_sequence_data.hpp"
+#include "core/eval/metric_field.hpp"
 
 namespace motbench {
 
@@ -27,5 +28,20 @@ Hota evaluate_hota(const ClassSequenceData& data);
 Hota combine_hota(std::span<const Hota> parts);
 // Class average: the mean of each score over classes; the counts are summed.
 Hota average_hota(std::span<const Hota> classes);
+
+// np.mean of a curve, summed pairwise the way numpy sums, so summaries match to the last bit.
+double curve_mean(const AlphaArray& values);
+
+// Its summary fields, with TrackEval's names, in the order of its output: the means over alpha,
+// the values at alpha 0.5 (NAME_05) and HOTA(0), LocA(0), HOTALocA(0).
+MetricTable<Hota> hota_table();
+
+// The per-alpha curves ("curves" in the JSON), in the order of the reference files; OWTA's is
+// extra (the state needs it).
+struct HotaCurve {
+  const char* name;
+  AlphaArray Hota::*member;
+};
+std::span<const HotaCurve> hota_curves();
 
 }  // namespace motbench

@@ -96,7 +96,29 @@ double max_total_overlap(std::vector<Overlap> edges, int ng, int nt) {
   return total;
 }
 
+using enum FieldKind;
+using enum Combination;
+
+constexpr FieldOf<Identity> kFields[] = {
+    stored_field<Identity, &Identity::idf1>(
+        {"IDF1", Fraction, FromTotals, true, true, "IDTP / (IDTP + (IDFN + IDFP) / 2)"}),
+    stored_field<Identity, &Identity::idr>(
+        {"IDR", Fraction, FromTotals, true, false, "IDTP / (IDTP + IDFN)"}),
+    stored_field<Identity, &Identity::idp>(
+        {"IDP", Fraction, FromTotals, true, false, "IDTP / (IDTP + IDFP)"}),
+    stored_field<Identity, &Identity::idtp>(
+        {"IDTP", Count, Summed, true, false, "detections on the best one-to-one id matching"}),
+    stored_field<Identity, &Identity::idfn>(
+        {"IDFN", Count, Summed, false, false, "gt detections off that matching"}),
+    stored_field<Identity, &Identity::idfp>(
+        {"IDFP", Count, Summed, false, false, "tracker detections off that matching"}),
+};
+
 }  // namespace
+
+MetricTable<Identity> identity_table() {
+  return {"identity", "TrackEval's Identity metrics: IDF1, IDR, IDP", kFields};
+}
 
 Identity evaluate_identity(const ClassSequenceData& data, double threshold) {
   Identity r;

@@ -5,6 +5,7 @@
 #include <span>
 
 #include "core/eval/class_sequence_data.hpp"
+#include "core/eval/metric_field.hpp"
 
 namespace motbench {
 
@@ -18,5 +19,7 @@ struct Identity {
 Identity evaluate_identity(const ClassSequenceData& data, double threshold = 0.5);
 Identity combine_identity(std::span<const Identity> parts);
 Identity average_identity(std::span<const Identity> classes);
+// Its fields, with TrackEval's names, in the order of its output.
+MetricTable<Identity> identity_table();
 
 }  // namespace motbench

@@ -45,6 +45,15 @@ Protocol vod_protocol() {
   return p;
 }
 
+const std::vector<std::string>& default_metric_names() {
+  static const std::vector<std::string> names{"hota", "clear", "identity"};
+  return names;
+}
+
+bool EvalSettings::reports(std::string_view metric) const {
+  return std::find(metrics.begin(), metrics.end(), metric) != metrics.end();
+}
+
 std::optional<Protocol> find_protocol(std::string_view name) {
   if (name == "kitti") return kitti_protocol();
   if (name == "vod") return vod_protocol();

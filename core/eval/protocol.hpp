@@ -11,6 +11,7 @@
 
 #include "core/data/category.hpp"
 #include "core/data/kitti_tracking_file.hpp"
+#include "core/eval/samota_settings.hpp"
 #include "core/eval/similarity.hpp"
 
 namespace motbench {
@@ -49,11 +50,21 @@ Protocol vod_protocol();
 // "kitti" or "vod"; nothing for another name.
 std::optional<Protocol> find_protocol(std::string_view name);
 
+// The metrics reported unless asked otherwise: "hota", "clear", "identity".
+const std::vector<std::string>& default_metric_names();
+
 struct EvalSettings {
   Protocol protocol;
   EvalSimilarity similarity;
   double min_height = 25;  // negative: no height rule
   std::vector<Category> classes{Category::Car, Category::Pedestrian, Category::Cyclist};
+  // The metrics reported, by their registry names (core/eval/metric_registry.hpp). HOTA, CLEAR
+  // and Identity are always evaluated (tables and studies read them); AB3DMOT's "samota" only
+  // when listed, with its own rules and IoU (`samota`).
+  std::vector<std::string> metrics = default_metric_names();
+  SamotaSettings samota;
+
+  bool reports(std::string_view metric) const;
 };
 
 // The camera-frame copy (see Protocol::camera_frame_decimals) of a box in memory, its angle

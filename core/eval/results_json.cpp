@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
+#include "core/eval/metric_registry.hpp"
+#include "core/eval/samota_json.hpp"
 #include "core/io/input_error.hpp"
 
 namespace motbench {
@@ -10,74 +14,23 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-constexpr int kAlphaHalf = 9;  // alpha = 0.5
-
-struct CurveField {
-  const char* name;
-  AlphaArray Hota::*member;
-};
-
-// In the order of the reference files; OWTA's curve is extra (the state needs it).
-constexpr CurveField kCurves[] = {
-    {"HOTA", &Hota::hota},    {"DetA", &Hota::det_a},   {"AssA", &Hota::ass_a},
-    {"LocA", &Hota::loc_a},   {"DetRe", &Hota::det_re}, {"DetPr", &Hota::det_pr},
-    {"AssRe", &Hota::ass_re}, {"AssPr", &Hota::ass_pr}, {"HOTA_TP", &Hota::tp},
-    {"HOTA_FN", &Hota::fn},   {"HOTA_FP", &Hota::fp},   {"OWTA", &Hota::owta}};
-
-struct ClearField {
-  const char* name;
-  double Clear::*member;
-  bool count;
-};
-
-constexpr ClearField kClearFields[] = {{"MOTA", &Clear::mota, false},
-                                       {"MOTP", &Clear::motp, false},
-                                       {"MODA", &Clear::moda, false},
-                                       {"sMOTA", &Clear::smota, false},
-                                       {"CLR_Re", &Clear::recall, false},
-                                       {"CLR_Pr", &Clear::precision, false},
-                                       {"MTR", &Clear::mtr, false},
-                                       {"PTR", &Clear::ptr, false},
-                                       {"MLR", &Clear::mlr, false},
-                                       {"MOTAL", &Clear::motal, false},
-                                       {"CLR_F1", &Clear::f1, false},
-                                       {"IDSW", &Clear::idsw, true},
-                                       {"CLR_TP", &Clear::tp, true},
-                                       {"CLR_FN", &Clear::fn, true},
-                                       {"CLR_FP", &Clear::fp, true},
-                                       {"MT", &Clear::mt, true},
-                                       {"PT", &Clear::pt, true},
-                                       {"ML", &Clear::ml, true},
-                                       {"Frag", &Clear::frag, true},
-                                       {"MOTP_sum", &Clear::motp_sum, false},
-                                       {"CLR_Frames", &Clear::frames, true},
-                                       {"FP_per_frame", &Clear::fp_per_frame, false}};
-
-struct IdentityField {
-  const char* name;
-  double Identity::*member;
-  bool count;
-};
-
-constexpr IdentityField kIdentityFields[] = {
-    {"IDF1", &Identity::idf1, false}, {"IDR", &Identity::idr, false},
-    {"IDP", &Identity::idp, false},   {"IDTP", &Identity::idtp, true},
-    {"IDFN", &Identity::idfn, true},  {"IDFP", &Identity::idfp, true}};
-
-struct CountField {
-  const char* name;
-  long Count::*member;
-};
-
-constexpr CountField kCountFields[] = {{"num_gt_dets", &Count::gt_dets},
-                                       {"num_tracker_dets", &Count::tracker_dets},
-                                       {"num_gt_ids", &Count::gt_ids},
-                                       {"num_tracker_ids", &Count::tracker_ids}};
-
 // Counts are whole numbers held as doubles; written as integers like the reference.
-Json number(double v, bool count) {
-  if (count) return Json(static_cast<long long>(v));
+Json number(double v, FieldKind kind) {
+  if (kind == FieldKind::Count) return Json(static_cast<long long>(v));
   return Json(v);
+}
+
+bool listed(std::string_view name, std::span<const std::string> metrics) {
+  return std::find(metrics.begin(), metrics.end(), name) != metrics.end();
+}
+
+// A listed metric; TrackEval's Count with any other TrackEval metric.
+bool written(const MetricEntry& e, std::span<const std::string> metrics) {
+  if (e.selectable) return listed(e.name, metrics);
+  return std::any_of(metrics.begin(), metrics.end(), [](const std::string& m) {
+    const MetricEntry* other = find_metric(m);
+    return other && !other->optional;
+  });
 }
 
 const nlohmann::json& member(const nlohmann::json& j, const char* key, const std::string& source,
@@ -113,55 +66,44 @@ Json settings_json(const EvalSettings& s) {
   out["ignore_rule"] = s.protocol.ignore_rule == IgnoreRule::ImageRegion
                            ? "dontcare image regions (IoA > 0.5)"
                            : "dontcare boxes within 1 m (h, w, l, x, y, z)";
+  if (s.metrics != default_metric_names()) out["metrics"] = s.metrics;
+  if (s.reports("samota"))
+    out["samota"] = {{"dim", s.samota.dimension == SamotaDimension::ThreeD ? "3d" : "2d"},
+                     {"min_overlap", s.samota.min_overlap},
+                     {"max_truncation", s.samota.max_truncation},
+                     {"max_occlusion", s.samota.max_occlusion},
+                     {"min_height", s.samota.min_height}};
   return out;
 }
 
 }  // namespace
 
-double curve_mean(const AlphaArray& v) {
-  // numpy's pairwise_sum for 8 <= n <= 128: eight running sums, combined as a tree, then the rest.
-  double r[8];
-  for (int j = 0; j < 8; ++j) r[j] = v[j];
-  constexpr int kBlocked = kNumAlphas - kNumAlphas % 8;
-  for (int i = 8; i < kBlocked; i += 8)
-    for (int j = 0; j < 8; ++j) r[j] += v[i + j];
-  double s = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
-  for (int i = kBlocked; i < kNumAlphas; ++i) s += v[i];
-  return s / kNumAlphas;
-}
-
-Json class_metrics_to_json(const ClassMetrics& m) {
+Json class_metrics_to_json(const ClassMetrics& m, std::span<const std::string> metrics) {
+  // TrackEval's metrics flat, in the layout of its output, then the HOTA curves, then the
+  // optional metrics each in its own object.
   Json j = Json::object();
-  const Hota& h = m.hota;
-  for (const CurveField& f : {kCurves[0], kCurves[1], kCurves[2], kCurves[3], kCurves[4],
-                              kCurves[5], kCurves[6], kCurves[7], kCurves[11]})
-    j[f.name] = curve_mean(h.*(f.member));
-  for (const CurveField& f : kCurves) {
-    const bool count = f.member == &Hota::tp || f.member == &Hota::fn || f.member == &Hota::fp;
-    if (f.member != &Hota::owta)
-      j[std::string(f.name) + "_05"] = number((h.*(f.member))[kAlphaHalf], count);
+  for (const MetricEntry& e : metric_registry()) {
+    if (e.optional || !written(e, metrics)) continue;
+    for (const MetricField& f : e.fields)
+      j[std::string(f.description.name)] = number(*f.value(m), f.description.kind);
   }
-  j["HOTA(0)"] = h.hota0;
-  j["LocA(0)"] = h.loc_a0;
-  j["HOTALocA(0)"] = h.hota_loc_a0;
-  for (const ClearField& f : kClearFields) j[f.name] = number(m.clear.*(f.member), f.count);
-  for (const IdentityField& f : kIdentityFields)
-    j[f.name] = number(m.identity.*(f.member), f.count);
-  for (const CountField& f : kCountFields) j[f.name] = m.count.*(f.member);
-  Json curves = Json::object();
-  for (const CurveField& f : kCurves) {
-    Json values = Json::array();
-    for (double v : h.*(f.member)) values.push_back(v);
-    curves[f.name] = std::move(values);
+  if (written(*find_metric("hota"), metrics)) {
+    Json curves = Json::object();
+    for (const HotaCurve& f : hota_curves()) {
+      Json values = Json::array();
+      for (double v : m.hota.*(f.member)) values.push_back(v);
+      curves[f.name] = std::move(values);
+    }
+    j["curves"] = std::move(curves);
   }
-  j["curves"] = std::move(curves);
+  if (written(*find_metric("samota"), metrics) && m.samota) j["sAMOTA"] = samota_to_json(*m.samota);
   return j;
 }
 
 ClassMetrics class_metrics_from_json(const nlohmann::json& j, const std::string& source) {
   ClassMetrics m;
   const nlohmann::json& curves = member(j, "curves", source, "");
-  for (const CurveField& f : kCurves) {
+  for (const HotaCurve& f : hota_curves()) {
     const nlohmann::json& values = member(curves, f.name, source, "/curves");
     if (!values.is_array() || values.size() != kNumAlphas)
       throw InputError(source, std::string("/curves/") + f.name, f.name,
@@ -172,14 +114,14 @@ ClassMetrics class_metrics_from_json(const nlohmann::json& j, const std::string&
       (m.hota.*(f.member))[a] = values[a].get<double>();
     }
   }
-  m.hota.hota0 = read_number(j, "HOTA(0)", source, "");
-  m.hota.loc_a0 = read_number(j, "LocA(0)", source, "");
-  m.hota.hota_loc_a0 = read_number(j, "HOTALocA(0)", source, "");
-  for (const ClearField& f : kClearFields) m.clear.*(f.member) = read_number(j, f.name, source, "");
-  for (const IdentityField& f : kIdentityFields)
-    m.identity.*(f.member) = read_number(j, f.name, source, "");
-  for (const CountField& f : kCountFields)
-    m.count.*(f.member) = static_cast<long>(read_number(j, f.name, source, ""));
+  for (const MetricEntry& e : metric_registry()) {
+    if (e.optional) continue;
+    for (const MetricField& f : e.fields)
+      if (f.set) {
+        const std::string name(f.description.name);
+        f.set(m, read_number(j, name.c_str(), source, ""));
+      }
+  }
   return m;
 }
 
@@ -191,16 +133,16 @@ Json evaluation_to_json(const Evaluation& e, const Json& inputs,
   out["sequences"] = sequences_json(e);
   Json classes = Json::object();
   for (std::size_t c = 0; c < e.settings.classes.size(); ++c) {
-    Json cls = class_metrics_to_json(e.combined[c]);
+    Json cls = class_metrics_to_json(e.combined[c], e.settings.metrics);
     Json per_sequence = Json::object();
     for (const SequenceMetrics& s : e.sequences)
-      per_sequence[s.name] = class_metrics_to_json(s.classes[c]);
+      per_sequence[s.name] = class_metrics_to_json(s.classes[c], e.settings.metrics);
     cls["per_sequence"] = std::move(per_sequence);
     classes[std::string(category_name(e.settings.classes[c]))] = std::move(cls);
   }
   out["classes"] = std::move(classes);
-  out["class_averaged"] = class_metrics_to_json(e.class_averaged);
-  out["detection_averaged"] = class_metrics_to_json(e.detection_averaged);
+  out["class_averaged"] = class_metrics_to_json(e.class_averaged, e.settings.metrics);
+  out["detection_averaged"] = class_metrics_to_json(e.detection_averaged, e.settings.metrics);
   return out;
 }
 

@@ -12,9 +12,12 @@
 
 namespace motbench {
 
-// Every field of one class's metrics: the summary fields (HOTA = mean over alpha, HOTA_05 = the
-// value at alpha 0.5, MOTA, IDF1, counts, ...) and "curves".
-nlohmann::ordered_json class_metrics_to_json(const ClassMetrics& metrics);
+// Every field of one class's metrics that `metrics` lists (registry names; Count always): the
+// summary fields (HOTA = mean over alpha, HOTA_05 = the value at alpha 0.5, MOTA, IDF1, counts,
+// ...), "curves", and "sAMOTA" (samota_json.hpp) when evaluated.
+nlohmann::ordered_json class_metrics_to_json(
+    const ClassMetrics& metrics,
+    std::span<const std::string> metric_names = default_metric_names());
 // The inverse of class_metrics_to_json; throws InputError (JSON path) for a missing field.
 ClassMetrics class_metrics_from_json(const nlohmann::json& j, const std::string& source = "");
 
@@ -25,8 +28,5 @@ nlohmann::ordered_json evaluation_to_json(
     const Evaluation& evaluation,
     const nlohmann::ordered_json& inputs = nlohmann::ordered_json::object(),
     std::span<const std::string> warnings = {});
-
-// np.mean of a curve, summed pairwise the way numpy sums, so summaries match to the last bit.
-double curve_mean(const AlphaArray& values);
 
 }  // namespace motbench

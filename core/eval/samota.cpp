@@ -1,6 +1,7 @@
 #include "core/eval/samota.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <functional>
@@ -80,6 +81,121 @@ struct AppearanceIndex {
 
 }  // namespace
 
+namespace {
+
+using enum FieldKind;
+using enum Combination;
+
+constexpr FieldOf<SamotaValues> kValueFields[] = {
+    stored_field<SamotaValues, &SamotaValues::threshold>(
+        {"threshold", Real, AllSequences, true, false, "track mean score a track needs"}),
+    stored_field<SamotaValues, &SamotaValues::recall_point>(
+        {"recall_point", Fraction, AllSequences, true, false, "the recall the row stands for"}),
+    stored_field<SamotaValues, &SamotaValues::smota>(
+        {"sMOTA", Fraction, AllSequences, true, false, "MOTA scaled to the recall point"}),
+    stored_field<SamotaValues, &SamotaValues::mota>(
+        {"MOTA", Fraction, AllSequences, true, false, "1 - (FN + FP + IDS) / gt"}),
+    stored_field<SamotaValues, &SamotaValues::motp>(
+        {"MOTP", Fraction, AllSequences, true, false, "mean overlap of the matches"}),
+    stored_field<SamotaValues, &SamotaValues::moda>(
+        {"MODA", Fraction, AllSequences, true, false, "1 - (FN + FP) / gt"}),
+    stored_field<SamotaValues, &SamotaValues::modp>(
+        {"MODP", Fraction, AllSequences, true, false, "mean per-frame overlap"}),
+    stored_field<SamotaValues, &SamotaValues::motal>(
+        {"MOTAL", Fraction, AllSequences, true, false, "MOTA with log10(IDS)"}),
+    stored_field<SamotaValues, &SamotaValues::recall>(
+        {"recall", Fraction, AllSequences, true, false, "tp / (tp + fn)"}),
+    stored_field<SamotaValues, &SamotaValues::precision>(
+        {"precision", Fraction, AllSequences, true, false, "tp / (tp + fp)", "Prec"}),
+    stored_field<SamotaValues, &SamotaValues::f1>(
+        {"F1", Fraction, AllSequences, true, false, "harmonic mean of recall and precision"}),
+    stored_field<SamotaValues, &SamotaValues::far>(
+        {"FAR", Real, AllSequences, false, false, "fp per frame"}),
+    stored_field<SamotaValues, &SamotaValues::mt>(
+        {"MT", Fraction, AllSequences, true, false, "share of gt tracks tracked > 80 %"}),
+    stored_field<SamotaValues, &SamotaValues::pt>(
+        {"PT", Fraction, AllSequences, false, false, "share tracked 20-80 %"}),
+    stored_field<SamotaValues, &SamotaValues::ml>(
+        {"ML", Fraction, AllSequences, false, false, "share tracked < 20 %"}),
+    stored_field<SamotaValues, &SamotaValues::tp>(
+        {"tp", Count, AllSequences, true, false, "matches, ignored ones included", "TP"}),
+    stored_field<SamotaValues, &SamotaValues::fp>(
+        {"fp", Count, AllSequences, false, false, "unmatched tracker boxes", "FP"}),
+    stored_field<SamotaValues, &SamotaValues::fn>(
+        {"fn", Count, AllSequences, false, false, "unmatched gt boxes", "FN"}),
+    stored_field<SamotaValues, &SamotaValues::itp>(
+        {"itp", Count, AllSequences, true, false, "matches of ignored gt boxes"}),
+    stored_field<SamotaValues, &SamotaValues::ifn>(
+        {"ifn", Count, AllSequences, false, false, "ignored unmatched gt boxes"}),
+    stored_field<SamotaValues, &SamotaValues::id_switches>(
+        {"id_switches", Count, AllSequences, false, false, "identity switches", "IDS"}),
+    stored_field<SamotaValues, &SamotaValues::fragments>(
+        {"fragments", Count, AllSequences, false, false, "fragmentations", "FRAG"}),
+    stored_field<SamotaValues, &SamotaValues::n_gt>(
+        {"n_gt", Count, AllSequences, true, false, "gt boxes counted"}),
+    stored_field<SamotaValues, &SamotaValues::n_igt>(
+        {"n_igt", Count, AllSequences, true, false, "gt boxes ignored"}),
+    stored_field<SamotaValues, &SamotaValues::n_tr>(
+        {"n_tr", Count, AllSequences, true, false, "tracker boxes above the threshold"}),
+    stored_field<SamotaValues, &SamotaValues::n_itr>(
+        {"n_itr", Count, AllSequences, true, false, "tracker boxes ignored"}),
+    stored_field<SamotaValues, &SamotaValues::n_gt_trajectories>(
+        {"n_gt_trajectories", Count, AllSequences, true, false, "gt tracks"}),
+    stored_field<SamotaValues, &SamotaValues::n_tr_trajectories>(
+        {"n_tr_trajectories", Count, AllSequences, true, false, "tracker tracks"}),
+};
+
+// A value at the best threshold, as a summary field.
+template <auto Member>
+double best_of(const Samota& s) {
+  return static_cast<double>(s.summary.best.*Member);
+}
+
+// The best-threshold value `name` of kValueFields as a summary field (its description).
+template <auto Member>
+constexpr FieldOf<Samota> best_field(std::string_view name) {
+  for (const FieldOf<SamotaValues>& f : kValueFields)
+    if (f.description.name == name) return {f.description, &best_of<Member>};
+  throw "no such value field";  // a compile error in a constant expression
+}
+
+constexpr FieldOf<Samota> kFields[] = {
+    {{"sAMOTA", Fraction, AllSequences, true, true,
+      "AB3DMOT's scaled AMOTA: mean of sMOTA over its 40 recall points"},
+     [](const Samota& s) { return s.summary.samota; }},
+    {{"AMOTA", Fraction, AllSequences, true, false, "mean of MOTA over the recall points"},
+     [](const Samota& s) { return s.summary.amota; }},
+    {{"AMOTP", Fraction, AllSequences, true, false, "mean of MOTP over the recall points"},
+     [](const Samota& s) { return s.summary.amotp; }},
+    best_field<&SamotaValues::mota>("MOTA"),
+    best_field<&SamotaValues::motp>("MOTP"),
+    best_field<&SamotaValues::moda>("MODA"),
+    best_field<&SamotaValues::recall>("recall"),
+    best_field<&SamotaValues::precision>("precision"),
+    best_field<&SamotaValues::f1>("F1"),
+    best_field<&SamotaValues::mt>("MT"),
+    best_field<&SamotaValues::pt>("PT"),
+    best_field<&SamotaValues::ml>("ML"),
+    best_field<&SamotaValues::tp>("tp"),
+    best_field<&SamotaValues::fp>("fp"),
+    best_field<&SamotaValues::fn>("fn"),
+    best_field<&SamotaValues::id_switches>("id_switches"),
+    best_field<&SamotaValues::fragments>("fragments"),
+};
+
+}  // namespace
+
+std::span<const FieldOf<SamotaValues>> samota_value_fields() {
+  return kValueFields;
+}
+
+MetricTable<Samota> samota_table() {
+  return {"samota",
+          "AB3DMOT's KITTI 3D MOT metrics (its evaluate.py): sAMOTA, AMOTA, AMOTP over recall "
+          "points, CLEAR values at the best-MOTA threshold",
+          kFields};
+}
+
 SamotaSettings default_samota_settings(SamotaDimension dimension) {
   SamotaSettings s;
   s.dimension = dimension;
@@ -130,6 +246,17 @@ class SequenceBuilder {
   }
 
  private:
+  // evaluate.py's lower-case type of a tracker row, from its category.
+  static const std::string& tracker_type(Category c) {
+    static const auto names = [] {
+      std::array<std::string, 7> out;
+      for (std::size_t k = 0; k < out.size(); ++k)
+        out[k] = lower(kitti_type_name(static_cast<Category>(k)));
+      return out;
+    }();
+    return names[static_cast<std::size_t>(c)];
+  }
+
   static std::string type_of(const GroundTruthObject& g) {
     return lower(g.type.empty() ? category_name(g.category) : std::string_view(g.type));
   }
@@ -153,7 +280,7 @@ class SequenceBuilder {
     }
     std::vector<const TrackedObject*> kept_tracks;
     for (const TrackedObject& t : tracks) {
-      const std::string type = lower(kitti_type_name(t.category));
+      const std::string& type = tracker_type(t.category);
       if (t.category == Category::DontCare || !loaded(type, names_) || t.track_id == -1) continue;
       kept_tracks.push_back(&t);
       out_.tracker_track.push_back(tracks_.of(t.track_id));
@@ -251,9 +378,12 @@ class PassRunner {
   void run(const SamotaSequence& s, SequenceState& st, double threshold, bool collect_scores,
            PassTotals& totals) {
     reaverage_scores(s, st);
+    row_active_.resize(s.tracker_score.size());
+    for (std::size_t r = 0; r < row_active_.size(); ++r)
+      row_active_[r] = !(st.track_score[static_cast<std::size_t>(s.tracker_track[r])] < threshold);
     assigned_.assign(s.gt_ignored.size(), -1);
     const std::size_t frames = s.gt_begin.size() - 1;
-    for (std::size_t f = 0; f < frames; ++f) run_frame(s, st, f, threshold, collect_scores, totals);
+    for (std::size_t f = 0; f < frames; ++f) run_frame(s, st, f, collect_scores, totals);
     totals.modp_sum += 1.0 * static_cast<double>(s.num_frames - frames);  // empty frames: 1
     totals.frames += static_cast<long>(s.num_frames);
     totals.n_gt_trajectories += s.num_trajectories;
@@ -262,18 +392,17 @@ class PassRunner {
   }
 
  private:
-  void run_frame(const SamotaSequence& s, SequenceState& st, std::size_t f, double threshold,
-                 bool collect_scores, PassTotals& totals) {
+  void run_frame(const SamotaSequence& s, SequenceState& st, std::size_t f, bool collect_scores,
+                 PassTotals& totals) {
     const int g0 = s.gt_begin[f], ng = s.gt_begin[f + 1] - g0;
     const int t0 = s.tracker_begin[f], nt_all = s.tracker_begin[f + 1] - t0;
-    active_.assign(static_cast<std::size_t>(nt_all), 0);
-    long nt = 0;
-    for (int j = 0; j < nt_all; ++j) {
-      const int track = s.tracker_track[static_cast<std::size_t>(t0 + j)];
-      active_[static_cast<std::size_t>(j)] =
-          !(st.track_score[static_cast<std::size_t>(track)] < threshold);
-      nt += active_[static_cast<std::size_t>(j)];
+    if (ng == 0 && nt_all == 0) {
+      totals.modp_sum += 1.0;
+      return;
     }
+    active_ = row_active_.data() + t0;
+    long nt = 0;
+    for (int j = 0; j < nt_all; ++j) nt += active_[j];
     match(s, f, ng, nt_all);
     long matched = 0, ignored_tp = 0, ignored_fn = 0, ignored_trackers = 0;
     double overlap_sum = 0;  // tmpc: overlaps of the matches that are not ignored
@@ -299,9 +428,7 @@ class PassRunner {
     }
     for (int j = 0; j < nt_all; ++j) {
       const std::size_t row = static_cast<std::size_t>(t0 + j);
-      if (active_[static_cast<std::size_t>(j)] && s.tracker_forgivable[row] &&
-          !st.ever_matched[row])
-        ignored_trackers += 1;
+      if (active_[j] && s.tracker_forgivable[row] && !st.ever_matched[row]) ignored_trackers += 1;
     }
     // A matched tracker box is never forgiven (it is valid), so evaluate.py's "ignored pairs"
     // are always 0 here.
@@ -335,7 +462,7 @@ class PassRunner {
     col_used_.assign(static_cast<std::size_t>(nt), 0);
     for (int p = s.pair_begin[f]; p < s.pair_begin[f + 1]; ++p) {
       const SamotaPair& q = s.pairs[static_cast<std::size_t>(p)];
-      if (!active_[static_cast<std::size_t>(q.tracker)]) continue;
+      if (!active_[q.tracker]) continue;
       candidates_.push_back({q.gt, q.tracker, q.cost});
       int& r = row_to_col_[static_cast<std::size_t>(q.gt)];
       char& c = col_used_[static_cast<std::size_t>(q.tracker)];
@@ -400,7 +527,8 @@ class PassRunner {
     }
   }
 
-  std::vector<char> active_, col_used_;
+  std::vector<char> row_active_, col_used_;  // per tracker row: its track is kept
+  const char* active_ = nullptr;             // the frame's part of row_active_
   std::vector<int> row_to_col_, assigned_;
   std::vector<AssignmentPair> candidates_;
   AssignmentWorkspace ws_;

@@ -19,23 +19,10 @@
 
 #include "core/data/category.hpp"
 #include "core/eval/class_sequence_data.hpp"
+#include "core/eval/metric_field.hpp"
+#include "core/eval/samota_settings.hpp"
 
 namespace motbench {
-
-enum class SamotaDimension { ThreeD, TwoD };  // 3D IoU of the boxes, or 2D IoU of image boxes
-
-struct SamotaSettings {
-  SamotaDimension dimension = SamotaDimension::ThreeD;
-  double min_overlap = 0.25;  // IoU a pair needs (evaluate.py: 0.25 for 3D, 0.5 for 2D)
-  // evaluate.py's fixed KITTI rules.
-  int max_truncation = 0, max_occlusion = 2;
-  double min_height = 25;  // px; unmatched tracker boxes this tall or less are forgiven
-};
-
-// evaluate.py's defaults for a dimension: 0.25 for 3D, 0.5 for 2D.
-SamotaSettings default_samota_settings(SamotaDimension dimension);
-// "3d" / "2d" (any case); nothing for another name.
-std::optional<SamotaDimension> parse_samota_dimension(std::string_view name);
 
 // A gt-tracker pair whose overlap passes min_overlap; rows are frame-local indices.
 struct SamotaPair {
@@ -80,6 +67,11 @@ struct Samota {
   std::vector<SamotaSequence> sequences;  // what the passes read, in combination order
   SamotaSummary summary;
 };
+
+// The values of one threshold (a recall row, or the best threshold), with evaluate.py's names.
+std::span<const FieldOf<SamotaValues>> samota_value_fields();
+// The summary fields: sAMOTA, AMOTA, AMOTP and the best-threshold values shown in tables.
+MetricTable<Samota> samota_table();
 
 // One class of one sequence: keeps what the passes read and evaluates it alone.
 Samota evaluate_samota(const SequenceView& sequence, Category cls, const SamotaSettings& settings);

@@ -93,8 +93,8 @@ TEST(TuneCommand, ASmallStudyWritesConsistentOutputs) {
   const TrackingObjective objective(data, Category::Pedestrian, {});
   for (const auto& [split, seq] : {std::pair{"train", "0000"}, std::pair{"holdout", "0008"}}) {
     const Scores s = objective(tuned.resolved(), {seq});
-    EXPECT_EQ(s.hota, study[split]["tuned"]["HOTA"].get<double>()) << split;
-    EXPECT_EQ(s.idf1, study[split]["tuned"]["IDF1"].get<double>()) << split;
+    EXPECT_EQ(s.get(Metric::HOTA), study[split]["tuned"]["HOTA"].get<double>()) << split;
+    EXPECT_EQ(s.get(Metric::IDF1), study[split]["tuned"]["IDF1"].get<double>()) << split;
   }
 
   // Resuming the finished study evaluates nothing and reports the same study.

@@ -75,7 +75,7 @@ struct ShapeEvaluator {
       calls[id].push_back(x);
       const double f = shape_value(id, x);
       // Only HOTA ranks: the other metrics disagree with it.
-      return Scores{f, 1 - f, 0.5, -f, 0, {}};
+      return Scores{{f, 1 - f, 0.5, -f, 0}};
     };
   }
   std::size_t total() const {
@@ -169,8 +169,8 @@ TEST(PipelineSearch, SuccessiveHalvingKeepsTheBestOfEachRung) {
     EXPECT_EQ(c.rung, rung[i]) << i;
     EXPECT_EQ(c.evaluations, evaluations[i]) << i;
     EXPECT_EQ(c.objective, objective[i]) << i;
-    EXPECT_EQ(c.scores.hota, objective[i]) << i;
-    EXPECT_EQ(c.scores.deta, 1 - objective[i]) << i;
+    EXPECT_EQ(c.scores.get(Metric::HOTA), objective[i]) << i;
+    EXPECT_EQ(c.scores.get(Metric::DetA), 1 - objective[i]) << i;
     EXPECT_EQ(c.defaults, (std::vector<double>{0.1})) << i;
     // Evaluated exactly at its defaults, then at the first budget - 1 Sobol points.
     ASSERT_EQ(f.calls[i].size(), evaluations[i]) << i;

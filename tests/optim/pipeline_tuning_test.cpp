@@ -169,11 +169,11 @@ TEST(PipelineTuning, TheSearchFindsTheOnlyCombinationThatTracks) {
   EXPECT_LE(threshold, 5.0);
   // The default threshold (2 m) does not link the frames: the numbers had to be searched.
   EXPECT_FALSE(c.search.records[2].best_is_default);
-  EXPECT_EQ(c.train_tuned.hota, 1.0);
+  EXPECT_EQ(c.train_tuned.get(Metric::HOTA), 1.0);
   ASSERT_TRUE(out.holdout_tuned);
-  EXPECT_NEAR(out.holdout_tuned->hota, 1.0, 1e-12);
-  EXPECT_NEAR(out.holdout_tuned->assa, 1.0, 1e-12);
-  EXPECT_NEAR(out.holdout_tuned->deta, 1.0, 1e-12);
+  EXPECT_NEAR(out.holdout_tuned->get(Metric::HOTA), 1.0, 1e-12);
+  EXPECT_NEAR(out.holdout_tuned->get(Metric::AssA), 1.0, 1e-12);
+  EXPECT_NEAR(out.holdout_tuned->get(Metric::DetA), 1.0, 1e-12);
   EXPECT_EQ(*out.holdout_tuned, independent_scores(c.tuned_config, kHoldout));
 
   // Halving: rung 0 gives each of the 3 candidates 30 / 2 / 3 = 5 evaluations, rung 1 gives
@@ -191,20 +191,20 @@ TEST(PipelineTuning, TheSearchFindsTheOnlyCombinationThatTracks) {
     const CandidateRecord& r = c.search.records[i];
     EXPECT_EQ(r.rung, 0u) << i;
     EXPECT_EQ(r.evaluations, 5u) << i;
-    EXPECT_NEAR(r.scores.assa, 1.0 / 20, 1e-12) << i;
-    EXPECT_NEAR(r.scores.deta, 1.0, 1e-12) << i;
-    EXPECT_NEAR(r.scores.hota, std::sqrt(1.0 / 20), 1e-12) << i;
+    EXPECT_NEAR(r.scores.get(Metric::AssA), 1.0 / 20, 1e-12) << i;
+    EXPECT_NEAR(r.scores.get(Metric::DetA), 1.0, 1e-12) << i;
+    EXPECT_NEAR(r.scores.get(Metric::HOTA), std::sqrt(1.0 / 20), 1e-12) << i;
     const Scores held_out = independent_scores(r.config, kHoldout);
-    EXPECT_NEAR(held_out.assa, 0.04, 1e-12) << i;
-    EXPECT_NEAR(held_out.hota, 0.2, 1e-12) << i;
+    EXPECT_NEAR(held_out.get(Metric::AssA), 0.04, 1e-12) << i;
+    EXPECT_NEAR(held_out.get(Metric::HOTA), 0.2, 1e-12) << i;
   }
 
   // No preset: the default is candidate 0's own configuration (iou_3d), scored on the
   // held-out split as on train.
   EXPECT_EQ(c.default_candidate, 0u);
-  EXPECT_NEAR(c.train_default.hota, std::sqrt(1.0 / 20), 1e-12);
+  EXPECT_NEAR(c.train_default.get(Metric::HOTA), std::sqrt(1.0 / 20), 1e-12);
   ASSERT_TRUE(out.holdout_default);
-  EXPECT_NEAR(out.holdout_default->hota, 0.2, 1e-12);
+  EXPECT_NEAR(out.holdout_default->get(Metric::HOTA), 0.2, 1e-12);
   ASSERT_TRUE(out.holdout_gain);
   EXPECT_NEAR(out.holdout_gain->estimate, 0.8, 1e-12);
   EXPECT_TRUE(out.presets_holdout.empty());
@@ -258,7 +258,7 @@ TEST(PipelineTuning, TheHeldOutIntervalIsThePairedBootstrapOfTheDefaultPreset) {
   EXPECT_EQ(c.default_candidate, 1u);
   EXPECT_EQ(out.candidates[c.default_candidate].name, "preset:near");
   EXPECT_EQ(c.train_default, independent_scores(candidates[1].config, kTrain));
-  EXPECT_NEAR(c.train_default.hota, std::sqrt(1.0 / 20), 1e-12);
+  EXPECT_NEAR(c.train_default.get(Metric::HOTA), std::sqrt(1.0 / 20), 1e-12);
 
   EXPECT_EQ(c.search.finalists, (std::vector<std::size_t>{1}));
   EXPECT_EQ(c.search.records[4].rung, 1u);
@@ -267,14 +267,14 @@ TEST(PipelineTuning, TheHeldOutIntervalIsThePairedBootstrapOfTheDefaultPreset) {
   EXPECT_EQ(c.chosen, 1u);
   EXPECT_NEAR(c.tuned_config["classes"]["car"]["similarity"]["threshold"].get<double>(), 3.825,
               1e-12);
-  EXPECT_EQ(c.train_tuned.hota, 1.0);
+  EXPECT_EQ(c.train_tuned.get(Metric::HOTA), 1.0);
 
   // Held out: every preset's own configuration, and the gain over the default.
   ASSERT_EQ(out.presets_holdout.size(), 2u);
   EXPECT_EQ(out.presets_holdout[0].name, "preset:silent");
-  EXPECT_EQ(out.presets_holdout[0].scores.hota, 0.0);
+  EXPECT_EQ(out.presets_holdout[0].scores.get(Metric::HOTA), 0.0);
   EXPECT_EQ(out.presets_holdout[1].name, "preset:near");
-  EXPECT_NEAR(out.presets_holdout[1].scores.hota, 0.2, 1e-12);
+  EXPECT_NEAR(out.presets_holdout[1].scores.get(Metric::HOTA), 0.2, 1e-12);
   ASSERT_TRUE(out.holdout_default);
   EXPECT_EQ(*out.holdout_default, out.presets_holdout[1].scores);
 

@@ -79,7 +79,7 @@ TEST(Study, IntegerPlateausCostNothing) {
                                ++calls;
                                const double h =
                                    1 - 0.1 * std::abs(v[0] - 3) - 0.2 * std::abs(v[1] - 1);
-                               return Scores{h, h, h, h, h, {}};
+                               return Scores{{h, h, h, h, h}};
                              });
     EXPECT_LE(calls, 12) << algo;
     EXPECT_EQ(calls, static_cast<int>(r.evaluations.size())) << algo;
@@ -131,7 +131,7 @@ TEST(Study, MaximisesTheChosenMetric) {
   Counted f;
   const auto r = run_study(space, kStart, s, "train", cache, f.evaluator());
   EXPECT_LT(r.best_evaluation().values[0], 0.02);
-  EXPECT_EQ(r.best_evaluation().objective, r.best_evaluation().scores.assa);
+  EXPECT_EQ(r.best_evaluation().objective, r.best_evaluation().scores.get(Metric::AssA));
 }
 
 TEST(Study, SameSeedSameStudyOtherSeedOtherStudy) {

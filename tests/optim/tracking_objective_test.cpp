@@ -62,12 +62,12 @@ TEST(TrackingObjective, ScoresEqualAnIndependentTrackAndEvaluate) {
     const TrackingObjective objective(fixture().data, cls, RunControl{2, nullptr, {}});
     const Scores s = objective(config.resolved(), names);
     const auto expected = independent_scores(config, names, cls);
-    EXPECT_EQ(s.hota, expected["HOTA"].get<double>()) << category_name(cls);
-    EXPECT_EQ(s.deta, expected["DetA"].get<double>()) << category_name(cls);
-    EXPECT_EQ(s.assa, expected["AssA"].get<double>()) << category_name(cls);
-    EXPECT_EQ(s.mota, expected["MOTA"].get<double>()) << category_name(cls);
-    EXPECT_EQ(s.idf1, expected["IDF1"].get<double>()) << category_name(cls);
-    EXPECT_GT(s.hota, 0.05) << category_name(cls);  // it really tracked something
+    EXPECT_EQ(s.get(Metric::HOTA), expected["HOTA"].get<double>()) << category_name(cls);
+    EXPECT_EQ(s.get(Metric::DetA), expected["DetA"].get<double>()) << category_name(cls);
+    EXPECT_EQ(s.get(Metric::AssA), expected["AssA"].get<double>()) << category_name(cls);
+    EXPECT_EQ(s.get(Metric::MOTA), expected["MOTA"].get<double>()) << category_name(cls);
+    EXPECT_EQ(s.get(Metric::IDF1), expected["IDF1"].get<double>()) << category_name(cls);
+    EXPECT_GT(s.get(Metric::HOTA), 0.05) << category_name(cls);  // it really tracked something
   }
 }
 
@@ -81,7 +81,7 @@ TEST(TrackingObjective, TheConfigurationJsonIsWhatIsTracked) {
   EXPECT_NE(a, b);
   const auto expected =
       independent_scores(TrackerConfig({ConfigLayer{"test", changed}}), {"0000"}, Category::Car);
-  EXPECT_EQ(b.hota, expected["HOTA"].get<double>());
+  EXPECT_EQ(b.get(Metric::HOTA), expected["HOTA"].get<double>());
 }
 
 TEST(TrackingObjective, ScoresDoNotDependOnTheThreadCount) {
@@ -89,7 +89,7 @@ TEST(TrackingObjective, ScoresDoNotDependOnTheThreadCount) {
   const std::vector<std::string> names{"0002", "0000", "0001"};
   const Scores one =
       TrackingObjective(fixture().data, Category::Pedestrian, {1, nullptr, {}})(config, names);
-  EXPECT_GT(one.hota, 0.05);
+  EXPECT_GT(one.get(Metric::HOTA), 0.05);
   for (int threads : {2, 5})
     EXPECT_EQ(TrackingObjective(fixture().data, Category::Pedestrian, {threads, nullptr, {}})(
                   config, names),
@@ -151,7 +151,8 @@ TEST(TrackingObjective, ATuningJobGivesTheHeldOutIntervalOfTunedMinusDefault) {
       paired_bootstrap(objective.per_sequence(out.tuned_config, task.holdout),
                        objective.per_sequence(config, task.holdout), Metric::HOTA, task.bootstrap);
   EXPECT_EQ(to_json(*out.holdout_gain).dump(), to_json(expected).dump());
-  EXPECT_DOUBLE_EQ(out.holdout_gain->estimate, out.holdout_tuned->hota - out.holdout_default->hota);
+  EXPECT_DOUBLE_EQ(out.holdout_gain->estimate,
+                   out.holdout_tuned->get(Metric::HOTA) - out.holdout_default->get(Metric::HOTA));
   EXPECT_EQ(out.holdout_gain->sequences, 2u);
   EXPECT_LE(out.holdout_gain->lower, out.holdout_gain->upper);
   // Without per-sequence metrics there is no interval.

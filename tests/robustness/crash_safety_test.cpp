@@ -57,7 +57,7 @@ Objective synthetic_objective(const std::string& calls_log) {
     const auto& car = config.at("classes").at("car");
     Scores s = test::synthetic_scores(car.at("a").get<double>(), car.at("b").get<double>(),
                                       car.at("n").get<double>());
-    s.hota -= 0.01 * static_cast<double>(sequences.size());
+    *s.values.at(0) -= 0.01 * static_cast<double>(sequences.size());  // HOTA
     if (!calls_log.empty()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
       std::ofstream(calls_log, std::ios::app) << "call\n";
