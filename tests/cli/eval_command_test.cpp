@@ -109,5 +109,52 @@ TEST(EvalCommand, UnknownSimilarityExitsTwo) {
   EXPECT_NE(r.err.find("4d-iou"), std::string::npos) << r.err;
 }
 
+// Bad sAMOTA options and metric names: one line naming the option, exit 2, before any file is read.
+TEST(EvalCommand, BadSamotaOptionsAndMetricNamesExitTwo) {
+  const fs::path dir = fresh_dir("eval_samota_usage");
+  const std::string base = "eval --gt " + dir.string() + " --tracker " + dir.string();
+  const std::pair<const char*, const char*> cases[] = {
+      {" --metrics hota,clear,samota --samota-iou 0", "--samota-iou: 0 is outside (0, 1]"},
+      {" --metrics samota --samota-iou 1.5", "--samota-iou: 1.5 is outside (0, 1]"},
+      {" --metrics samota --samota-iou -0.25", "--samota-iou: -0.25 is outside (0, 1]"},
+      {" --metrics samota --samota-dim 4d", "--samota-dim: unknown dimension '4d'"},
+      {" --metrics hota,mota", "unknown metric 'mota' (expected hota, clear, identity or samota)"},
+      {" --metrics hota,hota", "metric 'hota' listed twice"},
+  };
+  for (const auto& [args, message] : cases) {
+    const test::CommandResult r = run_motbench(base + args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  }
+}
+
+// --metrics samota: AB3DMOT's table on the terminal and per class an "sAMOTA" object in the
+// JSON, with its recall rows; the TrackEval fields are not written.
+TEST(EvalCommand, SamotaIsReportedWhenAskedFor) {
+  const std::string c = test::reference_dir() + "/eval/kitti-s1";
+  MOTBENCH_REQUIRE_DIR(c);
+  const fs::path out = fresh_dir("eval_samota") / "result.json";
+  const test::CommandResult r =
+      run_motbench("eval --gt " + c + "/gt --tracker " + c + "/tracker --seqmap " + c +
+                   "/seqmap --metrics samota --samota-dim 2d --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("AB3DMOT evaluate.py, 2D IoU 0.5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("sAMOTA"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(read_whole_file(out));
+  EXPECT_EQ(j.at("samota").at("dim"), "2d");
+  EXPECT_EQ(j.at("samota").at("min_overlap"), 0.5);
+  for (const char* cls : {"car", "pedestrian", "cyclist"}) {
+    const nlohmann::json& m = j.at("classes").at(cls);
+    EXPECT_FALSE(m.contains("HOTA")) << cls;
+    const nlohmann::json& s = m.at("sAMOTA");
+    for (const char* key : {"sAMOTA", "AMOTA", "AMOTP", "MOTA", "tp", "id_switches", "curves"})
+      EXPECT_TRUE(s.contains(key)) << cls << " " << key;
+    ASSERT_FALSE(s.at("curves").empty()) << cls;
+    EXPECT_NEAR(s.at("curves")[0].at("recall_point").get<double>(), 0.025, 1e-15) << cls;
+    EXPECT_GE(s.at("sAMOTA").get<double>(), 0.0) << cls;
+  }
+}
+
 }  // namespace
 }  // namespace motbench
