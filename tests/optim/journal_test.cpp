@@ -26,9 +26,9 @@ class JournalTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   const nlohmann::json identity_ = {{"class", "car"}, {"train", {"0000", "0002"}}};
-  const JournalEntry first_{"train", std::nullopt, {{0.5, 0.4, 0.6, 0.3, 0.55}}, 0.01};
+  const JournalEntry first_{"train", std::nullopt, {{0.5, 0.4, 0.6, 0.3, 0.55}, {}}, 0.01};
   const JournalEntry second_{
-      "train", std::vector<double>{2, 0.1 + 0.2}, {{0.51, 0.41, 0.61, 0.31, 0.56}}, 0.02};
+      "train", std::vector<double>{2, 0.1 + 0.2}, {{0.51, 0.41, 0.61, 0.31, 0.56}, {}}, 0.02};
   fs::path dir_;
   std::string path_;
 };

@@ -75,7 +75,7 @@ struct ShapeEvaluator {
       calls[id].push_back(x);
       const double f = shape_value(id, x);
       // Only HOTA ranks: the other metrics disagree with it.
-      return Scores{{f, 1 - f, 0.5, -f, 0}};
+      return Scores{{f, 1 - f, 0.5, -f, 0}, {}};
     };
   }
   std::size_t total() const {

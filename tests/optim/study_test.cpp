@@ -79,7 +79,7 @@ TEST(Study, IntegerPlateausCostNothing) {
                                ++calls;
                                const double h =
                                    1 - 0.1 * std::abs(v[0] - 3) - 0.2 * std::abs(v[1] - 1);
-                               return Scores{{h, h, h, h, h}};
+                               return Scores{{h, h, h, h, h}, {}};
                              });
     EXPECT_LE(calls, 12) << algo;
     EXPECT_EQ(calls, static_cast<int>(r.evaluations.size())) << algo;

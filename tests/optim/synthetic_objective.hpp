@@ -40,7 +40,7 @@ inline double synthetic_value(double a, double b, double n) {
 // All five metrics differ, so a study maximising one of them is told apart.
 inline Scores synthetic_scores(double a, double b, double n) {
   const double f = synthetic_value(a, b, n);
-  return {{f, f - 0.1, 1 - a, f - 0.2 * a, 1 - std::abs(n - 5) / 10}};
+  return {{f, f - 0.1, 1 - a, f - 0.2 * a, 1 - std::abs(n - 5) / 10}, {}};
 }
 
 inline Scores synthetic_scores(std::span<const double> v) {

@@ -45,9 +45,9 @@ std::size_t expect_same_as_dense(const SequenceView& seq, Category cls, const Ev
   const Count count = evaluate_count(sparse);
   const ClassMetrics expected{dense_oracle::evaluate_hota(dense),
                               dense_oracle::evaluate_clear(dense),
-                              dense_oracle::evaluate_identity(dense), count};
+                              dense_oracle::evaluate_identity(dense), count, {}};
   const ClassMetrics actual{evaluate_hota(sparse), evaluate_clear(sparse),
-                            evaluate_identity(sparse), count};
+                            evaluate_identity(sparse), count, {}};
   int compared = 0;
   test::expect_json_near(nlohmann::json(class_metrics_to_json(expected)),
                          class_metrics_to_json(actual), 1e-12, label, compared);
