@@ -1,14 +1,10 @@
 // Evaluation of one sequence, all three classes, HOTA + CLEAR + Identity (+ Count), as the
-// leaderboard and every study run it: on a real KITTI reference case (when ../shared is there),
-// on a synthetic sequence with a seeded imperfect tracker, and on scenes of 10 to 2,000 objects
-// a frame (BM_EvaluateSequence/objects_N: the cost per object must not grow with N). Files are read
-// outside the loop; reading them is its own benchmark (the larger part of a `motbench eval` run).
+// leaderboard and every study run it: on a real KITTI reference case (when ../shared is there)
+// and on a synthetic sequence with a seeded imperfect tracker. Files are read outside the loop;
+// reading them is its own benchmark (the larger part of a `motbench eval` run).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
-#include <map>
-#include <memory>
-#include <mutex>
 #include <random>
 #include <string>
 #include <vector>
@@ -18,8 +14,6 @@
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/eval/evaluation.hpp"
 #include "core/eval/tracking_file_evaluation.hpp"
-#include "core/sim/random.hpp"
-#include "core/sim/scenario.hpp"
 
 namespace motbench {
 namespace {
@@ -45,96 +39,31 @@ const LoadedSequence& kitti_sequence() {
   return seq;
 }
 
-// Reports each ground-truth object with 0.3 m jitter, missing 10 % of its frames and taking
-// id + `id_offset` once in a while; with `clutter` > 0 also that fraction of false tracks near
-// real objects (ids offset by 200,000,000).
-void add_imperfect_tracks(const PerFrame<GroundTruthObject>& gt, PerFrame<TrackedObject>& tracks,
-                          std::mt19937& rng, int id_offset, double clutter) {
-  std::normal_distribution<double> jitter(0, 0.3), scatter(0, 3);
-  std::uniform_real_distribution<double> u(0, 1);
-  tracks.resize(gt.size());
-  for (std::size_t t = 0; t < gt.size(); ++t)
-    for (const GroundTruthObject& g : gt[t]) {
-      if (g.track_id < 0) continue;
-      TrackedObject o;
-      o.category = g.category;
-      if (clutter > 0 && u(rng) < clutter) {
-        o.track_id = 200'000'000 + g.track_id;
-        o.box = g.box;
-        o.box.x += scatter(rng), o.box.y += scatter(rng);
-        tracks[t].push_back(o);
-      }
-      if (u(rng) < 0.1) continue;
-      o.track_id = g.track_id + (u(rng) < 0.02 ? id_offset : 0);
-      o.box = g.box;
-      o.box.x += jitter(rng), o.box.y += jitter(rng);
-      tracks[t].push_back(o);
-    }
-}
-
-// Synthetic sequence 0000 (200 frames) with imperfect tracks, no clutter.
+// Synthetic sequence 0000 (200 frames); the tracker reports each object with 0.3 m jitter,
+// misses 10 % of its frames and changes its id once in a while.
 const LoadedSequence& synthetic_sequence() {
   static const LoadedSequence seq = [] {
     const Sequence s = open_dataset("synthetic", "")->load("0000", {});
     LoadedSequence out;
     out.name = s.name;
     out.ground_truth = s.ground_truth;
+    out.tracks.resize(s.ground_truth.size());
     std::mt19937 rng(11);
-    add_imperfect_tracks(out.ground_truth, out.tracks, rng, 1000, 0);
+    std::normal_distribution<double> jitter(0, 0.3);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (std::size_t t = 0; t < s.ground_truth.size(); ++t)
+      for (const GroundTruthObject& g : s.ground_truth[t]) {
+        if (g.track_id < 0 || u(rng) < 0.1) continue;
+        TrackedObject o;
+        o.track_id = g.track_id + (u(rng) < 0.02 ? 1000 : 0);
+        o.category = g.category;
+        o.box = g.box;
+        o.box.x += jitter(rng), o.box.y += jitter(rng);
+        out.tracks[t].push_back(o);
+      }
     return out;
   }();
   return seq;
-}
-
-// About `objects` ground-truth objects a frame (100 frames): tiles of the core/sim urban scene,
-// each its own seed, 100 m apart in rows of eight, added until the mean reaches `objects`; ids
-// kept apart per tile. Only the scene's extent grows, its density stays realistic.
-LoadedSequence tiled_sequence(int objects) {
-  constexpr std::size_t kFrames = 100;
-  constexpr double kTilePitch = 100.0;
-  sim::ScenarioOptions options;
-  options.num_frames = kFrames;
-  LoadedSequence out;
-  out.name = "objects_" + std::to_string(objects);
-  out.ground_truth.resize(kFrames);
-  std::size_t gt = 0;
-  for (int tile = 0; static_cast<double>(gt) < static_cast<double>(objects) * kFrames; ++tile) {
-    const std::uint64_t seed = sim::mix_seed(20261217, static_cast<std::uint64_t>(tile));
-    const sim::Scenario scenario = sim::generate_scenario(options, seed, "tile");
-    for (std::size_t k = 0; k < kFrames; ++k)
-      for (GroundTruthObject g : scenario.sequence.ground_truth[k]) {
-        g.box.x += kTilePitch * (tile % 8), g.box.y += kTilePitch * (tile / 8);
-        if (g.track_id >= 0) g.track_id += 10'000 * tile, ++gt;
-        out.ground_truth[k].push_back(g);
-      }
-  }
-  std::mt19937 rng(static_cast<unsigned>(objects));
-  add_imperfect_tracks(out.ground_truth, out.tracks, rng, 100'000'000, 0.2);
-  return out;
-}
-
-constexpr int kSceneObjects[] = {10, 100, 500, 2000};
-
-const LoadedSequence& scene_of(int objects) {
-  static std::mutex mutex;
-  static std::map<int, std::unique_ptr<LoadedSequence>> cache;
-  const std::lock_guard lock(mutex);
-  auto& slot = cache[objects];
-  if (!slot) slot = std::make_unique<LoadedSequence>(tiled_sequence(objects));
-  return *slot;
-}
-
-void BM_EvaluateScene(benchmark::State& state, int objects, const EvalSettings& settings) {
-  const LoadedSequence& seq = scene_of(objects);
-  std::size_t rows = 0;
-  for (const auto& f : seq.ground_truth) rows += f.size();
-  for (const auto& f : seq.tracks) rows += f.size();
-  BM_EvaluateSequence(state, seq, settings);
-  state.counters["rows"] = static_cast<double>(rows);
-  // Rows per second: constant across N when the cost is linear in the objects.
-  state.counters["rows_per_s"] =
-      benchmark::Counter(static_cast<double>(rows) * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate);
 }
 
 // Reading one KITTI ground-truth file as `motbench eval` reads it (parsing, checks, objects by
@@ -186,17 +115,6 @@ EvalSettings with(const Protocol& p, SimilarityKind kind, double min_height) {
         ->Unit(benchmark::kMillisecond)
         ->Apply(bench::counted<2>);
   }
-  // Not in the latency gate's subset: its filter names the kitti_ and synthetic_ cases.
-  for (SimilarityKind k : {SimilarityKind::CenterDistance, SimilarityKind::Iou3d})
-    for (int objects : kSceneObjects) {
-      const EvalSettings s = with(vod_protocol(), k, -1);
-      benchmark::RegisterBenchmark(
-          ("BM_EvaluateSequence/objects_" + std::to_string(objects) + "_" +
-           std::string(similarity_name(k)))
-              .c_str(),
-          [s, objects](benchmark::State& st) { BM_EvaluateScene(st, objects, s); })
-          ->Unit(benchmark::kMillisecond);
-    }
   return true;
 }();
 
