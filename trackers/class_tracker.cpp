@@ -36,37 +36,29 @@ void ClassTracker::collect_pairs(Similarity& similarity, std::size_t num_detecti
       }
     return;
   }
-  // Gate: detection centres on a grid of about a typical gate's side; each track visits the
-  // cells its gate's square covers (all detections when its gate is unbounded).
-  double max_detection_gate = 0;
-  detection_points_.resize(num_detections);
-  for (std::size_t d = 0; d < num_detections; ++d) {
-    max_detection_gate = std::max(max_detection_gate, similarity.detection_gate(d));
-    const Box& b = detections_[d].box;
-    detection_points_[d] = Rect{b.x, b.y, b.x, b.y};
-  }
-  gate_extents_.clear();
-  for (std::size_t t = 0; t < n; ++t) {
-    const double reach = similarity.track_gate(t) + max_detection_gate;
-    if (std::isfinite(reach)) gate_extents_.push_back(2 * reach);
-  }
-  double typical_extent = 0;
-  if (!gate_extents_.empty()) {
-    const auto middle =
-        gate_extents_.begin() + static_cast<std::ptrdiff_t>(gate_extents_.size() / 2);
-    std::nth_element(gate_extents_.begin(), middle, gate_extents_.end());
-    typical_extent = *middle;
-  }
-  detection_grid_.build(detection_points_, typical_extent);
+  // Gate sweep: detections sorted by x; each track looks only at the x window its gate allows.
+  detection_order_.resize(num_detections);
+  for (std::size_t d = 0; d < num_detections; ++d) detection_order_[d] = static_cast<int>(d);
   const auto& dets = detections_;
+  std::sort(detection_order_.begin(), detection_order_.end(), [&](int a, int b) {
+    return dets[a].box.x < dets[b].box.x || (dets[a].box.x == dets[b].box.x && a < b);
+  });
+  double max_detection_gate = 0;
+  for (std::size_t d = 0; d < num_detections; ++d)
+    max_detection_gate = std::max(max_detection_gate, similarity.detection_gate(d));
   for (std::size_t t = 0; t < n; ++t) {
     const Box& tb = track_ptrs_[t]->box;
     const double tg = similarity.track_gate(t);
     const double reach = tg + max_detection_gate;
-    candidates_.clear();
-    detection_grid_.query(Rect{tb.x - reach, tb.y - reach, tb.x + reach, tb.y + reach},
-                          candidates_);
-    for (const int d : candidates_) {
+    auto first = detection_order_.begin(), last = detection_order_.end();
+    if (std::isfinite(reach)) {
+      first = std::lower_bound(first, last, tb.x - reach,
+                               [&](int d, double x) { return dets[d].box.x < x; });
+      last = std::upper_bound(first, last, tb.x + reach,
+                              [&](double x, int d) { return x < dets[d].box.x; });
+    }
+    for (auto it = first; it != last; ++it) {
+      const int d = *it;
       const double r = tg + similarity.detection_gate(d);
       const double dx = dets[d].box.x - tb.x, dy = dets[d].box.y - tb.y;
       if (std::isfinite(r) && dx * dx + dy * dy > r * r) continue;

@@ -8,7 +8,6 @@
 #include <span>
 #include <vector>
 
-#include "core/geometry/rect_grid.hpp"
 #include "trackers/association/assigner.hpp"
 #include "trackers/frame.hpp"
 #include "trackers/id_source.hpp"
@@ -91,11 +90,7 @@ class ClassTracker {
   std::span<const Detection> detections_;  // of the association under way
   std::vector<PairCost> pairs_;
   std::vector<Match> matches_;
-  // The gate's index: detection centres on a grid, each track looking up its gate's square.
-  RectGrid detection_grid_;
-  std::vector<Rect> detection_points_;
-  std::vector<double> gate_extents_;
-  std::vector<int> candidates_;
+  std::vector<int> detection_order_;  // detections sorted by x, for the gate sweep
   std::vector<int> all_tracks_, unmatched_tracks_;
   std::vector<char> detection_matched_, track_matched_;
 };

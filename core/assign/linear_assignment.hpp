@@ -15,8 +15,6 @@ struct AssignmentWorkspace {
   std::vector<int> path, col4row, row4col, remaining;
   std::vector<int> parent, order, root, rows, cols, row_index, col_index, sub_assignment;
   std::vector<char> row_seen, col_seen;
-  std::vector<int> scc_index, scc_low, scc_stack, scc_next, scc_call;  // has_other_nonzero_optimum
-  std::vector<char> scc_on_stack;
 };
 
 // Minimises sum cost[r * cols + c] over a complete assignment of the smaller side. Writes
@@ -24,16 +22,6 @@ struct AssignmentWorkspace {
 // assignment of finite cost exists (row_to_col is then all -1).
 bool solve_linear_assignment(std::span<const double> cost, int rows, int cols,
                              std::vector<int>& row_to_col, AssignmentWorkspace& ws);
-
-// After solve_linear_assignment(cost, rows, cols, ..., ws) succeeded, with every cost <= 0 and
-// `ws` untouched since (its buffers are reused here): is there another optimal assignment (total
-// within `tolerance`) whose cells of nonzero cost are not exactly those of the one found? Then
-// which of them a solver returns depends on its tie rule and on the cells around. Decided from the
-// solver's duals in time linear in the cells: every optimum uses only tight cells (zero reduced
-// cost), so another one exists iff the graph of tight cells has an alternating cycle through a
-// nonzero cell.
-bool has_other_nonzero_optimum(std::span<const double> cost, int rows, int cols,
-                               AssignmentWorkspace& ws, double tolerance);
 
 struct AssignmentPair {
   int row = 0, col = 0;

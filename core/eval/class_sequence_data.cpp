@@ -26,10 +26,9 @@ struct FrameBuffers {
   std::vector<TrackedObject> rounded_tracks;
   std::vector<GroundTruthObject> rounded_regions;
   std::vector<char> gt_is_distractor, remove_track, matched;
-  std::vector<int> kept_row, kept_col;  // new index of a kept object, -1 if removed
+  std::vector<Eigen::Index> keep_rows, keep_cols;
   std::vector<int> sorted_ids;
-  SparseScoreMatrix sim, matching;
-  SimilarityBuffers similarity_buffers;
+  ScoreMatrix sim, matching;
   MinCostMatching solver;
 };
 
@@ -65,21 +64,25 @@ bool in_ignore_region(const TrackedObject& t, const std::vector<const GroundTrut
 
 // Marks in buf.remove_track the tracker boxes the protocol removes in this frame.
 void mark_removed_tracks(FrameBuffers& buf, const EvalSettings& s) {
-  const int nt = buf.sim.cols();
+  const Eigen::Index ng = buf.sim.rows(), nt = buf.sim.cols();
   buf.remove_track.assign(static_cast<std::size_t>(nt), 0);
   std::vector<char>& matched = buf.matched;
   matched.assign(static_cast<std::size_t>(nt), 0);
-  // The solver minimises: the similarities below the threshold zeroed, negated.
-  buf.matching.reset(buf.sim.rows(), nt);
-  for (const ScoreEntry& e : buf.sim.entries())
-    buf.matching.push(e.row, e.col, -(e.value < kMatchThreshold - kEps ? 0.0 : e.value));
-  // Every matched pair has a similarity of at least the threshold.
-  for (const AssignedPair& m : buf.solver.solve_nonzero(buf.matching)) {
-    matched[m.col] = 1;
-    const GroundTruthObject& g = *buf.gt[m.row];
-    if (buf.gt_is_distractor[m.row] || too_hidden(g, s.protocol)) buf.remove_track[m.col] = 1;
+  if (ng > 0 && nt > 0) {
+    // The solver minimises: the similarities below the threshold zeroed, negated.
+    buf.matching.resize(ng, nt);
+    for (Eigen::Index k = 0; k < buf.matching.size(); ++k) {
+      const double v = buf.sim.data()[k];
+      buf.matching.data()[k] = -(v < kMatchThreshold - kEps ? 0.0 : v);
+    }
+    for (const AssignedPair& m : buf.solver.solve_nonzero(buf.matching)) {
+      if (!(-buf.matching(m.row, m.col) > 0 + kEps)) continue;
+      matched[m.col] = 1;
+      const GroundTruthObject& g = *buf.gt[m.row];
+      if (buf.gt_is_distractor[m.row] || too_hidden(g, s.protocol)) buf.remove_track[m.col] = 1;
+    }
   }
-  for (int j = 0; j < nt; ++j) {
+  for (Eigen::Index j = 0; j < nt; ++j) {
     if (matched[j]) continue;
     const TrackedObject& t = *buf.tracks[j];
     const bool too_small = t.image_box && t.image_box->height() <= s.min_height + kEps;
@@ -173,30 +176,31 @@ ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSe
       for (const TrackedObject& o : seq.tracks[t])
         if (o.track_id >= 0 && o.category == cls) buf.tracks.push_back(&o);
     if (s.protocol.camera_frame_decimals) round_boxes(buf, *s.protocol.camera_frame_decimals);
-    fill_similarity(s.similarity, buf.gt, buf.tracks, buf.sim, buf.similarity_buffers);
+    fill_similarity(s.similarity, buf.gt, buf.tracks, buf.sim);
     mark_removed_tracks(buf, s);
 
-    std::vector<int>& kept_row = buf.kept_row;
-    std::vector<int>& kept_col = buf.kept_col;
-    kept_row.assign(buf.gt.size(), -1), kept_col.assign(buf.tracks.size(), -1);
+    std::vector<Eigen::Index>& keep_rows = buf.keep_rows;
+    std::vector<Eigen::Index>& keep_cols = buf.keep_cols;
+    keep_rows.clear(), keep_cols.clear();
     for (std::size_t i = 0; i < buf.gt.size(); ++i) {
       const GroundTruthObject& g = *buf.gt[i];
       if (!buf.gt_is_distractor[i] && !too_hidden(g, s.protocol)) {
-        kept_row[i] = static_cast<int>(data.gt_ids[t].size());
+        keep_rows.push_back(static_cast<Eigen::Index>(i));
         data.gt_ids[t].push_back(g.track_id);
       }
     }
     for (std::size_t j = 0; j < buf.tracks.size(); ++j)
       if (!buf.remove_track[j]) {
-        kept_col[j] = static_cast<int>(data.tracker_ids[t].size());
+        keep_cols.push_back(static_cast<Eigen::Index>(j));
         data.tracker_ids[t].push_back(buf.tracks[j]->track_id);
       }
-    SparseScoreMatrix& out = data.similarity[t];
-    out.reset(static_cast<int>(data.gt_ids[t].size()),
-              static_cast<int>(data.tracker_ids[t].size()));
-    for (const ScoreEntry& e : buf.sim.entries())
-      if (kept_row[e.row] >= 0 && kept_col[e.col] >= 0)
-        out.push(kept_row[e.row], kept_col[e.col], e.value);
+    ScoreMatrix& out = data.similarity[t];
+    out.resize(static_cast<Eigen::Index>(keep_rows.size()),
+               static_cast<Eigen::Index>(keep_cols.size()));
+    for (std::size_t i = 0; i < keep_rows.size(); ++i)
+      for (std::size_t j = 0; j < keep_cols.size(); ++j)
+        out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+            buf.sim(keep_rows[i], keep_cols[j]);
     check_unique(data.tracker_ids[t], buf.sorted_ids, seq.name, t, "tracker");
     check_unique(data.gt_ids[t], buf.sorted_ids, seq.name, t, "ground-truth");
     data.num_gt_dets += static_cast<long>(data.gt_ids[t].size());

@@ -1,8 +1,7 @@
 #pragma once
 // ClassSequenceData: one class of one sequence after the protocol's preprocessing, what every
 // metric reads (TrackEval's per-class `data`): per frame the kept ground-truth and tracker ids,
-// relabelled 0 … n-1 in ascending order of the original ids, and their similarities (only the
-// nonzero ones are stored: a pair of similarity 0 takes part in no metric's matching).
+// relabelled 0 … n-1 in ascending order of the original ids, and their similarities.
 
 #include <algorithm>
 #include <span>
@@ -17,7 +16,7 @@ namespace motbench {
 
 struct ClassSequenceData {
   std::vector<std::vector<int>> gt_ids, tracker_ids;  // one entry per frame
-  std::vector<SparseScoreMatrix> similarity;          // gt x tracker, one per frame
+  std::vector<ScoreMatrix> similarity;                // gt x tracker, one per frame
   int num_gt_ids = 0, num_tracker_ids = 0;
   long num_gt_dets = 0, num_tracker_dets = 0;
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 namespace motbench {
 
@@ -94,17 +93,15 @@ Clear evaluate_clear(const ClassSequenceData& data, double threshold) {
     r.mlr = 1.0;
     return r;
   }
-  if (!(threshold > kEps))
-    throw std::invalid_argument("CLEAR: the match threshold must be positive");
   const int ng = data.num_gt_ids;
   std::vector<double> gt_count(ng, 0), gt_matched(ng, 0), gt_frag(ng, 0);
   // IDSW is scored against the last tracker id a gt id had (any frame before), but matching
   // favours continuing the tracker id of the previous frame only.
   std::vector<int> prev_tracker(ng, kNone), prev_frame_tracker(ng, kNone);
   MinCostMatching solver;
-  SparseScoreMatrix cost;
-  std::vector<int> matched_gt, matched_tr, tracked_gt;  // tracked_gt: set in prev_frame_tracker
-  std::vector<char> newly_tracked;
+  ScoreMatrix cost;
+  std::vector<int> matched_gt, matched_tr;
+  std::vector<char> was_tracked(ng);
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
     const auto& gids = data.gt_ids[t];
     const auto& tids = data.tracker_ids[t];
@@ -117,21 +114,21 @@ Clear evaluate_clear(const ClassSequenceData& data, double threshold) {
       for (int g : gids) gt_count[g] += 1;
       continue;
     }
-    // A pair below the threshold scores 0 whatever its history: only stored cells can score.
-    const SparseScoreMatrix& sim = data.similarity[t];
-    cost.reset(sim.rows(), sim.cols());
-    for (const ScoreEntry& e : sim.entries()) {
-      const double continues = tids[e.col] == prev_frame_tracker[gids[e.row]] ? 1.0 : 0.0;
-      const double score = e.value < threshold - kEps ? 0.0 : 1000 * continues + e.value;
-      cost.push(e.row, e.col, -score);
-    }
+    const ScoreMatrix& sim = data.similarity[t];
+    cost.resize(sim.rows(), sim.cols());
+    for (Eigen::Index i = 0; i < sim.rows(); ++i)
+      for (Eigen::Index j = 0; j < sim.cols(); ++j) {
+        const double continues = tids[j] == prev_frame_tracker[gids[i]] ? 1.0 : 0.0;
+        const double score = sim(i, j) < threshold - kEps ? 0.0 : 1000 * continues + sim(i, j);
+        cost(i, j) = -score;
+      }
     matched_gt.clear(), matched_tr.clear();
     double sim_sum = 0;
     for (const AssignedPair& m : solver.solve_nonzero(cost)) {
-      if (!(-cost.at(m.row, m.col) > 0 + kEps)) continue;
+      if (!(-cost(m.row, m.col) > 0 + kEps)) continue;
       matched_gt.push_back(gids[m.row]);
       matched_tr.push_back(tids[m.col]);
-      sim_sum += sim.at(m.row, m.col);
+      sim_sum += sim(m.row, m.col);
     }
     for (std::size_t k = 0; k < matched_gt.size(); ++k) {
       const int prev = prev_tracker[matched_gt[k]];
@@ -139,17 +136,14 @@ Clear evaluate_clear(const ClassSequenceData& data, double threshold) {
     }
     for (int g : gids) gt_count[g] += 1;
     for (int g : matched_gt) gt_matched[g] += 1;
-    // A fragment starts where a gt id is tracked and was not in the previous frame.
-    newly_tracked.resize(matched_gt.size());
-    for (std::size_t k = 0; k < matched_gt.size(); ++k)
-      newly_tracked[k] = prev_frame_tracker[matched_gt[k]] == kNone;
-    for (int g : tracked_gt) prev_frame_tracker[g] = kNone;
-    tracked_gt = matched_gt;
+    for (int g = 0; g < ng; ++g) was_tracked[g] = prev_frame_tracker[g] != kNone;
+    std::fill(prev_frame_tracker.begin(), prev_frame_tracker.end(), kNone);
     for (std::size_t k = 0; k < matched_gt.size(); ++k) {
       prev_tracker[matched_gt[k]] = matched_tr[k];
       prev_frame_tracker[matched_gt[k]] = matched_tr[k];
-      if (newly_tracked[k]) gt_frag[matched_gt[k]] += 1;
     }
+    for (int g = 0; g < ng; ++g)
+      if (!was_tracked[g] && prev_frame_tracker[g] != kNone) gt_frag[g] += 1;
     const double n = static_cast<double>(matched_gt.size());
     r.tp += n;
     r.fn += static_cast<double>(gids.size()) - n;

@@ -18,8 +18,7 @@ struct Clear {
   double smota = 0, f1 = 0, fp_per_frame = 0, motal = 0;
 };
 
-// `threshold`: the similarity a pair needs to count as a match (TrackEval: 0.5); above machine
-// epsilon (a pair of similarity 0 never matches), else std::invalid_argument.
+// `threshold`: the similarity a pair needs to count as a match (TrackEval: 0.5).
 Clear evaluate_clear(const ClassSequenceData& data, double threshold = 0.5);
 Clear combine_clear(std::span<const Clear> parts);
 // Class average: scores averaged over classes, counts summed.

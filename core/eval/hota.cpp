@@ -36,6 +36,8 @@ Hota unmatched_result(double fn, double fp) {
   return r;
 }
 
+using Matrix = Eigen::MatrixXd;
+
 // The similarity a match needs at each alpha (alpha - eps, as TrackEval compares).
 const AlphaArray kAlphaThresholds = [] {
   AlphaArray t{};
@@ -134,111 +136,65 @@ double hota_alpha(int k) {
   return 0.05 + k * 0.05;
 }
 
-namespace {
-
-// The id pairs of every stored similarity cell, numbered in ascending (gt id, tracker id)
-// order: a (gt, tracker) pair that never overlaps adds nothing to the association.
-struct IdPairs {
-  std::vector<int> of_cell;  // pair number of each cell, cells in frame then entry order
-  std::vector<int> gt, tracker;
-};
-
-// Cells ordered by (gt id, tracker id), then frame and entry, by two stable counting sorts.
-IdPairs id_pairs_of(const ClassSequenceData& data) {
-  std::vector<int> gt_of, tracker_of;
-  for (std::size_t t = 0; t < data.num_frames(); ++t)
-    for (const ScoreEntry& e : data.similarity[t].entries()) {
-      gt_of.push_back(data.gt_ids[t][e.row]);
-      tracker_of.push_back(data.tracker_ids[t][e.col]);
-    }
-  const auto counting_sort = [](const std::vector<int>& in, const std::vector<int>& key, int n) {
-    std::vector<int> start(static_cast<std::size_t>(n) + 1, 0), out(in.size());
-    for (int c : in) ++start[static_cast<std::size_t>(key[c]) + 1];
-    for (int k = 0; k < n; ++k) start[k + 1] += start[k];
-    for (int c : in) out[static_cast<std::size_t>(start[key[c]]++)] = c;
-    return out;
-  };
-  std::vector<int> cells(gt_of.size());
-  for (std::size_t k = 0; k < cells.size(); ++k) cells[k] = static_cast<int>(k);
-  cells =
-      counting_sort(counting_sort(cells, tracker_of, data.num_tracker_ids), gt_of, data.num_gt_ids);
-  IdPairs p;
-  p.of_cell.resize(cells.size());
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    const int c = cells[k];
-    if (p.gt.empty() || gt_of[c] != p.gt.back() || tracker_of[c] != p.tracker.back()) {
-      p.gt.push_back(gt_of[c]);
-      p.tracker.push_back(tracker_of[c]);
-    }
-    p.of_cell[static_cast<std::size_t>(c)] = static_cast<int>(p.gt.size()) - 1;
-  }
-  return p;
-}
-
-}  // namespace
-
 Hota evaluate_hota(const ClassSequenceData& data) {
   if (data.num_tracker_dets == 0) return unmatched_result(static_cast<double>(data.num_gt_dets), 0);
   if (data.num_gt_dets == 0) return unmatched_result(0, static_cast<double>(data.num_tracker_dets));
   const int ng = data.num_gt_ids, nt = data.num_tracker_ids;
-  const IdPairs id_pairs = id_pairs_of(data);
-  std::vector<double> potential(id_pairs.gt.size(), 0.0);
-  std::vector<double> gt_count(static_cast<std::size_t>(ng), 0.0);
-  std::vector<double> tracker_count(static_cast<std::size_t>(nt), 0.0);
+  Matrix potential = Matrix::Zero(ng, nt);
+  Eigen::VectorXd gt_count = Eigen::VectorXd::Zero(ng), tracker_count = Eigen::VectorXd::Zero(nt);
 
   // Global association: per frame each pair's similarity normalised like an IoU over the row
-  // and column sums, accumulated per id pair (in frame order, as over a dense matrix).
-  std::vector<double> row_sum, col_sum;
-  std::size_t cell = 0;
+  // and column sums, accumulated per id pair.
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
-    const SparseScoreMatrix& sim = data.similarity[t];
-    row_sum.assign(static_cast<std::size_t>(sim.rows()), 0.0);
-    col_sum.assign(static_cast<std::size_t>(sim.cols()), 0.0);
-    for (const ScoreEntry& e : sim.entries()) row_sum[e.row] += e.value, col_sum[e.col] += e.value;
-    for (const ScoreEntry& e : sim.entries()) {
-      const double denom = col_sum[e.col] + row_sum[e.row] - e.value;
-      const std::size_t pair = static_cast<std::size_t>(id_pairs.of_cell[cell++]);
-      if (denom > 0 + kEps) potential[pair] += e.value / denom;
+    const auto& gids = data.gt_ids[t];
+    const auto& tids = data.tracker_ids[t];
+    const ScoreMatrix& sim = data.similarity[t];
+    if (!gids.empty() && !tids.empty()) {
+      const Eigen::VectorXd col_sum = sim.colwise().sum().transpose();
+      const Eigen::VectorXd row_sum = sim.rowwise().sum();
+      for (Eigen::Index i = 0; i < sim.rows(); ++i)
+        for (Eigen::Index j = 0; j < sim.cols(); ++j) {
+          const double denom = col_sum[j] + row_sum[i] - sim(i, j);
+          if (denom > 0 + kEps) potential(gids[i], tids[j]) += sim(i, j) / denom;
+        }
     }
-    for (int g : data.gt_ids[t]) gt_count[g] += 1;
-    for (int k : data.tracker_ids[t]) tracker_count[k] += 1;
+    for (int g : gids) gt_count[g] += 1;
+    for (int k : tids) tracker_count[k] += 1;
   }
-  std::vector<double> alignment(potential.size());
-  for (std::size_t p = 0; p < potential.size(); ++p)
-    alignment[p] = potential[p] /
-                   (gt_count[id_pairs.gt[p]] + tracker_count[id_pairs.tracker[p]] - potential[p]);
+  Matrix alignment(ng, nt);
+  for (int i = 0; i < ng; ++i)
+    for (int j = 0; j < nt; ++j)
+      alignment(i, j) = potential(i, j) / (gt_count[i] + tracker_count[j] - potential(i, j));
 
   Hota r;
   // Every match at the lowest alpha as (id pair, similarity): the per-alpha match counts of
   // an id pair follow from them, and only pairs that matched at all are stored (19 dense
   // ng x nt count matrices would be most of the evaluation's memory).
-  std::vector<PairMatch> matched, frame_matches;
+  std::vector<PairMatch> matched;
   MinCostMatching solver;
-  SparseScoreMatrix cost;
-  cell = 0;
+  ScoreMatrix cost;
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
     const auto& gids = data.gt_ids[t];
     const auto& tids = data.tracker_ids[t];
     const double n_gt = static_cast<double>(gids.size()), n_tr = static_cast<double>(tids.size());
-    const SparseScoreMatrix& sim = data.similarity[t];
-    cost.reset(sim.rows(), sim.cols());
-    for (const ScoreEntry& e : sim.entries())
-      cost.push(e.row, e.col,
-                -(alignment[static_cast<std::size_t>(id_pairs.of_cell[cell++])] * e.value));
     if (gids.empty() || tids.empty()) {
       for (int a = 0; a < kNumAlphas; ++a) r.fp[a] += n_tr, r.fn[a] += n_gt;
       continue;
     }
-    frame_matches.clear();
-    for (const AssignedPair& m : solver.solve_nonzero(cost))
-      frame_matches.push_back(PairMatch{gids[m.row], tids[m.col], sim.at(m.row, m.col)});
+    const ScoreMatrix& sim = data.similarity[t];
+    cost.resize(sim.rows(), sim.cols());
+    for (Eigen::Index i = 0; i < sim.rows(); ++i)
+      for (Eigen::Index j = 0; j < sim.cols(); ++j)
+        cost(i, j) = -(alignment(gids[i], tids[j]) * sim(i, j));
+    const std::vector<AssignedPair>& pairs = solver.solve_nonzero(cost);
     for (int a = 0; a < kNumAlphas; ++a) {
       double num_matches = 0, loc_sum = 0;
-      for (const PairMatch& m : frame_matches) {
-        if (!(m.similarity >= kAlphaThresholds[a])) continue;
+      for (const AssignedPair& m : pairs) {
+        const double s = sim(m.row, m.col);
+        if (!(s >= kAlphaThresholds[a])) continue;
         num_matches += 1;
-        loc_sum += m.similarity;
-        if (a == 0) matched.push_back(m);
+        loc_sum += s;
+        if (a == 0) matched.push_back(PairMatch{gids[m.row], tids[m.col], s});
       }
       r.tp[a] += num_matches;
       r.fn[a] += n_gt - num_matches;

@@ -1,7 +1,6 @@
 #include "core/eval/identity.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -29,9 +28,10 @@ std::vector<Overlap> overlaps(const ClassSequenceData& data, double threshold,
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
     const auto& gids = data.gt_ids[t];
     const auto& tids = data.tracker_ids[t];
-    // The threshold is positive, so only stored cells can reach it.
-    for (const ScoreEntry& e : data.similarity[t].entries())
-      if (e.value >= threshold) hits.emplace_back(gids[e.row], tids[e.col]);
+    const ScoreMatrix& sim = data.similarity[t];
+    for (Eigen::Index i = 0; i < sim.rows(); ++i)
+      for (Eigen::Index j = 0; j < sim.cols(); ++j)
+        if (sim(i, j) >= threshold) hits.emplace_back(gids[i], tids[j]);
     for (int g : gids) gt_count[g] += 1;
     for (int k : tids) tracker_count[k] += 1;
   }
@@ -130,8 +130,6 @@ Identity evaluate_identity(const ClassSequenceData& data, double threshold) {
     r.idfp = static_cast<double>(data.num_tracker_dets);
     return r;
   }
-  if (!(threshold > 0))
-    throw std::invalid_argument("Identity: the overlap threshold must be positive");
   const int ng = data.num_gt_ids, nt = data.num_tracker_ids;
   std::vector<double> gt_count(static_cast<std::size_t>(ng), 0);
   std::vector<double> tracker_count(static_cast<std::size_t>(nt), 0);

@@ -14,8 +14,7 @@ struct Identity {
   double idf1 = 0, idr = 0, idp = 0;
 };
 
-// `threshold`: the similarity a detection pair needs to count for its trajectories (0.5);
-// positive (a pair of similarity 0 never counts), else std::invalid_argument.
+// `threshold`: the similarity a detection pair needs to count for its trajectories (0.5).
 Identity evaluate_identity(const ClassSequenceData& data, double threshold = 0.5);
 Identity combine_identity(std::span<const Identity> parts);
 Identity average_identity(std::span<const Identity> classes);

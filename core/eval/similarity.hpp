@@ -9,8 +9,6 @@
 
 #include "core/data/sequence.hpp"
 #include "core/eval/score_matrix.hpp"
-#include "core/geometry/overlap.hpp"
-#include "core/geometry/rect_grid.hpp"
 
 namespace motbench {
 
@@ -32,26 +30,9 @@ double image_box_ioa(const ImageBox& a, const ImageBox& region);
 // TrackEval's Euclidean similarity max(0, 1 - |a - b| / zero_distance) between two vectors.
 double euclidean_similarity(const double* a, const double* b, int n, double zero_distance);
 
-// gt.size() x tracks.size() similarities into `out`, every pair computed: the oracle of the
-// sparse form below. Image-box similarity needs the image box of every object (when neither side
-// is empty) and throws std::invalid_argument naming the side that lacks one.
+// gt.size() x tracks.size() similarities into `out`. Image-box similarity needs the image box
+// of every object and throws std::invalid_argument naming the side that lacks one.
 void fill_similarity(const EvalSimilarity& sim, const std::vector<const GroundTruthObject*>& gt,
                      const std::vector<const TrackedObject*>& tracks, ScoreMatrix& out);
-
-// Buffers of the sparse fill_similarity, kept between frames.
-struct SimilarityBuffers {
-  std::vector<Rect> track_rects, gt_rects;
-  RectGrid tracks;
-  std::vector<BevFootprint> track_footprints, gt_footprints;
-  std::vector<int> candidates;
-};
-
-// The same similarities, only the nonzero ones stored: a pair is computed only when the tracker
-// box's extent meets the ground truth's (image boxes; BEV footprints' enclosing circles, apart
-// from which the overlap is exactly 0) or their centres are less than d0 apart on both axes, so
-// a frame costs about the pairs that overlap. The stored values are bit for bit the dense ones.
-void fill_similarity(const EvalSimilarity& sim, const std::vector<const GroundTruthObject*>& gt,
-                     const std::vector<const TrackedObject*>& tracks, SparseScoreMatrix& out,
-                     SimilarityBuffers& buffers);
 
 }  // namespace motbench

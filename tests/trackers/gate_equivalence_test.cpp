@@ -1,6 +1,5 @@
 // The centre-distance gate never removes a pair the threshold would accept: for every
-// similarity (each with its default and a loose threshold, the probabilistic ones also with a
-// bounded gate) and assigner, tracking with the gate
+// similarity (each with its default and a loose threshold) and assigner, tracking with the gate
 // gives the same output, bit for bit, as computing every pair — on the real KITTI PointRCNN
 // detections of the training split and on a dense synthetic scene (400 objects, clutter).
 
@@ -51,15 +50,6 @@ std::vector<GateCase> gate_cases() {
   for (const double t : {140.0, 400.0})
     cases.push_back(
         {"ab3dmot-all", {{"type", "association_log_likelihood"}, {"threshold", t}}, "greedy"});
-  // The physically bounded gates (distance_bound.hpp): the capped gate drops no pair the bound
-  // admits.
-  for (const char* a : {"greedy", "hungarian"})
-    cases.push_back(
-        {"ab3dmot-mh", {{"type", "mahalanobis"}, {"threshold", 11.0}, {"max_distance", 4.0}}, a});
-  cases.push_back(
-      {"ab3dmot-all",
-       {{"type", "association_log_likelihood"}, {"threshold", 140.0}, {"max_distance", 2.5}},
-       "greedy"});
   return cases;
 }
 

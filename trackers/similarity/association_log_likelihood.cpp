@@ -29,7 +29,7 @@ void AssociationLogLikelihood::prepare(std::span<const Track* const> tracks,
   gates_.resize(tracks.size());
   for (std::size_t t = 0; t < tracks.size(); ++t) {
     const double d2_max = threshold_ - cache_.log_det(t) - kGaussianConstant;
-    gates_[t] = bound_.cap(d2_max > 0 ? std::sqrt(d2_max) * cache_.gate_scale(t) : 0.0);
+    gates_[t] = d2_max > 0 ? std::sqrt(d2_max) * cache_.gate_scale(t) : 0.0;
   }
   log_pd_.resize(detections.size());
   for (std::size_t d = 0; d < detections.size(); ++d)
@@ -37,18 +37,7 @@ void AssociationLogLikelihood::prepare(std::span<const Track* const> tracks,
 }
 
 double AssociationLogLikelihood::cost(std::size_t t, std::size_t d) const {
-  if (bound_.excludes(cache_.squared_bev_distance(t, d))) return kInfiniteCost;
-  return unbounded_cost(t, d);
-}
-
-double AssociationLogLikelihood::unbounded_cost(std::size_t t, std::size_t d) const {
   return cache_.squared_distance(t, d) + cache_.log_det(t) + kGaussianConstant - 2 * log_pd_[d];
-}
-
-double AssociationLogLikelihood::full_cost(std::size_t t, std::size_t d) const {
-  const double c = unbounded_cost(t, d);
-  if (!bound_.excludes(cache_.squared_bev_distance(t, d))) return c;
-  return std::max(c, std::nextafter(threshold_, kInfiniteCost));
 }
 
 namespace {
@@ -78,8 +67,7 @@ std::unique_ptr<Similarity> make_association_log_likelihood(const ConfigNode& no
     node.fail("type",
               "association_log_likelihood needs a Kalman motion model (innovation covariance)");
   const double threshold = node.number("threshold", 40.0);
-  return std::make_unique<AssociationLogLikelihood>(threshold, detection_probability_of(node),
-                                                    distance_bound_of(node));
+  return std::make_unique<AssociationLogLikelihood>(threshold, detection_probability_of(node));
 }
 
 }  // namespace motbench

@@ -12,13 +12,10 @@
 //                          {"from_score": "identity" | "logistic", "scale": a, "offset": b,
 //                           "min": m}: P_D = clamp(score) or 1 / (1 + exp(-(a score + b))),
 //                          never below m (default 1e-3).
-//   max_distance           metres (default none): the physical bound of the gate
-//                          (distance_bound.hpp).
 
 #include <memory>
 
 #include "trackers/config/config_node.hpp"
-#include "trackers/similarity/distance_bound.hpp"
 #include "trackers/similarity/innovation_cache.hpp"
 #include "trackers/similarity/similarity.hpp"
 
@@ -35,24 +32,19 @@ struct DetectionProbability {
 
 class AssociationLogLikelihood : public Similarity {
  public:
-  AssociationLogLikelihood(double threshold, DetectionProbability pd, DistanceBound bound = {})
-      : threshold_(threshold), pd_(pd), bound_(bound) {}
+  AssociationLogLikelihood(double threshold, DetectionProbability pd)
+      : threshold_(threshold), pd_(pd) {}
 
   void prepare(std::span<const Track* const> tracks, std::span<const Detection> detections,
                const MotionModel& motion) override;
   double cost(std::size_t t, std::size_t d) const override;
-  // Beyond the bound: the true cost, but never admissible (finite, for the dense Hungarian).
-  double full_cost(std::size_t t, std::size_t d) const override;
   double max_cost() const override { return threshold_; }
   double track_gate(std::size_t t) const override { return gates_[t]; }
   double detection_gate(std::size_t) const override { return 0; }
 
  private:
-  double unbounded_cost(std::size_t t, std::size_t d) const;
-
   double threshold_;
   DetectionProbability pd_;
-  DistanceBound bound_;
   InnovationCache cache_;
   std::vector<double> gates_, log_pd_;
 };

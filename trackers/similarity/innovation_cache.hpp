@@ -21,12 +21,6 @@ class InnovationCache {
 
   // d^2 = y^T S^-1 y with y = z - H x, its heading entry folded into [-pi/2, pi/2].
   double squared_distance(std::size_t t, std::size_t d) const;
-  // Squared BEV distance between detection d and track t's predicted centre.
-  double squared_bev_distance(std::size_t t, std::size_t d) const {
-    const double dx = measurements_[d](0) - entries_[t].predicted(0);
-    const double dy = measurements_[d](1) - entries_[t].predicted(1);
-    return dx * dx + dy * dy;
-  }
   double log_det(std::size_t t) const { return entries_[t].log_det; }
   // sqrt of the largest eigenvalue of S's (x, y) block: ||dxy|| <= d * gate_scale.
   double gate_scale(std::size_t t) const { return entries_[t].gate_scale; }

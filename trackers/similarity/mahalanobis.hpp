@@ -5,15 +5,12 @@
 // quadratic form alone is at least ||dxy||^2 / lambda_max(S_xy), so ||dxy|| <= threshold
 // * sqrt(lambda_max(S_xy)). Needs a motion model with an innovation covariance.
 //
-// Configuration (type "mahalanobis"): threshold (default 11); max_distance (metres, default
-// none): the physical bound of the gate (distance_bound.hpp).
+// Configuration (type "mahalanobis"): threshold (default 11).
 
-#include <algorithm>
 #include <cmath>
 #include <memory>
 
 #include "trackers/config/config_node.hpp"
-#include "trackers/similarity/distance_bound.hpp"
 #include "trackers/similarity/innovation_cache.hpp"
 #include "trackers/similarity/similarity.hpp"
 
@@ -21,32 +18,21 @@ namespace motbench {
 
 class MahalanobisSimilarity : public Similarity {
  public:
-  explicit MahalanobisSimilarity(double threshold, DistanceBound bound = {})
-      : threshold_(threshold), bound_(bound) {}
+  explicit MahalanobisSimilarity(double threshold) : threshold_(threshold) {}
 
   void prepare(std::span<const Track* const> tracks, std::span<const Detection> detections,
                const MotionModel& motion) override {
     cache_.prepare(tracks, detections, motion);
   }
   double cost(std::size_t t, std::size_t d) const override {
-    if (bound_.excludes(cache_.squared_bev_distance(t, d))) return kInfiniteCost;
     return std::sqrt(cache_.squared_distance(t, d));
   }
-  // Beyond the bound: the true cost, but never admissible (finite, for the dense Hungarian).
-  double full_cost(std::size_t t, std::size_t d) const override {
-    const double c = std::sqrt(cache_.squared_distance(t, d));
-    if (!bound_.excludes(cache_.squared_bev_distance(t, d))) return c;
-    return std::max(c, std::nextafter(threshold_, kInfiniteCost));
-  }
   double max_cost() const override { return threshold_; }
-  double track_gate(std::size_t t) const override {
-    return bound_.cap(threshold_ * cache_.gate_scale(t));
-  }
+  double track_gate(std::size_t t) const override { return threshold_ * cache_.gate_scale(t); }
   double detection_gate(std::size_t) const override { return 0; }
 
  private:
   double threshold_;
-  DistanceBound bound_;
   InnovationCache cache_;
 };
 

@@ -18,7 +18,7 @@ Identity dense_identity(const ClassSequenceData& data, double threshold) {
   Eigen::MatrixXd potential = Eigen::MatrixXd::Zero(ng, nt);
   std::vector<double> gt_count(ng, 0), tracker_count(nt, 0);
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
-    const ScoreMatrix sim = data.similarity[t].to_dense();
+    const ScoreMatrix& sim = data.similarity[t];
     for (Eigen::Index i = 0; i < sim.rows(); ++i)
       for (Eigen::Index j = 0; j < sim.cols(); ++j)
         if (sim(i, j) >= threshold) potential(data.gt_ids[t][i], data.tracker_ids[t][j]) += 1;
@@ -65,13 +65,13 @@ ClassSequenceData random_sequence(std::mt19937& rng, int ng, int nt, int frames)
     d.num_tracker_dets += static_cast<long>(tids.size());
     d.gt_ids.push_back(std::move(gids));
     d.tracker_ids.push_back(std::move(tids));
-    d.similarity.push_back(SparseScoreMatrix::from_dense(sim));
+    d.similarity.push_back(std::move(sim));
   }
   // Ids relabelled 0 … n-1 must all occur; make the last frame hold every id, unmatched.
   std::vector<int> all_gt(ng), all_tr(nt);
   for (int g = 0; g < ng; ++g) all_gt[g] = g;
   for (int k = 0; k < nt; ++k) all_tr[k] = k;
-  d.similarity.push_back(SparseScoreMatrix::from_dense(ScoreMatrix::Zero(ng, nt)));
+  d.similarity.push_back(ScoreMatrix::Zero(ng, nt));
   d.gt_ids.push_back(all_gt);
   d.tracker_ids.push_back(all_tr);
   d.num_gt_dets += ng, d.num_tracker_dets += nt;
