@@ -70,7 +70,7 @@ int run_latency_check(const LatencyCheck& check) {
   TimingReporter reporter(check.color);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
-  try {
+  {
     const CountsFile counts = read_counts(check.counts);
     if (counts.toolchain != this_toolchain())
       throw InputError(check.counts, "/toolchain", "toolchain",
@@ -105,9 +105,6 @@ int run_latency_check(const LatencyCheck& check) {
       passed = report_self_test(counts, same->instructions, check.tolerance) && passed;
     fmt::print("latency check: {}\n", passed ? (same ? "passed" : "passed (not gated)") : "FAILED");
     return passed ? 0 : 1;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "motbench-bench: {}\n", e.what());
-    return 2;
   }
 }
 

@@ -60,17 +60,12 @@ BuildRuns read_build(const fs::path& dir) {
 }  // namespace
 
 int run_latency_compare(const std::string& dir) {
-  try {
-    const BuildRuns base = read_build(fs::path(dir) / "base");
-    const BuildRuns head = read_build(fs::path(dir) / "head");
-    if (base.instructions.empty())
-      fmt::print("(the base build has no instruction counts: times only)\n");
-    fmt::print("\n{}", format_build_comparison(compare_builds(base, head)));
-    return 0;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "motbench-bench: {}\n", e.what());
-    return 2;
-  }
+  const BuildRuns base = read_build(fs::path(dir) / "base");
+  const BuildRuns head = read_build(fs::path(dir) / "head");
+  if (base.instructions.empty())
+    fmt::print("(the base build has no instruction counts: times only)\n");
+  fmt::print("\n{}", format_build_comparison(compare_builds(base, head)));
+  return 0;
 }
 
 }  // namespace motbench::bench

@@ -63,22 +63,23 @@ int main(int argc, char** argv) {
       continue;
     args.push_back(argv[i]);
   }
-  if (!compare.empty()) return motbench::bench::run_latency_compare(compare);
-  // The modes' defaults come first so that flags given on the command line override them.
-  std::vector<std::string> defaults;
-  if (!instructions.empty())  // one run per benchmark; uncounted ones run a single iteration
-    defaults = {"--benchmark_repetitions=1", "--benchmark_min_time=1e-9"};
-  else if (!check.empty())
-    defaults = {"--benchmark_repetitions=3", "--benchmark_min_time=0.05",
-                "--benchmark_enable_random_interleaving=true",
-                "--benchmark_report_aggregates_only=true"};
-  for (auto& d : defaults) args.insert(args.begin() + 1, d.data());
-  const bool color = color_of(args);
-  motbench::bench::register_tracker_step_benchmarks();
-  int n = static_cast<int>(args.size());
-  benchmark::Initialize(&n, args.data());
-  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 2;
+  // One handler for every mode: a bad file or flag is one line and exit 2.
   try {
+    if (!compare.empty()) return motbench::bench::run_latency_compare(compare);
+    // The modes' defaults come first so that flags given on the command line override them.
+    std::vector<std::string> defaults;
+    if (!instructions.empty())  // one run per benchmark; uncounted ones run a single iteration
+      defaults = {"--benchmark_repetitions=1", "--benchmark_min_time=1e-9"};
+    else if (!check.empty())
+      defaults = {"--benchmark_repetitions=3", "--benchmark_min_time=0.05",
+                  "--benchmark_enable_random_interleaving=true",
+                  "--benchmark_report_aggregates_only=true"};
+    for (auto& d : defaults) args.insert(args.begin() + 1, d.data());
+    const bool color = color_of(args);
+    motbench::bench::register_tracker_step_benchmarks();
+    int n = static_cast<int>(args.size());
+    benchmark::Initialize(&n, args.data());
+    if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 2;
     if (!instructions.empty()) {
       motbench::bench::InstructionRun run{instructions, dumps, std::nullopt};
       if (!self_test.empty()) run.self_test = motbench::bench::parse_self_test(self_test);

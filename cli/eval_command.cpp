@@ -145,9 +145,7 @@ FileEvaluation track_and_evaluate_split(const EvalOptions& o, std::string& proto
   const std::unique_ptr<Dataset> dataset =
       open_dataset(o.dataset, o.data.empty() ? find_data_root() : o.data);
   if (protocol.empty()) protocol = dataset->protocol();
-  std::vector<std::string> names;
-  for (const std::string& s : dataset->sequences(o.split))
-    if (dataset->has_detections(s, o.detections)) names.push_back(s);
+  const std::vector<std::string> names = sequences_with_detections(*dataset, o.split, o.detections);
   if (names.empty())
     throw InputError(
         o.dataset, "", "--detections",
@@ -155,6 +153,7 @@ FileEvaluation track_and_evaluate_split(const EvalOptions& o, std::string& proto
   install_stop_handler();
   const RunControl control{o.threads, &stop_flag(), {}};
   const auto sequences = load_dataset_sequences(*dataset, names, {o.detections}, control);
+  if (!sequences) throw std::runtime_error("stopped before every sequence was loaded");
   const EvalSettings settings = settings_of(o, protocol);
   const RunRequest request{std::span<const TrackerConfig>(&config, 1),
                            *sequences,
@@ -162,7 +161,7 @@ FileEvaluation track_and_evaluate_split(const EvalOptions& o, std::string& proto
                            settings.classes,
                            {settings},
                            dataset->convention()};
-  const auto result = sequences ? run_configurations(request, control) : std::nullopt;
+  const auto result = run_configurations(request, control);
   if (!result) throw std::runtime_error("stopped before every sequence was evaluated");
   return FileEvaluation{std::move(result->at(0).at(0)), {}};
 }

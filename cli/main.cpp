@@ -13,6 +13,7 @@
 #include "cli/huge_page_heap.hpp"
 #include "core/io/input_error.hpp"
 #include "core/version.hpp"
+#include "trackers/external/external_tracker.hpp"
 
 namespace {
 
@@ -32,12 +33,13 @@ constexpr Command kCommands[] = {
     {motbench::cli::add_track_command,
      "Track a dataset's detections with a tracker configuration, write KITTI results"},
     {motbench::cli::add_eval_command,
-     "Evaluate KITTI tracking results: TrackEval's HOTA, CLEAR and Identity per class"},
+     "Evaluate KITTI tracking results: HOTA, CLEAR, Identity and sAMOTA per class"},
     {motbench::cli::add_leaderboard_command,
      "Track and evaluate every preset on every dataset: per-class HOTA leaderboards"},
     {motbench::cli::add_tune_command,
      "Tune a tracker per class and score it on held-out sequences"},
-    {motbench::cli::add_bench_command, "Run the latency benchmarks and the regression gate"},
+    {motbench::cli::add_bench_command,
+     "Run the latency benchmarks and the steps of ci/latency-check's gate"},
 };
 
 // Lists a subcommand by its summary when it has one, else by its description.
@@ -95,6 +97,10 @@ int main(int argc, char** argv) {
   } catch (const motbench::cli::UsageError& e) {
     fmt::print(stderr, "motbench: {}\n", e.what());
     return 2;
+  } catch (const motbench::ExternalTrackerFailure& e) {
+    // The user's tracker failed, not motbench: no "internal error".
+    fmt::print(stderr, "motbench: {}\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     fmt::print(stderr, "motbench: internal error: {}\n", e.what());
     return 1;

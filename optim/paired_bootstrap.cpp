@@ -32,9 +32,11 @@ double metric_of(std::span<const ClassMetrics> parts, Metric metric) {
 // the interval is of sAMOTA, so resampling costs what it did before sAMOTA existed (an sAMOTA
 // interval runs evaluate.py's passes once per resample).
 std::vector<ClassMetrics> needed_for(std::span<const ClassMetrics> parts, Metric metric) {
-  std::vector<ClassMetrics> out(parts.begin(), parts.end());
-  if (metric != Metric::sAMOTA)
-    for (ClassMetrics& m : out) m.samota.reset();
+  const bool keep_samota = metric_family(metric) == "samota";
+  std::vector<ClassMetrics> out;
+  out.reserve(parts.size());
+  for (const ClassMetrics& m : parts)
+    out.push_back({m.hota, m.clear, m.identity, m.count, keep_samota ? m.samota : std::nullopt});
   return out;
 }
 
@@ -69,7 +71,8 @@ BootstrapInterval paired_bootstrap(std::span<const ClassMetrics> all_a,
   ci.sequences = n;
 
   // The resampled sequences are copied into buffers reused across resamples, not allocated per
-  // resample (a ClassMetrics is about 2 kB: 11 sequences x 2000 resamples take about 10 ms).
+  // resample (a ClassMetrics without sAMOTA's kept boxes is about 2 kB; with them, as for an
+  // sAMOTA study, each copy holds the sequence's frames).
   std::mt19937_64 engine(settings.seed);
   std::vector<std::size_t> indices(n);
   std::vector<ClassMetrics> resample_a(n), resample_b(n);

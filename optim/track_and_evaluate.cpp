@@ -1,7 +1,5 @@
 #include "optim/track_and_evaluate.hpp"
 
-#include <algorithm>
-
 #include <exception>
 #include <map>
 #include <tuple>
@@ -89,10 +87,6 @@ RunResult combine_request(const RunRequest& request, const std::vector<EvalSetti
     }
   return out;
 }
-
-}  // namespace
-
-namespace {
 
 // An external tracker that writes every class in one run is run once per (request,
 // configuration, sequence) before the units, which then share its rows.

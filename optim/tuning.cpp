@@ -9,6 +9,7 @@
 #include "core/io/input_error.hpp"
 #include "optim/journal.hpp"
 #include "optim/parallel_runner.hpp"
+#include "trackers/external/external_tracker.hpp"
 
 namespace motbench {
 
@@ -133,7 +134,7 @@ TuningOutcome run_tuning(const TuningTask& task, const Objective& objective,
   out.default_values = job.defaults();
   out.train_default = job.score("train", task.train, std::nullopt);
   if (out.train_default.failed())
-    throw std::runtime_error(
+    throw ExternalTrackerFailure(
         "the configuration's own values fail on the training sequences, "
         "so there is nothing to tune from:\n" +
         out.train_default.failure);

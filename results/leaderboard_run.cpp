@@ -178,15 +178,6 @@ std::vector<TunedStudy> read_studies(const std::vector<std::string>& folders) {
   return studies;
 }
 
-// The sequences of a split that have detections of `source`: what its board shows.
-std::vector<std::string> board_sequences(const Dataset& dataset, const std::string& split,
-                                         const std::string& source) {
-  std::vector<std::string> out;
-  for (const std::string& name : dataset.sequences(split))
-    if (dataset.has_detections(name, source)) out.push_back(name);
-  return out;
-}
-
 // The evaluated classes a configuration does not track (they are evaluated with no tracks).
 std::vector<Category> untracked_classes(const TrackerConfig& config) {
   const std::vector<Category> tracked = config.classes();
@@ -249,7 +240,7 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
     for (const std::string& source : leaderboard_sources(dataset))
       for (const TunedStudy& study : studies)
         if (shown_on(study, dataset.name(), source))
-          check_not_tuned_on(study, board_sequences(dataset, plan.split, source),
+          check_not_tuned_on(study, sequences_with_detections(dataset, plan.split, source),
                              fmt::format("{} / {} / {}", dataset.name(), source, plan.split));
   }
   if (!studies.empty()) {

@@ -3,16 +3,15 @@
 # each executable links only the library part it tests (see motbench_test_links below).
 include(GoogleTest)
 file(GLOB_RECURSE all_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# tests/programs holds programs the tests run (not test suites), one executable per file.
-list(FILTER all_test_sources EXCLUDE REGEX "/programs/")
+# tests/programs holds programs the tests run (not test suites).
 add_executable(motbench-test-external-tracker programs/external_tracker.cpp)
 target_link_libraries(motbench-test-external-tracker PRIVATE motbench::trackers motbench_warnings)
 set(test_dirs "")
 foreach(src ${all_test_sources})
-  # tests/downstream is a project of its own, built against the installed package
-  # (ci/install-check).
+  # Not suites: tests/programs (programs the tests run) and tests/downstream (a project of its
+  # own, built against the installed package by ci/install-check).
   file(RELATIVE_PATH rel_src ${CMAKE_CURRENT_SOURCE_DIR} ${src})
-  if(rel_src MATCHES "^downstream/")
+  if(rel_src MATCHES "^(programs|downstream)/")
     continue()
   endif()
   get_filename_component(d ${src} DIRECTORY)

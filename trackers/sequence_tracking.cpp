@@ -19,14 +19,8 @@ PerFrame<TrackedObject> track_sequence(const TrackerConfig& config, const Sequen
                                        const std::string& source, FileConvention convention,
                                        std::optional<Category> only) {
   if (only && !tracks_class(config, *only)) return PerFrame<TrackedObject>(sequence.num_frames());
-  if (const ExternalTracker* external = config.external()) {
-    PerFrame<TrackedObject> rows =
-        run_external_tracker(*external, sequence, source, only, convention);
-    if (only)
-      for (auto& frame : rows)
-        std::erase_if(frame, [&](const TrackedObject& o) { return o.category != *only; });
-    return rows;
-  }
+  if (const ExternalTracker* external = config.external())
+    return run_external_tracker(*external, sequence, source, only, convention);
   if (!only) return build_tracker(config).run(sequence, source);
   std::vector<ClassTracker> one;
   one.emplace_back(*only, build_pipeline(config.class_node(*only)));

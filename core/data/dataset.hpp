@@ -37,4 +37,14 @@ class Dataset {
   virtual std::string protocol() const = 0;
 };
 
+// The sequences of `split` that have detections of `source`, in split order.
+inline std::vector<std::string> sequences_with_detections(const Dataset& dataset,
+                                                          const std::string& split,
+                                                          const std::string& source) {
+  std::vector<std::string> out;
+  for (const std::string& name : dataset.sequences(split))
+    if (dataset.has_detections(name, source)) out.push_back(name);
+  return out;
+}
+
 }  // namespace motbench

@@ -14,7 +14,7 @@ ClassMetrics evaluate_sequence_class(const SequenceView& sequence, Category cls,
   ClassMetrics out;
   if (reports_trackeval_metric(settings))
     out = evaluate_class_metrics(preprocess(sequence, cls, settings));
-  if (settings.reports("samota")) out.samota = evaluate_samota(sequence, cls, settings.samota);
+  if (settings.reports("samota")) out.samota = keep_samota(sequence, cls, settings.samota);
   return out;
 }
 

@@ -75,12 +75,16 @@ const MetricField* find_metric_field(std::string_view metric, std::string_view f
   return nullptr;
 }
 
-std::vector<const MetricField*> study_fields() {
-  std::vector<const MetricField*> out;
-  for (const MetricEntry& e : metric_registry())
-    for (const MetricField& f : e.fields)
-      if (f.description.study_score) out.push_back(&f);
-  return out;
+const std::vector<const MetricField*>& study_fields() {
+  // Built once: Scores looks fields up on every get().
+  static const std::vector<const MetricField*> fields = [] {
+    std::vector<const MetricField*> out;
+    for (const MetricEntry& e : metric_registry())
+      for (const MetricField& f : e.fields)
+        if (f.description.study_score) out.push_back(&f);
+    return out;
+  }();
+  return fields;
 }
 
 std::string selectable_metric_names(std::string_view last_separator) {

@@ -40,7 +40,7 @@ const MetricEntry* find_metric(std::string_view name);
 const MetricField* find_metric_field(std::string_view metric, std::string_view field);
 // The fields a study reports and may maximise, in registry order (HOTA, DetA, AssA, MOTA, IDF1,
 // sAMOTA).
-std::vector<const MetricField*> study_fields();
+const std::vector<const MetricField*>& study_fields();
 // The selectable metrics' names, "hota, clear, identity or samota", for help texts and errors.
 std::string selectable_metric_names(std::string_view last_separator = " or ");
 // Whether the settings report a metric that is not optional (TrackEval's HOTA, CLEAR, Identity:

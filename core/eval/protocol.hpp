@@ -59,8 +59,8 @@ struct EvalSettings {
   double min_height = 25;  // negative: no height rule
   std::vector<Category> classes{Category::Car, Category::Pedestrian, Category::Cyclist};
   // The metrics reported, by their registry names (core/eval/metric_registry.hpp). HOTA, CLEAR
-  // and Identity are always evaluated (tables and studies read them); AB3DMOT's "samota" only
-  // when listed, with its own rules and IoU (`samota`).
+  // and Identity are evaluated together when any of them is listed (they share TrackEval's
+  // preprocessing); AB3DMOT's "samota" only when listed, with its own rules and IoU (`samota`).
   std::vector<std::string> metrics = default_metric_names();
   SamotaSettings samota;
 

@@ -135,8 +135,12 @@ Json evaluation_to_json(const Evaluation& e, const Json& inputs,
   for (std::size_t c = 0; c < e.settings.classes.size(); ++c) {
     Json cls = class_metrics_to_json(e.combined[c], e.settings.metrics);
     Json per_sequence = Json::object();
-    for (const SequenceMetrics& s : e.sequences)
-      per_sequence[s.name] = class_metrics_to_json(s.classes[c], e.settings.metrics);
+    for (const SequenceMetrics& s : e.sequences) {
+      // A sequence's sAMOTA is kept unevaluated (keep_samota): evaluate.py on it alone.
+      ClassMetrics m = s.classes[c];
+      if (m.samota) m.samota = combine_samota(std::span(&*m.samota, 1));
+      per_sequence[s.name] = class_metrics_to_json(m, e.settings.metrics);
+    }
     cls["per_sequence"] = std::move(per_sequence);
     classes[std::string(category_name(e.settings.classes[c]))] = std::move(cls);
   }

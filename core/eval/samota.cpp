@@ -292,7 +292,6 @@ class SequenceBuilder {
       if (trajectory == static_cast<int>(trajectory_rows.size())) trajectory_rows.emplace_back();
       trajectory_rows[static_cast<std::size_t>(trajectory)].push_back(
           static_cast<int>(out_.gt_ignored.size()));
-      out_.gt_trajectory.push_back(trajectory);
       out_.gt_ignored.push_back(g.ignored);
     }
     add_pairs(kept_gt, kept_tracks);
@@ -628,9 +627,14 @@ SamotaSummary run_passes(std::span<const SamotaSequence> sequences) {
 
 }  // namespace
 
-Samota evaluate_samota(const SequenceView& sequence, Category cls, const SamotaSettings& settings) {
+Samota keep_samota(const SequenceView& sequence, Category cls, const SamotaSettings& settings) {
   Samota out;
   out.sequences.push_back(SequenceBuilder(cls, settings).build(sequence));
+  return out;
+}
+
+Samota evaluate_samota(const SequenceView& sequence, Category cls, const SamotaSettings& settings) {
+  Samota out = keep_samota(sequence, cls, settings);
   out.summary = run_passes(out.sequences);
   return out;
 }

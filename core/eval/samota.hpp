@@ -34,7 +34,6 @@ struct SamotaPair {
 struct SamotaSequence {
   std::size_t num_frames = 0;         // evaluate.py's count: the sequence's frames + 1
   std::vector<int> gt_begin;          // frame f's gt rows: [gt_begin[f], gt_begin[f + 1])
-  std::vector<int> gt_trajectory;     // per gt row: its trajectory (0 … , in order of appearance)
   std::vector<char> gt_ignored;       // occluded, truncated or a distractor class
   std::vector<int> trajectory_begin;  // trajectory t's gt rows, in frame order:
   std::vector<int> trajectory_rows;   // trajectory_rows[trajectory_begin[t] …]
@@ -73,7 +72,11 @@ std::span<const FieldOf<SamotaValues>> samota_value_fields();
 // The summary fields: sAMOTA, AMOTA, AMOTP and the best-threshold values shown in tables.
 MetricTable<Samota> samota_table();
 
-// One class of one sequence: keeps what the passes read and evaluates it alone.
+// One class of one sequence: what the passes read, kept without running them (its summary is
+// empty; combine_samota of it alone is evaluate_samota). Evaluation keeps only this: the passes
+// are run once, over what is combined, not once more per sequence.
+Samota keep_samota(const SequenceView& sequence, Category cls, const SamotaSettings& settings);
+// One class of one sequence kept and evaluated alone.
 Samota evaluate_samota(const SequenceView& sequence, Category cls, const SamotaSettings& settings);
 // Over sequences, in the order given: the passes of evaluate.py over all their sequences.
 Samota combine_samota(std::span<const Samota> parts);
