@@ -97,4 +97,10 @@ EvalSettings default_settings(const Protocol& protocol) {
   return s;
 }
 
+EvalSettings default_settings(const Protocol& protocol, FileConvention files) {
+  EvalSettings s = default_settings(protocol);
+  s.protocol.convention = files;
+  return s;
+}
+
 }  // namespace motbench

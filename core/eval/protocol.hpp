@@ -76,5 +76,9 @@ Box camera_frame_rounded(const KittiTrackingRow& row, FileConvention convention,
 
 // The protocol's defaults: its similarity, zero distance and height rule, all three classes.
 EvalSettings default_settings(const Protocol& protocol);
+// The same for files written in `files`' convention, which may differ from the protocol's: a
+// folder `simulate` wrote is evaluated under the vod rules from KITTI camera-frame files
+// (Dataset::convention()).
+EvalSettings default_settings(const Protocol& protocol, FileConvention files);
 
 }  // namespace motbench

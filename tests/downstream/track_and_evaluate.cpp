@@ -54,8 +54,8 @@ std::vector<motbench::SeqmapEntry> track_split(const Arguments& a,
 }
 
 motbench::EvalSettings settings_of(const Arguments& a, const motbench::Dataset& dataset) {
-  motbench::EvalSettings settings =
-      motbench::default_settings(*motbench::find_protocol(dataset.protocol()));
+  motbench::EvalSettings settings = motbench::default_settings(
+      *motbench::find_protocol(dataset.protocol()), dataset.convention());
   if (a.similarity != "default") {
     const auto kind = motbench::parse_similarity(a.similarity);
     if (!kind) throw std::invalid_argument("unknown similarity " + a.similarity);
