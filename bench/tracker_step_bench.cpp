@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "bench/counted_iterations.hpp"
 #include "bench/measured_loop.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
@@ -29,6 +31,7 @@
 #include "core/sim/scenario.hpp"
 #include "core/sim/sensor_simulation.hpp"
 #include "trackers/config/preset_catalog.hpp"
+#include "trackers/config/tracker_config.hpp"
 #include "trackers/tracker_factory.hpp"
 
 namespace motbench::bench {
@@ -39,7 +42,7 @@ constexpr const char* kKittiSequence = "0001";  // val, 447 frames, ~10 PointRCN
 // The parameter sets the leaderboard uses for these sources (results/leaderboard_run.cpp).
 constexpr const char* kKittiParams = "kitti-pointrcnn";
 constexpr const char* kSyntheticParams = "vod-smurf";
-constexpr int kSyntheticObjects[] = {10, 100, 500};
+constexpr int kSyntheticObjects[] = {10, 100, 500, 2000};
 
 struct RecordedFrames {
   std::vector<std::vector<Detection>> detections;  // per frame
@@ -144,11 +147,14 @@ FrameContext context_of(const RecordedFrames& r, std::size_t k) {
   return c;
 }
 
+// `layer`: a configuration layer on top of the preset and parameters (null: none).
 void BM_TrackerStep(benchmark::State& state, const std::string& preset, const std::string& params,
-                    const std::string& frames_key) {
+                    const std::string& frames_key, const nlohmann::json& layer) {
   try {
     const RecordedFrames& r = frames(frames_key);
-    MultiClassTracker tracker = build_tracker(preset, params);
+    std::vector<ConfigLayer> layers = tracker_config_layers(preset, params);
+    if (!layer.is_null()) layers.push_back({"bench layer", layer});
+    MultiClassTracker tracker = build_tracker(TrackerConfig(std::move(layers)));
     std::vector<TrackedObject> out;
     const std::size_t n = r.detections.size();
     std::size_t k = 0;
@@ -194,7 +200,7 @@ void register_tracker_step_benchmarks() {
       const bool tuned = params_json(kKittiParams, preset).has_value();
       benchmark::RegisterBenchmark(
           ("BM_TrackerStep/" + preset + "/kitti_" + kKittiSequence + "_car").c_str(),
-          BM_TrackerStep, preset, tuned ? kKittiParams : "", "kitti")
+          BM_TrackerStep, preset, tuned ? kKittiParams : "", "kitti", nlohmann::json())
           ->Unit(benchmark::kMicrosecond)
           ->Apply(counted<32>);
     }
@@ -202,11 +208,25 @@ void register_tracker_step_benchmarks() {
     for (int objects : kSyntheticObjects) {
       benchmark::RegisterBenchmark(
           ("BM_TrackerStep/" + preset + "/synthetic_" + std::to_string(objects)).c_str(),
-          BM_TrackerStep, preset, synthetic_tuned ? kSyntheticParams : "", std::to_string(objects))
+          BM_TrackerStep, preset, synthetic_tuned ? kSyntheticParams : "", std::to_string(objects),
+          nlohmann::json())
           ->Unit(benchmark::kMicrosecond)
           ->Apply(counted<32>);
     }
   }
+  // The probabilistic presets with the physical bound on their gate (max_distance 4 m,
+  // distance_bounded_similarity.hpp): named preset/bounded_4m/frames, outside the latency
+  // gate's preset/frames pattern.
+  for (const char* preset : {"ab3dmot-mh", "ab3dmot-all"})
+    for (int objects : kSyntheticObjects)
+      benchmark::RegisterBenchmark(
+          ("BM_TrackerStep/" + std::string(preset) + "/bounded_4m/synthetic_" +
+           std::to_string(objects))
+              .c_str(),
+          BM_TrackerStep, preset, kSyntheticParams, std::to_string(objects),
+          nlohmann::json{{"pipeline", {{"similarity", {{"max_distance", 4.0}}}}}})
+          ->Unit(benchmark::kMicrosecond)
+          ->Apply(counted<32>);
 }
 
 }  // namespace motbench::bench

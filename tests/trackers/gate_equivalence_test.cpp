@@ -47,6 +47,18 @@ std::vector<GateCase> gate_cases() {
     cases.push_back({"ab3dmot-mh", {{"type", "mahalanobis"}, {"threshold", t}}, "greedy"});
     cases.push_back({"ab3dmot-mh", {{"type", "mahalanobis"}, {"threshold", t}}, "hungarian"});
   }
+  // The physical bound (distance_bounded_similarity.hpp), for the all-pairs Hungarian too.
+  const json bounded[] = {
+      {{"type", "mahalanobis"}, {"threshold", 11.0}, {"max_distance", 2.0}},
+      {{"type", "giou_3d"}, {"threshold", -0.8}, {"max_distance", 1.0}},
+  };
+  for (const json& s : bounded)
+    for (const char* a : {"hungarian", "greedy"})
+      cases.push_back({s.at("type") == "mahalanobis" ? "ab3dmot-mh" : "ab3dmot", s, a});
+  cases.push_back(
+      {"ab3dmot-all",
+       {{"type", "association_log_likelihood"}, {"threshold", 140.0}, {"max_distance", 2.0}},
+       "greedy"});
   for (const double t : {140.0, 400.0})
     cases.push_back(
         {"ab3dmot-all", {{"type", "association_log_likelihood"}, {"threshold", t}}, "greedy"});

@@ -6,6 +6,7 @@
 #include "trackers/similarity/center_distance.hpp"
 #include "trackers/similarity/confidence_weighted_distance.hpp"
 #include "trackers/similarity/detection_velocity_distance.hpp"
+#include "trackers/similarity/distance_bounded_similarity.hpp"
 #include "trackers/similarity/mahalanobis.hpp"
 #include "trackers/similarity/overlap_similarity.hpp"
 
@@ -45,7 +46,9 @@ std::unique_ptr<Similarity> make_similarity(const ConfigNode& node, const Motion
       {"detection_velocity_distance", &make_detection_velocity_distance},
       {"confidence_weighted_distance", &confidence_weighted_distance},
   };
-  return make_component(kTable, "similarity", node, motion);
+  // Read before the component, which rejects keys nobody read.
+  const double max_distance = max_distance_of(node);
+  return bound_by_distance(make_component(kTable, "similarity", node, motion), max_distance);
 }
 
 }  // namespace motbench

@@ -1,7 +1,8 @@
 #pragma once
 // The similarity components by configuration "type": iou_3d, bev_iou, giou_3d, bev_giou,
 // center_distance_bev, center_distance_3d, mahalanobis, association_log_likelihood, ...
-// Some need the class's motion model (its innovation covariance).
+// Some need the class's motion model (its innovation covariance). Any of them takes
+// "max_distance", a physical bound on its gate (distance_bounded_similarity.hpp).
 
 #include <memory>
 
