@@ -1,23 +1,16 @@
 #include "optim/scores.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <limits>
 
 #include "core/eval/metric_registry.hpp"
+#include "core/io/ascii_case.hpp"
 #include "core/io/input_error.hpp"
 
 namespace motbench {
 
 namespace {
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
 
 // The index of `m` among the study fields; throws for a name that is not one.
 std::size_t index_of(Metric m) {
@@ -97,7 +90,7 @@ std::string_view metric_family(Metric m) {
 
 Metric parse_metric(std::string_view name, const std::string& source) {
   for (const Metric m : all_metrics())
-    if (lower(m.name) == lower(name)) return m;
+    if (to_lower_ascii(m.name) == to_lower_ascii(name)) return m;
   throw InputError(
       source, "", "metric",
       "unknown metric '" + std::string(name) + "' (expected " + metric_choices() + ")");

@@ -61,6 +61,18 @@ void visit_results_rows(const std::string& path, std::string_view content, std::
   }
 }
 
+// The fields a Detection and a TrackedObject share, from one checked row.
+template <class Object>
+Object object_of(const KittiTrackingRow& r, Category category, const Box& box) {
+  Object o;
+  o.category = category;
+  o.box = box;
+  o.score = *r.score;
+  o.image_box = known_image_box(r.image_box);
+  o.alpha = r.alpha;
+  return o;
+}
+
 }  // namespace
 
 PerFrame<Detection> parse_tracking_results_as_detections(const std::string& path,
@@ -68,16 +80,11 @@ PerFrame<Detection> parse_tracking_results_as_detections(const std::string& path
                                                          std::size_t num_frames,
                                                          FileConvention convention) {
   PerFrame<Detection> frames(num_frames);
-  visit_results_rows(path, content, num_frames, convention,
-                     [&](const KittiTrackingRow& r, Category category, const Box& box) {
-                       Detection d;
-                       d.category = category;
-                       d.box = box;
-                       d.score = *r.score;
-                       d.image_box = known_image_box(r.image_box);
-                       d.alpha = r.alpha;
-                       frames[static_cast<std::size_t>(r.frame)].push_back(d);
-                     });
+  visit_results_rows(
+      path, content, num_frames, convention,
+      [&](const KittiTrackingRow& r, Category category, const Box& box) {
+        frames[static_cast<std::size_t>(r.frame)].push_back(object_of<Detection>(r, category, box));
+      });
   return frames;
 }
 
@@ -94,13 +101,8 @@ PerFrame<TrackedObject> read_tracking_results(const std::string& path, std::size
                          throw InputError(path, line, "id",
                                           fmt::format("track id {} occurs twice in frame {}",
                                                       r.track_id, r.frame));
-                       TrackedObject o;
+                       TrackedObject o = object_of<TrackedObject>(r, category, box);
                        o.track_id = r.track_id;
-                       o.category = category;
-                       o.box = box;
-                       o.score = *r.score;
-                       o.image_box = known_image_box(r.image_box);
-                       o.alpha = r.alpha;
                        frames[static_cast<std::size_t>(r.frame)].push_back(o);
                      });
   return frames;

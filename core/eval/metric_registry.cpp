@@ -1,19 +1,13 @@
 #include "core/eval/metric_registry.hpp"
 
 #include <algorithm>
-#include <cctype>
 
+#include "core/io/ascii_case.hpp"
 #include "core/io/input_error.hpp"
 
 namespace motbench {
 
 namespace {
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 // A metric's entry from its table and where ClassMetrics holds it.
 template <class M>
@@ -61,7 +55,7 @@ std::span<const MetricEntry> metric_registry() {
 }
 
 const MetricEntry* find_metric(std::string_view name) {
-  const std::string wanted = lower(name);
+  const std::string wanted = to_lower_ascii(name);
   for (const MetricEntry& e : metric_registry())
     if (e.name == wanted) return &e;
   return nullptr;
@@ -110,7 +104,7 @@ std::vector<std::string> parse_metric_list(std::string_view list, const std::str
   std::size_t start = 0;
   while (start <= list.size()) {
     const std::size_t end = std::min(list.find(',', start), list.size());
-    const std::string name = lower(list.substr(start, end - start));
+    const std::string name = to_lower_ascii(list.substr(start, end - start));
     const MetricEntry* e = find_metric(name);
     if (!e || !e->selectable)
       throw InputError(

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -11,6 +10,7 @@
 
 #include "core/assign/linear_assignment.hpp"
 #include "core/geometry/overlap.hpp"
+#include "core/io/ascii_case.hpp"
 
 namespace motbench {
 
@@ -24,12 +24,6 @@ constexpr double kNoThreshold = -10000;  // compute3rdPartyMetrics' default: kee
 // this base ranks matchings the same way (a frame holds far fewer than 10^4 pairs).
 constexpr double kMatchingBase = 1e4;
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 // evaluate.py's class names: the evaluated class, its neighbour (both loaded by substring) and
 // the exact neighbour name that is ignored.
 struct ClassNames {
@@ -39,7 +33,7 @@ struct ClassNames {
 ClassNames class_names(Category cls) {
   if (cls == Category::Car) return {"car", "van"};
   if (cls == Category::Pedestrian) return {"pedestrian", "person_sitting"};
-  return {lower(category_name(cls)), ""};
+  return {to_lower_ascii(category_name(cls)), ""};
 }
 
 // evaluate.py's `any(s in type for s in classes)`: a substring test.
@@ -204,7 +198,7 @@ SamotaSettings default_samota_settings(SamotaDimension dimension) {
 }
 
 std::optional<SamotaDimension> parse_samota_dimension(std::string_view name) {
-  const std::string n = lower(name);
+  const std::string n = to_lower_ascii(name);
   if (n == "3d") return SamotaDimension::ThreeD;
   if (n == "2d") return SamotaDimension::TwoD;
   return std::nullopt;
@@ -251,14 +245,14 @@ class SequenceBuilder {
     static const auto names = [] {
       std::array<std::string, 7> out;
       for (std::size_t k = 0; k < out.size(); ++k)
-        out[k] = lower(kitti_type_name(static_cast<Category>(k)));
+        out[k] = to_lower_ascii(kitti_type_name(static_cast<Category>(k)));
       return out;
     }();
     return names[static_cast<std::size_t>(c)];
   }
 
   static std::string type_of(const GroundTruthObject& g) {
-    return lower(g.type.empty() ? category_name(g.category) : std::string_view(g.type));
+    return to_lower_ascii(g.type.empty() ? category_name(g.category) : std::string_view(g.type));
   }
 
   void add_frame(std::span<const GroundTruthObject> gt, std::span<const TrackedObject> tracks,
