@@ -1,14 +1,12 @@
 #include "core/eval/protocol.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <span>
 
 #include "core/data/category.hpp"
 #include "core/geometry/frames.hpp"
+#include "core/io/decimal_rounding.hpp"
 
 namespace motbench {
 
@@ -62,18 +60,8 @@ std::optional<Protocol> find_protocol(std::string_view name) {
 
 namespace {
 
-// Printing and reading back (not std::round(v * 10^d)), so that halfway cases round the way a
-// file writer's correctly rounded printing does.
-double printed(double v, int decimals) {
-  char buf[64];
-  const auto res = fmt::format_to_n(buf, sizeof buf - 1, "{:.{}f}", v, decimals);
-  double out = v;
-  std::from_chars(buf, res.out, out);
-  return out;
-}
-
 Box rounded_copy(KittiCameraBox k, int decimals) {
-  for (double* v : {&k.x, &k.y, &k.z, &k.rotation_y}) *v = printed(*v, decimals);
+  for (double* v : {&k.x, &k.y, &k.z, &k.rotation_y}) *v = rounded_as_printed(*v, decimals);
   return from_kitti_camera(k);
 }
 
