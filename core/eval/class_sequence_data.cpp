@@ -28,6 +28,7 @@ struct FrameBuffers {
   std::vector<char> gt_is_distractor, remove_track, matched;
   std::vector<Eigen::Index> keep_rows, keep_cols;
   std::vector<int> sorted_ids;
+  std::vector<int> gt_index, track_index;  // each object's index in its frame (KeptObjects)
   ScoreMatrix sim, matching;
   MinCostMatching solver;
 };
@@ -152,7 +153,8 @@ void check_unique(const std::vector<int>& ids, std::vector<int>& sorted, std::st
 
 }  // namespace
 
-ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSettings& s) {
+ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSettings& s,
+                             KeptObjects* kept) {
   const std::vector<Category> distractors = s.protocol.distractors(cls);
   const std::size_t num_frames = seq.num_frames();
   ClassSequenceData data;
@@ -160,21 +162,28 @@ ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSe
   data.tracker_ids.resize(num_frames);
   data.similarity.resize(num_frames);
   FrameBuffers buf;
+  if (kept) kept->gt.assign(num_frames, {}), kept->tracker.assign(num_frames, {});
   for (std::size_t t = 0; t < num_frames; ++t) {
     buf.gt.clear(), buf.regions.clear(), buf.tracks.clear(), buf.gt_is_distractor.clear();
+    buf.gt_index.clear(), buf.track_index.clear();
     if (t < seq.ground_truth.size())
-      for (const GroundTruthObject& g : seq.ground_truth[t]) {
+      for (std::size_t k = 0; k < seq.ground_truth[t].size(); ++k) {
+        const GroundTruthObject& g = seq.ground_truth[t][k];
         if (g.category == Category::DontCare) {
           buf.regions.push_back(&g);
         } else if (g.track_id >= 0 &&
                    (g.category == cls || is_distractor(g.category, distractors))) {
           buf.gt.push_back(&g);
           buf.gt_is_distractor.push_back(g.category != cls);
+          if (kept) buf.gt_index.push_back(static_cast<int>(k));
         }
       }
     if (t < seq.tracks.size())
-      for (const TrackedObject& o : seq.tracks[t])
-        if (o.track_id >= 0 && o.category == cls) buf.tracks.push_back(&o);
+      for (std::size_t k = 0; k < seq.tracks[t].size(); ++k)
+        if (seq.tracks[t][k].track_id >= 0 && seq.tracks[t][k].category == cls) {
+          buf.tracks.push_back(&seq.tracks[t][k]);
+          if (kept) buf.track_index.push_back(static_cast<int>(k));
+        }
     if (s.protocol.camera_frame_decimals) round_boxes(buf, *s.protocol.camera_frame_decimals);
     fill_similarity(s.similarity, buf.gt, buf.tracks, buf.sim);
     mark_removed_tracks(buf, s);
@@ -187,12 +196,14 @@ ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSe
       if (!buf.gt_is_distractor[i] && !too_hidden(g, s.protocol)) {
         keep_rows.push_back(static_cast<Eigen::Index>(i));
         data.gt_ids[t].push_back(g.track_id);
+        if (kept) kept->gt[t].push_back(buf.gt_index[i]);
       }
     }
     for (std::size_t j = 0; j < buf.tracks.size(); ++j)
       if (!buf.remove_track[j]) {
         keep_cols.push_back(static_cast<Eigen::Index>(j));
         data.tracker_ids[t].push_back(buf.tracks[j]->track_id);
+        if (kept) kept->tracker[t].push_back(buf.track_index[j]);
       }
     ScoreMatrix& out = data.similarity[t];
     out.resize(static_cast<Eigen::Index>(keep_rows.size()),

@@ -33,6 +33,13 @@ struct SequenceView {
   std::size_t num_frames() const { return std::max(ground_truth.size(), tracks.size()); }
 };
 
+// Where the objects preprocess kept came from: per frame, for each entry of gt_ids /
+// tracker_ids, its index in the sequence's frame (SequenceView::ground_truth[t] / tracks[t]),
+// so that a verdict on a kept object can be drawn on the object itself.
+struct KeptObjects {
+  std::vector<std::vector<int>> gt, tracker;
+};
+
 // Applies the protocol's rules for class `cls` (TrackEval's get_preprocessed_seq_data): keeps
 // the class and its distractors, matches them to the class's tracker boxes on the similarity
 // (>= 0.5), removes tracker boxes matched to distractors or to too occluded / truncated ground
@@ -41,7 +48,8 @@ struct SequenceView {
 // evaluated (DontCare regions excepted). A tracker object without an image box is never "too
 // small" nor "in a DontCare image region". Throws InputError (naming the sequence and frame)
 // when an id occurs twice in one frame after preprocessing.
+// With `kept`, also records where each kept object came from.
 ClassSequenceData preprocess(const SequenceView& sequence, Category cls,
-                             const EvalSettings& settings);
+                             const EvalSettings& settings, KeptObjects* kept = nullptr);
 
 }  // namespace motbench

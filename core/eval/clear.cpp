@@ -79,6 +79,38 @@ MetricTable<Clear> clear_table() {
   return {"clear", "TrackEval's CLEAR MOT metrics: MOTA, MOTP, IDSW, Frag, MT/PT/ML", kFields};
 }
 
+ClearMatcher::ClearMatcher(const ClassSequenceData& data, double threshold)
+    : data_(data),
+      threshold_(threshold),
+      last_tracker_(static_cast<std::size_t>(data.num_gt_ids), kNone),
+      previous_frame_tracker_(static_cast<std::size_t>(data.num_gt_ids), kNone) {}
+
+const std::vector<ClearMatch>& ClearMatcher::match(std::size_t t) {
+  matches_.clear();
+  const auto& gids = data_.gt_ids[t];
+  const auto& tids = data_.tracker_ids[t];
+  if (gids.empty() || tids.empty()) return matches_;
+  const ScoreMatrix& sim = data_.similarity[t];
+  cost_.resize(sim.rows(), sim.cols());
+  for (Eigen::Index i = 0; i < sim.rows(); ++i)
+    for (Eigen::Index j = 0; j < sim.cols(); ++j) {
+      const double continues = tids[j] == previous_frame_tracker_[gids[i]] ? 1.0 : 0.0;
+      const double score = sim(i, j) < threshold_ - kEps ? 0.0 : 1000 * continues + sim(i, j);
+      cost_(i, j) = -score;
+    }
+  for (const AssignedPair& m : solver_.solve_nonzero(cost_)) {
+    if (!(-cost_(m.row, m.col) > 0 + kEps)) continue;
+    const int last = last_tracker_[gids[m.row]];
+    matches_.push_back({m.row, m.col, sim(m.row, m.col), last != kNone && last != tids[m.col]});
+  }
+  std::fill(previous_frame_tracker_.begin(), previous_frame_tracker_.end(), kNone);
+  for (const ClearMatch& m : matches_) {
+    last_tracker_[gids[m.gt]] = tids[m.tracker];
+    previous_frame_tracker_[gids[m.gt]] = tids[m.tracker];
+  }
+  return matches_;
+}
+
 Clear evaluate_clear(const ClassSequenceData& data, double threshold) {
   Clear r;
   // Empty sides return early in TrackEval, without the final fields.
@@ -95,13 +127,10 @@ Clear evaluate_clear(const ClassSequenceData& data, double threshold) {
   }
   const int ng = data.num_gt_ids;
   std::vector<double> gt_count(ng, 0), gt_matched(ng, 0), gt_frag(ng, 0);
-  // IDSW is scored against the last tracker id a gt id had (any frame before), but matching
-  // favours continuing the tracker id of the previous frame only.
-  std::vector<int> prev_tracker(ng, kNone), prev_frame_tracker(ng, kNone);
-  MinCostMatching solver;
-  ScoreMatrix cost;
-  std::vector<int> matched_gt, matched_tr;
-  std::vector<char> was_tracked(ng);
+  // Whether a gt id was matched in the previous frame that had both sides (a fragment starts
+  // when it is matched again).
+  std::vector<char> tracked_before(ng, 0), tracked_now(ng, 0);
+  ClearMatcher matcher(data, threshold);
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
     const auto& gids = data.gt_ids[t];
     const auto& tids = data.tracker_ids[t];
@@ -109,42 +138,25 @@ Clear evaluate_clear(const ClassSequenceData& data, double threshold) {
       r.fp += static_cast<double>(tids.size());
       continue;
     }
+    for (int g : gids) gt_count[g] += 1;
     if (tids.empty()) {
       r.fn += static_cast<double>(gids.size());
-      for (int g : gids) gt_count[g] += 1;
       continue;
     }
-    const ScoreMatrix& sim = data.similarity[t];
-    cost.resize(sim.rows(), sim.cols());
-    for (Eigen::Index i = 0; i < sim.rows(); ++i)
-      for (Eigen::Index j = 0; j < sim.cols(); ++j) {
-        const double continues = tids[j] == prev_frame_tracker[gids[i]] ? 1.0 : 0.0;
-        const double score = sim(i, j) < threshold - kEps ? 0.0 : 1000 * continues + sim(i, j);
-        cost(i, j) = -score;
-      }
-    matched_gt.clear(), matched_tr.clear();
+    const std::vector<ClearMatch>& matches = matcher.match(t);
     double sim_sum = 0;
-    for (const AssignedPair& m : solver.solve_nonzero(cost)) {
-      if (!(-cost(m.row, m.col) > 0 + kEps)) continue;
-      matched_gt.push_back(gids[m.row]);
-      matched_tr.push_back(tids[m.col]);
-      sim_sum += sim(m.row, m.col);
-    }
-    for (std::size_t k = 0; k < matched_gt.size(); ++k) {
-      const int prev = prev_tracker[matched_gt[k]];
-      if (prev != kNone && prev != matched_tr[k]) r.idsw += 1;
-    }
-    for (int g : gids) gt_count[g] += 1;
-    for (int g : matched_gt) gt_matched[g] += 1;
-    for (int g = 0; g < ng; ++g) was_tracked[g] = prev_frame_tracker[g] != kNone;
-    std::fill(prev_frame_tracker.begin(), prev_frame_tracker.end(), kNone);
-    for (std::size_t k = 0; k < matched_gt.size(); ++k) {
-      prev_tracker[matched_gt[k]] = matched_tr[k];
-      prev_frame_tracker[matched_gt[k]] = matched_tr[k];
+    for (const ClearMatch& m : matches) {
+      const int g = gids[m.gt];
+      if (m.id_switch) r.idsw += 1;
+      gt_matched[g] += 1;
+      tracked_now[g] = 1;
+      sim_sum += m.similarity;
     }
     for (int g = 0; g < ng; ++g)
-      if (!was_tracked[g] && prev_frame_tracker[g] != kNone) gt_frag[g] += 1;
-    const double n = static_cast<double>(matched_gt.size());
+      if (tracked_now[g] && !tracked_before[g]) gt_frag[g] += 1;
+    tracked_before.swap(tracked_now);
+    std::fill(tracked_now.begin(), tracked_now.end(), 0);
+    const double n = static_cast<double>(matches.size());
     r.tp += n;
     r.fn += static_cast<double>(gids.size()) - n;
     r.fp += static_cast<double>(tids.size()) - n;

@@ -2,7 +2,9 @@
 // Clear: TrackEval's CLEAR MOT metrics for one class (MOTA, MOTP, IDSW, Frag, MT/PT/ML, ...) for
 // one sequence, and combined over sequences or classes as TrackEval combines them.
 
+#include <cstddef>
 #include <span>
+#include <vector>
 
 #include "core/eval/class_sequence_data.hpp"
 #include "core/eval/metric_field.hpp"
@@ -16,6 +18,34 @@ struct Clear {
   // Scores.
   double mota = 0, motp = 0, moda = 0, recall = 0, precision = 0, mtr = 0, ptr = 0, mlr = 0;
   double smota = 0, f1 = 0, fp_per_frame = 0, motal = 0;
+};
+
+// One pair CLEAR matched in a frame: row and column of the frame's gt_ids / tracker_ids (and
+// similarity matrix); `id_switch` when the gt id's last match, in any earlier frame, was
+// another tracker id.
+struct ClearMatch {
+  int gt = 0, tracker = 0;
+  double similarity = 0;
+  bool id_switch = false;
+};
+
+// CLEAR's matching, frame by frame (frames visited in order 0, 1, ...): the one evaluate_clear
+// counts and the sequence viewer shows, so a verdict drawn is the verdict counted. It keeps
+// the tracker id each gt id had last (for IDSW) and in the previous matched frame (matching
+// favours continuing it); a frame without gt or without tracker boxes matches nothing and
+// leaves that memory untouched, as TrackEval skips such frames.
+class ClearMatcher {
+ public:
+  ClearMatcher(const ClassSequenceData& data, double threshold);
+  const std::vector<ClearMatch>& match(std::size_t frame);
+
+ private:
+  const ClassSequenceData& data_;
+  double threshold_;
+  std::vector<int> last_tracker_, previous_frame_tracker_;
+  MinCostMatching solver_;
+  ScoreMatrix cost_;
+  std::vector<ClearMatch> matches_;
 };
 
 // `threshold`: the similarity a pair needs to count as a match (TrackEval: 0.5).
