@@ -14,6 +14,7 @@ void add_eval_command(CLI::App& app);
 void add_leaderboard_command(CLI::App& app);
 void add_tune_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_show_command(CLI::App& app);
 
 // Thrown by a command for a usage problem that CLI11 cannot see (exit 2).
 struct UsageError : std::runtime_error {

@@ -36,6 +36,8 @@ constexpr Command kCommands[] = {
      "Evaluate KITTI tracking results: HOTA, CLEAR, Identity and sAMOTA per class"},
     {motbench::cli::add_leaderboard_command,
      "Track and evaluate every preset on every dataset: per-class HOTA leaderboards"},
+    {motbench::cli::add_show_command,
+     "Draw a sequence from above with a tracker's verdicts: one HTML page"},
     {motbench::cli::add_tune_command,
      "Tune a tracker per class and score it on held-out sequences"},
     {motbench::cli::add_bench_command,

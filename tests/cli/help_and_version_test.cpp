@@ -51,8 +51,8 @@ TEST(Help, ListsEveryCommandOnOneLine) {
   const auto r = run_motbench("--help");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::vector<std::string> lines = command_lines(r.out);
-  const std::vector<std::string> names = {"data", "simulate",    "sensor-fit", "track",
-                                          "eval", "leaderboard", "tune",       "bench"};
+  const std::vector<std::string> names = {"data",        "simulate", "sensor-fit", "track", "eval",
+                                          "leaderboard", "show",     "tune",       "bench"};
   ASSERT_EQ(lines.size(), names.size()) << r.out;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const std::string& line = lines[i];
@@ -78,6 +78,10 @@ TEST(Help, CommandHelpKeepsItsParagraph) {
   EXPECT_TRUE(contains(track.out, "The configuration is layered: the preset, then")) << track.out;
   EXPECT_TRUE(contains(track.out, "Example: motbench track --dataset kitti")) << track.out;
   EXPECT_TRUE(contains(track.out, "Usage: motbench track [OPTIONS]")) << track.out;
+  const auto show = run_motbench("show --help");
+  ASSERT_EQ(show.exit_code, 0) << show.err;
+  EXPECT_TRUE(contains(show.out, "Example: motbench show --dataset kitti")) << show.out;
+  EXPECT_TRUE(contains(show.out, "--compare-preset")) << show.out;
   const auto tune = run_motbench("tune --help");
   ASSERT_EQ(tune.exit_code, 0) << tune.err;
   EXPECT_TRUE(contains(tune.out, "held-out split")) << tune.out;
