@@ -10,6 +10,7 @@
 #include "core/io/text_table.hpp"
 #include "results/board_layout.hpp"
 #include "results/leaderboard_gain.hpp"
+#include "results/leaderboard_report.hpp"
 #include "results/svg_chart.hpp"
 
 namespace motbench {
@@ -101,6 +102,71 @@ BarChart hota_bar_chart(const Table& t, std::string title) {
     bars.series.push_back(std::move(bar));
   }
   return bars;
+}
+
+// The page's opening summary: per board, the best ranked row per class and its HOTA.
+std::string summary_html(const Leaderboard& lb) {
+  std::string s = "<h2 id=\"summary\">Summary: the best row per board and class (HOTA %)</h2>\n";
+  s += "<table>\n<tr><th>dataset / detections / evaluation</th><th>best per class</th></tr>\n";
+  for (const BoardKey& key : report_board_order(lb)) {
+    const auto cells = board_cells(lb, key);
+    const auto best = best_rows(lb, key);
+    std::string row;
+    for (std::size_t c = 0; c < best.size(); ++c)
+      if (best[c])
+        row += fmt::format("{}{}: {} {:.2f}", row.empty() ? "" : "; ",
+                           class_label(cells.front()->result, c), best[c]->tracker,
+                           100 * best[c]->hota);
+    s += "<tr><td>" + xml_escape(title_of(key)) + "</td><td class=\"name\">" + xml_escape(row) +
+         "</td></tr>\n";
+  }
+  return s + "</table>\n";
+}
+
+// The seed paper's Tables 4 and 5 for every (dataset, evaluation) that has them.
+std::string paper_tables_html(const Leaderboard& lb) {
+  std::vector<std::pair<std::string, std::string>> paper;
+  for (const auto& key : board_keys(lb)) {
+    const std::pair<std::string, std::string> de{key.dataset, key.evaluation};
+    if (std::find(paper.begin(), paper.end(), de) == paper.end()) paper.push_back(de);
+  }
+  std::string s;
+  for (const auto& [dataset, evaluation] : paper)
+    for (const Table& t : {table4(lb, dataset, evaluation), table5(lb, dataset, evaluation)})
+      if (!t.rows.empty()) s += "<h2>" + xml_escape(t.title) + "</h2>\n" + html_table(t);
+  return s;
+}
+
+std::string contents_html(const Leaderboard& lb) {
+  std::string s = "<h2 id=\"contents\">Contents</h2>\n<ol>\n";
+  const std::vector<BoardKey> keys = report_board_order(lb);
+  for (std::size_t b = 0; b < keys.size(); ++b)
+    s += fmt::format("<li><a href=\"#board-{}\">{}</a></li>\n", b, xml_escape(title_of(keys[b])));
+  return s + "<li><a href=\"#run\">Run</a></li>\n</ol>\n";
+}
+
+// One board: its tables, charts, HOTA per sequence and the command showing its weakest one.
+std::string board_html(const Leaderboard& lb, const BoardKey& key, std::size_t index) {
+  std::string s = fmt::format("<h2 id=\"board-{}\">{}</h2>\n", index, xml_escape(title_of(key)));
+  const auto cells = board_cells(lb, key);
+  for (const auto& t : per_class_tables(lb, key.dataset, key.source, key.evaluation))
+    s += html_table(t);
+  for (const auto& t : ab3dmot_tables(lb, key)) s += html_table(t);
+  // HOTA per tracker and class, and HOTA over alpha (class average).
+  s += to_svg(
+      hota_bar_chart(class_hota_table(lb, key), "HOTA per tracker and class — " + title_of(key)));
+  LineChart lines{
+      "HOTA over alpha (class average) — " + title_of(key), "alpha", "HOTA", {}, {}, 0.0, 1.0};
+  for (int a = 0; a < kNumAlphas; ++a) lines.x.push_back(hota_alpha(a));
+  for (const auto* c : cells) {
+    const auto& curve = c->result.class_averaged.hota.hota;
+    lines.series.push_back(Series{row_label(*c), std::vector<double>(curve.begin(), curve.end())});
+  }
+  s += to_svg(lines) + html_table(sequence_hota_table(lb, key));
+  if (const std::string show = weakest_sequence_command(lb, key); !show.empty())
+    s += "<p>The best preset's weakest sequence, seen from above:</p>\n<pre class=\"show\">" +
+         xml_escape(show) + "</pre>\n";
+  return s;
 }
 
 // A row's "classes" in leaderboard.json: the eight values of each class and of the average,
@@ -404,36 +470,16 @@ std::string leaderboard_html(const Leaderboard& lb, const nlohmann::ordered_json
       "8px;text-align:right}"
       "td:first-child,th:first-child{text-align:left}caption{font-weight:bold;text-align:left;"
       "padding:4px 0}"
-      "pre{background:#f4f4f4;padding:1em;overflow:auto}\n</style>\n</head>\n<body>\n<h1>motbench "
+      "pre{background:#f4f4f4;padding:1em;overflow:auto}td.name{text-align:left}\n</style>\n</"
+      "head>\n<body>\n<h1>motbench "
       "leaderboard</h1>\n"
       "<p>" +
       xml_escape(legend(lb)) + "</p>\n";
-  std::vector<std::pair<std::string, std::string>> paper;
-  for (const auto& key : board_keys(lb)) {
-    s += "<h2>" + xml_escape(title_of(key)) + "</h2>\n";
-    const auto cells = board_cells(lb, key);
-    for (const auto& t : per_class_tables(lb, key.dataset, key.source, key.evaluation))
-      s += html_table(t);
-    for (const auto& t : ab3dmot_tables(lb, key)) s += html_table(t);
-    // HOTA per tracker and class, and HOTA over alpha (class average).
-    s += to_svg(
-        hota_bar_chart(class_hota_table(lb, key), "HOTA per tracker and class — " + title_of(key)));
-    LineChart lines{
-        "HOTA over alpha (class average) — " + title_of(key), "alpha", "HOTA", {}, {}, 0.0, 1.0};
-    for (int a = 0; a < kNumAlphas; ++a) lines.x.push_back(hota_alpha(a));
-    for (const auto* c : cells) {
-      const auto& curve = c->result.class_averaged.hota.hota;
-      lines.series.push_back(
-          Series{row_label(*c), std::vector<double>(curve.begin(), curve.end())});
-    }
-    s += to_svg(lines);
-    const std::pair<std::string, std::string> de{key.dataset, key.evaluation};
-    if (std::find(paper.begin(), paper.end(), de) == paper.end()) paper.push_back(de);
-  }
-  for (const auto& [dataset, evaluation] : paper)
-    for (const Table& t : {table4(lb, dataset, evaluation), table5(lb, dataset, evaluation)})
-      if (!t.rows.empty()) s += "<h2>" + xml_escape(t.title) + "</h2>\n" + html_table(t);
-  s += "<h2>Run</h2>\n<pre>" + xml_escape(run_info.dump(2)) + "</pre>\n</body>\n</html>\n";
+  s += summary_html(lb) + paper_tables_html(lb) + contents_html(lb);
+  const std::vector<BoardKey> keys = report_board_order(lb);
+  for (std::size_t b = 0; b < keys.size(); ++b) s += board_html(lb, keys[b], b);
+  s += "<h2 id=\"run\">Run</h2>\n<pre>" + xml_escape(run_info.dump(2)) +
+       "</pre>\n</body>\n</html>\n";
   return s;
 }
 

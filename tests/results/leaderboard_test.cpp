@@ -178,8 +178,9 @@ TEST(Leaderboard, WrittenFilesAndWellFormedHtmlWithEveryTable) {
   for (std::size_t at = html.find("<table>"); at != std::string::npos;
        at = html.find("<table>", at + 1))
     ++tables;
-  // Four tables (three classes, average) per board, plus Table 4 and Table 5 per evaluation.
-  EXPECT_EQ(tables, board_keys(run.board).size() * 4 + 2 * 2);
+  // Five tables per board (three classes, average, HOTA per sequence), plus Table 4 and Table 5
+  // per evaluation and the summary.
+  EXPECT_EQ(tables, board_keys(run.board).size() * 5 + 2 * 2 + 1);
   EXPECT_NE(html.find("<svg"), std::string::npos);
   EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org"));  // no external assets
   const std::string cmd = "xmllint --noout '" + (dir / "report.html").string() + "'";
