@@ -30,6 +30,7 @@
 #include "optim/tuning.hpp"
 #include "optim/tuning_report.hpp"
 #include "results/leaderboard_run.hpp"
+#include "results/study_report.hpp"
 #include "results/svg_chart.hpp"
 #include "trackers/config/preset_catalog.hpp"
 #include "trackers/config/tracker_config.hpp"
@@ -341,6 +342,7 @@ void run(const TuneOptions& o) {
   write_file_atomically(out + "/tracker.json", tracker.dump(2) + "\n");
   write_file_atomically(out + "/summary.md", tuning_summary_markdown(outcomes));
   write_file_atomically(out + "/convergence.svg", convergence_svg(outcomes));
+  write_file_atomically(out + "/report.html", tuning_report_html(outcomes));
 
   for (const auto& t : outcomes) {
     fmt::print("{}: train {} {:.4f} -> {:.4f}", t.cls, metric_name(metric),
@@ -361,7 +363,8 @@ void run(const TuneOptions& o) {
                "class's value is in params.json\n",
                c);
   fmt::print(
-      "wrote {0}/study.json, params.json, tracker.json, summary.md, convergence.svg ({1:.1f} s)\n",
+      "wrote {0}/study.json, params.json, tracker.json, summary.md, convergence.svg, report.html "
+      "({1:.1f} s)\n",
       out, wall);
 }
 
@@ -472,8 +475,9 @@ void run_pipeline(const TuneOptions& o) {
   const std::string description = fmt::format(
       "Tuned by motbench tune --search pipeline on {} / {} ({} sequences of {}), {} per class.",
       dataset->name(), source, in.train.size(), o.train, metric_name(parse_metric(o.metric)));
-  write_file_atomically(out + "/study.json",
-                        pipeline_study_json(outcomes, in.tuned_on(), wall).dump(2) + "\n");
+  const nlohmann::ordered_json study = pipeline_study_json(outcomes, in.tuned_on(), wall);
+  write_file_atomically(out + "/study.json", study.dump(2) + "\n");
+  write_file_atomically(out + "/report.html", pipeline_report_html(study));
   write_file_atomically(out + "/tracker.json",
                         pipeline_tracker_json(outcomes, description).dump(2) + "\n");
   write_file_atomically(out + "/summary.md", pipeline_summary_markdown(outcomes));
@@ -493,7 +497,8 @@ void run_pipeline(const TuneOptions& o) {
     fmt::print(" ({} candidates, {} evaluations, {} new, {:.1f} s)\n", t.candidates.size(),
                t.choice.search.evaluations, t.fresh_evaluations, t.wall_seconds);
   }
-  fmt::print("wrote {0}/study.json, tracker.json, summary.md ({1:.1f} s)\n", out, wall);
+  fmt::print("wrote {0}/study.json, tracker.json, summary.md, report.html ({1:.1f} s)\n", out,
+             wall);
 }
 
 }  // namespace
@@ -512,7 +517,9 @@ void add_tune_command(CLI::App& app) {
       "bootstrap interval, tuned_on, offline), params.json (a complete parameter file: `motbench "
       "track --preset P --params params.json`), tracker.json (the same as one configuration: "
       "`motbench track --preset OUT/tracker.json`), journal-<class>.jsonl "
-      "(one evaluation per line; --resume continues it), convergence.svg and summary.md.");
+      "(one evaluation per line; --resume continues it), convergence.svg, summary.md and "
+      "report.html (convergence, each parameter against the score; for the pipeline search the "
+      "combinations tried).");
   cmd->add_option("--preset", o->preset,
                   "tracker preset (a catalogue name or a .json file), or an external tracker's "
                   ".json definition (give --space; its paths point into it, e.g. /config/x)")
