@@ -24,6 +24,22 @@ find_package(NLopt REQUIRED CONFIG HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+# MPI jobs (optim/distributed/cluster.hpp): AUTO builds for them when an MPI is installed, ON
+# requires one, OFF leaves it out (the sanitizer and fuzz presets: MPI's own code is not built
+# with their instrumentation). Only MPI's C API is used, through the CXX component.
+set(MOTBENCH_MPI AUTO CACHE STRING "Build for MPI jobs (mpirun, srun): AUTO, ON or OFF")
+set_property(CACHE MOTBENCH_MPI PROPERTY STRINGS AUTO ON OFF)
+set(MOTBENCH_WITH_MPI OFF)
+if(NOT MOTBENCH_MPI STREQUAL "OFF")
+  set(MPI_CXX_SKIP_MPICXX ON)
+  if(MOTBENCH_MPI STREQUAL "ON")
+    find_package(MPI REQUIRED COMPONENTS CXX)
+  else()
+    find_package(MPI QUIET COMPONENTS CXX)
+  endif()
+  set(MOTBENCH_WITH_MPI ${MPI_CXX_FOUND})
+endif()
+message(STATUS "motbench: MPI jobs ${MOTBENCH_WITH_MPI}")
 if(MOTBENCH_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cerrno>
 #include <charconv>
@@ -38,8 +39,17 @@ std::string read_text_file(const std::string& path) {
   return std::move(ss).str();
 }
 
+namespace {
+std::atomic<bool> writes_discarded{false};
+}  // namespace
+
+void discard_file_writes() {
+  writes_discarded = true;
+}
+
 void write_file_atomically(const std::string& path, std::string_view content) {
   namespace fs = std::filesystem;
+  if (writes_discarded) return;
   const fs::path target(path);
   if (target.has_parent_path()) fs::create_directories(target.parent_path());
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());

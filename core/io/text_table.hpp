@@ -19,6 +19,9 @@ std::string read_text_file(const std::string& path);
 // Writes `content` to a temporary file beside `path` and renames it over `path`, so a reader
 // never sees half a file. Creates missing parent directories.
 void write_file_atomically(const std::string& path, std::string_view content);
+// From now on write_file_atomically writes nothing: this process is a rank of an MPI job other
+// than rank 0, which writes the job's files (optim/distributed/cluster.hpp).
+void discard_file_writes();
 
 class TextTable {
  public:

@@ -1,0 +1,111 @@
+#include "optim/distributed/cluster.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "core/io/input_error.hpp"
+#include "optim/distributed/bytes.hpp"
+
+namespace motbench {
+
+namespace {
+
+// The exit code main gives an error of this kind: bad input 2, anything else 1.
+int exit_code_of(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const InputError&) {
+    return 2;
+  } catch (...) {
+    return 1;
+  }
+}
+
+std::string message_of(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "unknown error";
+  }
+}
+
+}  // namespace
+
+void run_agreed(const std::function<void()>& step) {
+  const Cluster& cluster = Cluster::world();
+  if (cluster.size() == 1) return step();  // alone, the error is already everyone's
+  ByteWriter mine;
+  try {
+    step();
+    mine.put<int>(0);
+  } catch (...) {
+    mine.put<int>(exit_code_of(std::current_exception()));
+    mine.put_string(message_of(std::current_exception()));
+  }
+  const std::vector<std::string> all = cluster.all_gather(mine.take());
+  for (int r = 0; r < cluster.size(); ++r) {
+    ByteReader in(all[static_cast<std::size_t>(r)]);
+    if (const int code = in.get<int>(); code != 0)
+      throw AgreedFailure(code,
+                          fmt::format("rank {} of {}: {}", r, cluster.size(), in.get_string()));
+  }
+}
+
+void check_same_work(const std::string& fingerprint, const std::string& what) {
+  const Cluster& cluster = Cluster::world();
+  if (cluster.size() == 1) return;
+  const std::vector<std::string> all = cluster.all_gather(fingerprint);
+  for (int r = 1; r < cluster.size(); ++r)
+    if (all[static_cast<std::size_t>(r)] != all[0])
+      throw AgreedFailure(2,
+                          fmt::format("rank {} of {} would run other {} than rank 0: do all ranks "
+                                      "run the same command on the same data?",
+                                      r, cluster.size(), what));
+}
+
+std::vector<int> assign_ranks(std::span<const double> costs, int ranks) {
+  std::vector<double> load(static_cast<std::size_t>(std::max(ranks, 1)), 0.0);
+  std::vector<int> owner;
+  owner.reserve(costs.size());
+  for (const double cost : costs) {
+    const auto least = std::min_element(load.begin(), load.end());
+    *least += cost;
+    owner.push_back(static_cast<int>(least - load.begin()));
+  }
+  return owner;
+}
+
+SpreadResult run_spread(std::span<const int> owner,
+                        const std::function<std::string(std::size_t)>& work,
+                        const RunControl& control) {
+  const Cluster& cluster = Cluster::world();
+  std::vector<std::size_t> mine;
+  for (std::size_t i = 0; i < owner.size(); ++i)
+    if (owner[i] == cluster.rank()) mine.push_back(i);
+  std::vector<std::string> local(mine.size());
+  SpreadResult out;
+  out.complete = run_parallel(
+      mine.size(), [&](std::size_t k) { local[k] = work(mine[k]); }, control);
+  out.results.resize(owner.size());
+  if (cluster.size() == 1) {
+    for (std::size_t k = 0; k < mine.size(); ++k) out.results[mine[k]] = std::move(local[k]);
+    return out;
+  }
+  ByteWriter message;
+  message.put<char>(out.complete ? 1 : 0);
+  for (const std::string& r : local) message.put_string(r);
+  const std::vector<std::string> all = cluster.all_gather(message.take());
+  std::vector<ByteReader> from;
+  for (const std::string& a : all) {
+    from.emplace_back(a);
+    if (!from.back().get<char>()) out.complete = false;
+  }
+  for (std::size_t i = 0; i < owner.size(); ++i)
+    out.results[i] = from[static_cast<std::size_t>(owner[i])].get_string();
+  return out;
+}
+
+}  // namespace motbench

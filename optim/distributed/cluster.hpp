@@ -1,0 +1,95 @@
+#pragma once
+// Cluster: the processes of one job — the ranks of an MPI job started by mpirun or srun, or a
+// single process — as the runner sees them. Every rank runs the same command on the same data
+// and takes the same decisions; the runner's units are spread over the ranks and their results
+// gathered back in the fixed unit order, so every rank combines exactly what a single process
+// would. Only rank 0 writes files. The MPI code is in cluster_mpi.cpp alone (built with
+// MOTBENCH_MPI); without it a single-process implementation of the same calls is compiled.
+
+#include <functional>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "optim/parallel_runner.hpp"
+
+namespace motbench {
+
+class Cluster {
+ public:
+  // This process's job (a single process until a ClusterSession started an MPI job).
+  static const Cluster& world();
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool is_root() const { return rank_ == 0; }
+
+  // Collective calls: every rank makes the same ones in the same order.
+  // Every rank's `mine`, in rank order, on every rank.
+  std::vector<std::string> all_gather(std::string_view mine) const;
+  // Rank 0's `text` on every rank (the others' argument is ignored).
+  std::string broadcast(std::string text) const;
+  // Rank 0's value on every rank, bit for bit.
+  double broadcast(double value) const;
+
+ private:
+  friend class ClusterSession;
+  int rank_ = 0, size_ = 1;
+};
+
+// Starts the MPI job when motbench was started by an MPI launcher (mpirun, srun), else does
+// nothing; ends it when destroyed. One, first thing in main. On ranks other than 0, standard
+// output and error are silenced (rank 0 reports for the job) and file writes are discarded.
+class ClusterSession {
+ public:
+  ClusterSession(int& argc, char**& argv);
+  ~ClusterSession();
+  ClusterSession(const ClusterSession&) = delete;
+  ClusterSession& operator=(const ClusterSession&) = delete;
+
+  // Reports `line` (an error that only this rank may have met) and ends the whole job with
+  // `code`. A rank other than 0 waits a moment first: when every rank met the same error, rank
+  // 0's report ends the job and the user reads one line, not one per rank.
+  [[noreturn]] void abort_job(int code, const std::string& line) const;
+
+ private:
+  int saved_stderr_ = -1;  // ranks other than 0: the real standard error, for abort_job
+};
+
+// An error every rank throws at the same point, after the ranks agreed on it: rank 0 reports it,
+// and every rank exits with `exit_code` without tearing the job down.
+struct AgreedFailure : std::runtime_error {
+  AgreedFailure(int code, const std::string& what) : std::runtime_error(what), exit_code(code) {}
+  int exit_code;
+};
+
+// Runs `step` on every rank; when it throws on any rank, every rank throws AgreedFailure with
+// the lowest failing rank's message (exit code 2 for bad input, else 1). For the steps a rank
+// may fail alone: reading the data from its own file system.
+void run_agreed(const std::function<void()>& step);
+
+// Throws AgreedFailure (exit 2) on every rank unless every rank has the same `fingerprint` of
+// the work it is about to share (`what` names it in the message).
+void check_same_work(const std::string& fingerprint, const std::string& what);
+
+// Which rank runs each unit: in unit order, to the rank with the least estimated cost so far
+// (the first of equals), so that ranks get similar loads whatever the order of costs.
+std::vector<int> assign_ranks(std::span<const double> costs, int ranks);
+
+struct SpreadResult {
+  bool complete = true;              // false: stopped (on some rank) before every unit ran
+  std::vector<std::string> results;  // every unit's bytes, in unit order, on every rank
+};
+
+// Runs work(i) for the units `owner` gives this rank, on the local runner (`control`: its
+// threads, stop flag and progress), and gathers every unit's result on every rank. An
+// exception from `work` is this rank's alone: it ends the job (main's abort_job); errors the
+// job must go on with belong in the result bytes.
+SpreadResult run_spread(std::span<const int> owner,
+                        const std::function<std::string(std::size_t)>& work,
+                        const RunControl& control);
+
+}  // namespace motbench

@@ -1,0 +1,125 @@
+// The Cluster calls on MPI (the C API), compiled when motbench is built with MOTBENCH_MPI; the
+// only file that includes mpi.h. cluster_single.cpp is the same calls for one process.
+#ifdef MOTBENCH_WITH_MPI
+
+#include <fcntl.h>
+#include <mpi.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <climits>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "core/io/text_table.hpp"
+#include "optim/distributed/cluster.hpp"
+
+namespace motbench {
+
+namespace {
+
+Cluster the_world;
+bool mpi_started = false;
+
+// Set by Open MPI's mpirun, by PMIx (srun --mpi=pmix, Open MPI 4 and 5) and by PMI-1/2 (srun,
+// MPICH's launchers). A process started otherwise stays single and never touches MPI, so the
+// plain command starts as fast as before and needs no launcher.
+bool started_by_launcher() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(name)) return true;
+  return false;
+}
+
+// MPI counts are int: a message of 2 GiB or more would need splitting, which no result here needs.
+int count_of(std::size_t bytes) {
+  if (bytes > static_cast<std::size_t>(INT_MAX))
+    throw std::runtime_error("a message between the job's processes exceeds 2 GiB");
+  return static_cast<int>(bytes);
+}
+
+}  // namespace
+
+const Cluster& Cluster::world() {
+  return the_world;
+}
+
+std::vector<std::string> Cluster::all_gather(std::string_view mine) const {
+  if (size_ == 1) return {std::string(mine)};
+  const int count = count_of(mine.size());
+  std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(counts.size());
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < counts.size(); ++r) {
+    offsets[r] = count_of(total);
+    total += static_cast<std::size_t>(counts[r]);
+  }
+  std::string all(total, '\0');
+  count_of(total);
+  MPI_Allgatherv(mine.data(), count, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE,
+                 MPI_COMM_WORLD);
+  std::vector<std::string> out;
+  for (std::size_t r = 0; r < counts.size(); ++r)
+    out.push_back(
+        all.substr(static_cast<std::size_t>(offsets[r]), static_cast<std::size_t>(counts[r])));
+  return out;
+}
+
+std::string Cluster::broadcast(std::string text) const {
+  if (size_ == 1) return text;
+  std::uint64_t size = text.size();
+  MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  text.resize(size);
+  MPI_Bcast(text.data(), count_of(size), MPI_BYTE, 0, MPI_COMM_WORLD);
+  return text;
+}
+
+double Cluster::broadcast(double value) const {
+  if (size_ > 1) MPI_Bcast(&value, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  return value;
+}
+
+ClusterSession::ClusterSession(int& argc, char**& argv) {
+  if (!started_by_launcher()) return;
+  // Serialized: the runner calls MPI from one thread at a time, not always the main thread.
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
+  mpi_started = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &the_world.rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &the_world.size_);
+  if (the_world.rank_ == 0) return;
+  std::fflush(stdout);
+  std::fflush(stderr);
+  saved_stderr_ = ::dup(STDERR_FILENO);
+  const int null = ::open("/dev/null", O_WRONLY);
+  ::dup2(null, STDOUT_FILENO);
+  ::dup2(null, STDERR_FILENO);
+  ::close(null);
+  discard_file_writes();
+}
+
+ClusterSession::~ClusterSession() {
+  if (mpi_started) MPI_Finalize();
+}
+
+void ClusterSession::abort_job(int code, const std::string& line) const {
+  std::string text = line + "\n";
+  if (saved_stderr_ >= 0) {
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    text = "(rank " + std::to_string(the_world.rank_) + " of " + std::to_string(the_world.size_) +
+           ") " + text;
+    [[maybe_unused]] const auto written = ::write(saved_stderr_, text.data(), text.size());
+  } else {
+    std::fputs(text.c_str(), stderr);
+    std::fflush(stderr);
+  }
+  if (mpi_started) MPI_Abort(MPI_COMM_WORLD, code);
+  std::exit(code);
+}
+
+}  // namespace motbench
+
+#endif
