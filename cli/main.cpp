@@ -13,6 +13,7 @@
 #include "cli/huge_page_heap.hpp"
 #include "core/io/input_error.hpp"
 #include "core/version.hpp"
+#include "optim/distributed/cluster.hpp"
 #include "trackers/external/external_tracker.hpp"
 
 namespace {
@@ -77,9 +78,19 @@ void add_commands(CLI::App& app) {
   app.footer("'motbench COMMAND --help' describes a command and its options.");
 }
 
+// Reports an error and gives main its exit code. In a job of several ranks the error may be this
+// rank's alone while the others wait for it in a collective call: the job ends here.
+int fail(const motbench::ClusterSession& session, int code, const std::string& message) {
+  const std::string line = "motbench: " + message;
+  if (motbench::Cluster::world().size() > 1) session.abort_job(code, line);
+  fmt::print(stderr, "{}\n", line);
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  const motbench::ClusterSession session(argc, argv);
   motbench::cli::use_huge_pages_for_heap();
   CLI::App app{
       "motbench: 3D multi-object tracking by detection on imaging radar and lidar.\n"
@@ -91,21 +102,22 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // Before any work: every rank of a job meets it alike, and only rank 0 prints.
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  } catch (const motbench::AgreedFailure& e) {
+    // Every rank has the same error at the same point: rank 0 reports it, all exit alike.
+    if (motbench::Cluster::world().is_root()) fmt::print(stderr, "motbench: {}\n", e.what());
+    return e.exit_code;
   } catch (const motbench::InputError& e) {
-    fmt::print(stderr, "motbench: {}\n", e.what());
-    return 2;
+    return fail(session, 2, e.what());
   } catch (const motbench::cli::UsageError& e) {
-    fmt::print(stderr, "motbench: {}\n", e.what());
-    return 2;
+    return fail(session, 2, e.what());
   } catch (const motbench::ExternalTrackerFailure& e) {
     // The user's tracker failed, not motbench: no "internal error".
-    fmt::print(stderr, "motbench: {}\n", e.what());
-    return 1;
+    return fail(session, 1, e.what());
   } catch (const std::exception& e) {
-    fmt::print(stderr, "motbench: internal error: {}\n", e.what());
-    return 1;
+    return fail(session, 1, std::string("internal error: ") + e.what());
   }
   return 0;
 }

@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <atomic>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -16,7 +17,9 @@
 #include "core/data/tracking_results_file.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/io/input_error.hpp"
-#include "optim/parallel_runner.hpp"
+#include "core/io/text_table.hpp"
+#include "optim/distributed/bytes.hpp"
+#include "optim/distributed/cluster.hpp"
 #include "trackers/config/preset_catalog.hpp"
 #include "trackers/sequence_tracking.hpp"
 
@@ -85,27 +88,44 @@ void run(const TrackOptions& o) {
 
   install_stop_handler();
   Progress progress("track " + config.name());
-  std::vector<std::size_t> frames(names.size()), rows(names.size());
   RunControl control;
   control.threads = o.threads;
   control.stop = &stop_flag();
   control.progress = [&](std::size_t done, std::size_t total) { progress.update(done, total); };
-  const bool complete = run_parallel(
-      names.size(),
+  // In an MPI job the sequences are spread over the ranks; rank 0 writes every file, its own as
+  // they are tracked, the others' as their text arrives.
+  const Cluster& cluster = Cluster::world();
+  const auto path_of = [&](std::size_t i) {
+    return (fs::path(o.out) / (names[i] + ".txt")).string();
+  };
+  const SpreadResult tracked = run_spread(
+      assign_ranks(std::vector<double>(names.size(), 1.0), cluster.size()),
       [&](std::size_t i) {
         const Sequence sequence = dataset->load(names[i], {source});
         const PerFrame<TrackedObject> out =
             track_sequence(config, sequence, source, dataset->convention());
-        write_tracking_results_file((fs::path(o.out) / (names[i] + ".txt")).string(), out,
-                                    dataset->convention());
-        frames[i] = out.size();
-        for (const auto& f : out) rows[i] += f.size();
+        std::string text = format_tracking_results(out, dataset->convention());
+        std::size_t rows = 0;
+        for (const auto& f : out) rows += f.size();
+        ByteWriter result;
+        result.put<std::uint64_t>(out.size());
+        result.put<std::uint64_t>(rows);
+        if (cluster.is_root())
+          write_file_atomically(path_of(i), text);
+        else
+          result.put_string(text);
+        return result.take();
       },
       control);
   progress.finish();
-  if (!complete) throw std::runtime_error("stopped before every sequence was tracked");
+  if (!tracked.complete) throw std::runtime_error("stopped before every sequence was tracked");
   std::size_t total_frames = 0, total_rows = 0;
-  for (std::size_t i = 0; i < names.size(); ++i) total_frames += frames[i], total_rows += rows[i];
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    ByteReader in(tracked.results[i]);
+    total_frames += in.get<std::uint64_t>();
+    total_rows += in.get<std::uint64_t>();
+    if (!in.at_end()) write_file_atomically(path_of(i), in.get_string());
+  }
   fmt::print("{}: {} sequences, {} frames, {} rows written to {}\n", config.name(), names.size(),
              total_frames, total_rows, o.out);
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "optim/distributed/cluster.hpp"
+
 namespace motbench {
 
 EvaluationCache::EvaluationCache(Journal* journal) : journal_(journal) {
@@ -19,8 +21,10 @@ EvaluationCache::Result EvaluationCache::get(const std::string& stage,
   if (auto it = known_.find(key); it != known_.end()) return it->second;
   const auto start = std::chrono::steady_clock::now();
   const Scores scores = evaluate();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Rank 0's time on every rank of a job: a time budget must end a study at the same
+  // evaluation on all of them.
+  const double seconds = Cluster::world().broadcast(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   for (const std::optional<double>& v : scores.values)
     if (v && !std::isfinite(*v))
       throw std::runtime_error("the objective returned a non-finite score");

@@ -8,6 +8,7 @@
 
 #include "core/io/input_error.hpp"
 #include "core/io/text_table.hpp"
+#include "optim/distributed/cluster.hpp"
 
 namespace motbench {
 
@@ -73,10 +74,11 @@ nlohmann::json to_json(const JournalEntry& e) {
 }
 
 Journal Journal::create(const std::string& path, const nlohmann::json& identity) {
-  const std::filesystem::path p(path);
-  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
   Journal j;
   j.path_ = path;
+  if (!Cluster::world().is_root()) return j;  // rank 0 writes the job's journal
+  const std::filesystem::path p(path);
+  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
   j.file_.reset(open_for_append(path, "wb"));
   const nlohmann::json header = {{kFormatKey, kFormatVersion}, {"identity", identity}};
   const std::string line = header.dump() + "\n";
@@ -87,8 +89,14 @@ Journal Journal::create(const std::string& path, const nlohmann::json& identity)
 }
 
 Journal Journal::resume(const std::string& path, const nlohmann::json& identity) {
-  if (!std::filesystem::exists(path)) return create(path, identity);
-  const std::string text = read_text_file(path);
+  // Rank 0 reads the journal for every rank of a job: they must find the same evaluations, and
+  // rank 0 appends to the file while the others would still read it.
+  const Cluster& cluster = Cluster::world();
+  std::string found;
+  if (cluster.is_root() && std::filesystem::exists(path)) found = "+" + read_text_file(path);
+  found = cluster.broadcast(std::move(found));
+  if (found.empty()) return create(path, identity);
+  const std::string text = found.substr(1);
   Journal j;
   j.path_ = path;
   std::size_t pos = 0, line_no = 0, good_end = 0;
@@ -123,6 +131,7 @@ Journal Journal::resume(const std::string& path, const nlohmann::json& identity)
     good_end = pos;
   }
   if (!header_seen) return create(path, identity);  // empty, or only a truncated header
+  if (!cluster.is_root()) return j;
   // Cut a truncated tail; an intact last line without its newline gets one.
   std::filesystem::resize_file(path, good_end);
   j.file_.reset(open_for_append(path, "ab"));
@@ -132,6 +141,7 @@ Journal Journal::resume(const std::string& path, const nlohmann::json& identity)
 }
 
 void Journal::append(const JournalEntry& e) {
+  if (!file_) return;  // another rank writes the job's journal
   const std::string line = to_json(e).dump() + "\n";
   if (std::fwrite(line.data(), 1, line.size(), file_.get()) != line.size() ||
       std::fflush(file_.get()) != 0)

@@ -1,17 +1,26 @@
 #include "optim/parallel_runner.hpp"
 
 #include <tbb/blocked_range.h>
+#include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
+#include <algorithm>
 #include <exception>
 #include <mutex>
-#include <thread>
+
+#include "optim/distributed/cluster.hpp"
 
 namespace motbench {
 
 void run_isolated_jobs(std::size_t n, const std::function<void(std::size_t)>& job) {
+  // In an MPI job every rank must make its collective calls in the same order: the jobs run one
+  // after another (each still spreads its units over every rank and thread).
+  if (Cluster::world().size() > 1) {
+    for (std::size_t i = 0; i < n; ++i) job(i);
+    return;
+  }
   tbb::task_group group;
   for (std::size_t i = 0; i < n; ++i)
     group.run([&, i] { tbb::this_task_arena::isolate([&] { job(i); }); });
@@ -20,8 +29,9 @@ void run_isolated_jobs(std::size_t n, const std::function<void(std::size_t)>& jo
 
 int resolve_threads(int threads) {
   if (threads > 0) return threads;
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw == 0 ? 1 : static_cast<int>(hw);
+  // The cores this process may run on: a rank that mpirun or srun binds to some cores gets
+  // those, not the machine's.
+  return std::max(1, tbb::info::default_concurrency());
 }
 
 bool run_parallel(std::size_t n, const std::function<void(std::size_t)>& work,

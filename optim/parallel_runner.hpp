@@ -25,7 +25,7 @@ bool run_parallel(std::size_t n, const std::function<void(std::size_t)>& work,
 // second study). Each job fills its own slot, so results do not depend on the scheduling.
 void run_isolated_jobs(std::size_t n, const std::function<void(std::size_t)>& job);
 
-// The number of threads `threads` stands for (0 -> hardware concurrency).
+// The number of threads `threads` stands for (0 -> the cores this process may run on).
 int resolve_threads(int threads);
 
 }  // namespace motbench

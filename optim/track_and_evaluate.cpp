@@ -4,6 +4,9 @@
 #include <map>
 #include <tuple>
 
+#include "optim/distributed/cluster.hpp"
+#include "optim/distributed/metrics_bytes.hpp"
+#include "optim/journal.hpp"
 #include "trackers/sequence_tracking.hpp"
 
 namespace motbench {
@@ -37,15 +40,19 @@ std::optional<std::vector<Sequence>> load_dataset_sequences(const Dataset& datas
                                                             const std::vector<std::string>& sources,
                                                             const RunControl& control) {
   std::vector<Sequence> loaded(names.size());
-  const bool complete = run_parallel(
-      names.size(),
-      [&](std::size_t i) {
-        std::vector<std::string> present;
-        for (const std::string& s : sources)
-          if (dataset.has_detections(names[i], s)) present.push_back(s);
-        loaded[i] = dataset.load(names[i], present);
-      },
-      control);
+  bool complete = false;
+  // Each rank reads the data itself: one that cannot stops every rank with its message.
+  run_agreed([&] {
+    complete = run_parallel(
+        names.size(),
+        [&](std::size_t i) {
+          std::vector<std::string> present;
+          for (const std::string& s : sources)
+            if (dataset.has_detections(names[i], s)) present.push_back(s);
+          loaded[i] = dataset.load(names[i], present);
+        },
+        control);
+  });
   if (!complete) return std::nullopt;
   return loaded;
 }
@@ -108,52 +115,90 @@ std::vector<SharedRun> shared_runs(std::span<const RunRequest> requests) {
   return out;
 }
 
-// Runs `n` jobs; an external tracker's failure is kept per job and the first in job order is
-// thrown once all ran, so the message does not depend on the scheduling.
-bool run_keeping_failures(std::size_t n, const std::function<void(std::size_t)>& job,
-                          const RunControl& control) {
-  std::vector<std::exception_ptr> failures(n);
-  const bool complete = run_parallel(
-      n,
-      [&](std::size_t i) {
-        try {
-          job(i);
-        } catch (const ExternalTrackerFailure&) {
-          failures[i] = std::current_exception();
-        }
-      },
-      control);
-  for (const std::exception_ptr& f : failures)
-    if (f) std::rethrow_exception(f);
-  return complete;
+// A unit's (or a shared run's) outcome as the bytes that travel between ranks: its metrics, or
+// the external tracker's failure, which is thrown only once all ran (the first in unit order),
+// so the message does not depend on the scheduling or on the number of ranks.
+constexpr char kDone = 0, kFailed = 1;
+
+std::string failure_bytes(const ExternalTrackerFailure& e) {
+  ByteWriter out;
+  out.put(kFailed);
+  out.put_string(e.what());
+  return out.take();
+}
+
+void throw_first_failure(const std::vector<std::string>& outcomes) {
+  for (const std::string& o : outcomes) {
+    if (o.empty()) continue;  // not run: stopped
+    ByteReader in(o);
+    if (in.get<char>() == kFailed) throw ExternalTrackerFailure(in.get_string());
+  }
+}
+
+// What every rank must agree on before sharing the units of `requests` out: the same
+// configurations, sequences (by name and length), source and classes.
+std::string work_fingerprint(std::span<const RunRequest> requests) {
+  std::string text;
+  for (const RunRequest& r : requests) {
+    text += r.source + '|' + std::to_string(r.evaluations.size()) + '|' +
+            std::to_string(static_cast<int>(r.convention));
+    for (Category c : r.classes) text += '|' + std::string(category_name(c));
+    for (const TrackerConfig& c : r.configurations) text += '|' + c.name();
+    for (const Sequence& s : r.sequences)
+      text += '|' + s.name + ':' + std::to_string(s.num_frames());
+    text += '\n';
+  }
+  return text_fingerprint(text);
+}
+
+struct Job {
+  std::size_t request;
+  WorkUnit unit;
+};
+
+// The rank of every shared run and every job. A job using a shared run's rows runs where they
+// are; the others go where the load is least, a unit costing its sequence's frames.
+std::pair<std::vector<int>, std::vector<int>> place(
+    std::span<const RunRequest> requests, const std::vector<SharedRun>& shared,
+    const std::vector<Job>& jobs, const std::map<SharedRunKey, std::size_t>& shared_of) {
+  std::vector<double> costs;
+  std::vector<std::size_t> free_jobs;
+  for (const SharedRun& r : shared)
+    costs.push_back(static_cast<double>(requests[r.request].sequences[r.sequence].num_frames() *
+                                        requests[r.request].classes.size()));
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (shared_of.count({jobs[i].request, jobs[i].unit.configuration, jobs[i].unit.sequence}))
+      continue;
+    free_jobs.push_back(i);
+    costs.push_back(static_cast<double>(
+        requests[jobs[i].request].sequences[jobs[i].unit.sequence].num_frames()));
+  }
+  const std::vector<int> rank = assign_ranks(costs, Cluster::world().size());
+  std::vector<int> shared_rank(rank.begin(),
+                               rank.begin() + static_cast<std::ptrdiff_t>(shared.size()));
+  std::vector<int> job_rank(jobs.size());
+  for (std::size_t k = 0; k < free_jobs.size(); ++k)
+    job_rank[free_jobs[k]] = rank[shared.size() + k];
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (const auto it =
+            shared_of.find({jobs[i].request, jobs[i].unit.configuration, jobs[i].unit.sequence});
+        it != shared_of.end())
+      job_rank[i] = shared_rank[it->second];
+  return {shared_rank, job_rank};
 }
 
 }  // namespace
 
 std::optional<std::vector<RunResult>> run_requests(std::span<const RunRequest> requests,
                                                    const RunControl& control) {
+  check_same_work(work_fingerprint(requests), "work units");
   RunControl quiet = control;
   quiet.progress = nullptr;
   const std::vector<SharedRun> shared = shared_runs(requests);
-  std::vector<PerFrame<TrackedObject>> shared_rows(shared.size());
-  const bool shared_complete = run_keeping_failures(
-      shared.size(),
-      [&](std::size_t i) {
-        const RunRequest& request = requests[shared[i].request];
-        shared_rows[i] = track_sequence(request.configurations[shared[i].configuration],
-                                        request.sequences[shared[i].sequence], request.source,
-                                        request.convention);
-      },
-      quiet);
-  if (!shared_complete) return std::nullopt;
-  std::map<SharedRunKey, const PerFrame<TrackedObject>*> rows_of;
+  std::map<SharedRunKey, std::size_t> shared_of;
   for (std::size_t i = 0; i < shared.size(); ++i)
-    rows_of[{shared[i].request, shared[i].configuration, shared[i].sequence}] = &shared_rows[i];
+    shared_of[{shared[i].request, shared[i].configuration, shared[i].sequence}] = i;
 
-  struct Job {
-    std::size_t request;
-    WorkUnit unit;
-  };
   std::vector<std::vector<EvalSettings>> evaluations;
   std::vector<Job> jobs;
   std::vector<std::size_t> first_job;  // of each request
@@ -162,23 +207,60 @@ std::optional<std::vector<RunResult>> run_requests(std::span<const RunRequest> r
     first_job.push_back(jobs.size());
     for (const WorkUnit& u : work_units(requests[r])) jobs.push_back({r, u});
   }
-  std::vector<std::vector<ClassMetrics>> results(jobs.size());
-  const bool complete = run_keeping_failures(
-      jobs.size(),
+  const auto [shared_rank, job_rank] = place(requests, shared, jobs, shared_of);
+
+  // The rows of the shared runs stay on the rank that made them, beside the units using them.
+  std::vector<PerFrame<TrackedObject>> shared_rows(shared.size());
+  const SpreadResult shared_outcomes = run_spread(
+      shared_rank,
+      [&](std::size_t i) {
+        const RunRequest& request = requests[shared[i].request];
+        try {
+          shared_rows[i] = track_sequence(request.configurations[shared[i].configuration],
+                                          request.sequences[shared[i].sequence], request.source,
+                                          request.convention);
+        } catch (const ExternalTrackerFailure& e) {
+          return failure_bytes(e);
+        }
+        return std::string(1, kDone);
+      },
+      quiet);
+  throw_first_failure(shared_outcomes.results);
+  if (!shared_outcomes.complete) return std::nullopt;
+
+  const SpreadResult outcomes = run_spread(
+      job_rank,
       [&](std::size_t i) {
         const RunRequest& request = requests[jobs[i].request];
         const WorkUnit& u = jobs[i].unit;
         const Sequence& sequence = request.sequences[u.sequence];
-        const auto it = rows_of.find({jobs[i].request, u.configuration, u.sequence});
-        results[i] =
-            it != rows_of.end()
-                ? evaluate_class(sequence, *it->second, u.cls, evaluations[jobs[i].request])
-                : track_and_evaluate(request.configurations[u.configuration], sequence,
-                                     request.source, u.cls, evaluations[jobs[i].request],
-                                     request.convention);
+        const auto it = shared_of.find({jobs[i].request, u.configuration, u.sequence});
+        ByteWriter out;
+        try {
+          const std::vector<ClassMetrics> metrics =
+              it != shared_of.end()
+                  ? evaluate_class(sequence, shared_rows[it->second], u.cls,
+                                   evaluations[jobs[i].request])
+                  : track_and_evaluate(request.configurations[u.configuration], sequence,
+                                       request.source, u.cls, evaluations[jobs[i].request],
+                                       request.convention);
+          out.put(kDone);
+          put_metrics(out, metrics);
+        } catch (const ExternalTrackerFailure& e) {
+          return failure_bytes(e);
+        }
+        return out.take();
       },
       control);
-  if (!complete) return std::nullopt;
+  throw_first_failure(outcomes.results);
+  if (!outcomes.complete) return std::nullopt;
+  std::vector<std::vector<ClassMetrics>> results;
+  results.reserve(jobs.size());
+  for (const std::string& o : outcomes.results) {
+    ByteReader in(o);
+    in.get<char>();
+    results.push_back(get_metrics(in));
+  }
   std::vector<RunResult> out;
   for (std::size_t r = 0; r < requests.size(); ++r) {
     const std::size_t end = r + 1 < requests.size() ? first_job[r + 1] : jobs.size();
