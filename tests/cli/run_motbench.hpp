@@ -27,14 +27,15 @@ inline std::string read_whole_file(const std::filesystem::path& path) {
   return s.str();
 }
 
-// `arguments` is appended to the executable's path as written (quote where needed).
-inline CommandResult run_motbench(const std::string& arguments) {
+// `arguments` is appended to the executable's path as written (quote where needed); `launcher`
+// (e.g. "mpirun -n 2") is put before it.
+inline CommandResult run_motbench(const std::string& arguments, const std::string& launcher = "") {
   namespace fs = std::filesystem;
   static int calls = 0;
   const fs::path base = fs::temp_directory_path() / ("motbench_cli_" + std::to_string(::getpid()) +
                                                      "_" + std::to_string(calls++));
-  const std::string command = "'" + motbench_exe() + "' " + arguments + " >" + base.string() +
-                              ".out 2>" + base.string() + ".err";
+  const std::string command = launcher + " '" + motbench_exe() + "' " + arguments + " >" +
+                              base.string() + ".out 2>" + base.string() + ".err";
   const int status = std::system(command.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
