@@ -116,7 +116,7 @@ void run(const TrackOptions& o) {
           result.put_string(text);
         return result.take();
       },
-      control);
+      control, fmt::format("{}|{}|{}", config.name(), source, fmt::join(names, ",")));
   progress.finish();
   if (!tracked.complete) throw std::runtime_error("stopped before every sequence was tracked");
   std::size_t total_frames = 0, total_rows = 0;

@@ -191,7 +191,7 @@ std::pair<std::vector<int>, std::vector<int>> place(
 
 std::optional<std::vector<RunResult>> run_requests(std::span<const RunRequest> requests,
                                                    const RunControl& control) {
-  check_same_work(work_fingerprint(requests), "work units");
+  const std::string fingerprint = work_fingerprint(requests);
   RunControl quiet = control;
   quiet.progress = nullptr;
   const std::vector<SharedRun> shared = shared_runs(requests);
@@ -211,20 +211,23 @@ std::optional<std::vector<RunResult>> run_requests(std::span<const RunRequest> r
 
   // The rows of the shared runs stay on the rank that made them, beside the units using them.
   std::vector<PerFrame<TrackedObject>> shared_rows(shared.size());
-  const SpreadResult shared_outcomes = run_spread(
-      shared_rank,
-      [&](std::size_t i) {
-        const RunRequest& request = requests[shared[i].request];
-        try {
-          shared_rows[i] = track_sequence(request.configurations[shared[i].configuration],
-                                          request.sequences[shared[i].sequence], request.source,
-                                          request.convention);
-        } catch (const ExternalTrackerFailure& e) {
-          return failure_bytes(e);
-        }
-        return std::string(1, kDone);
-      },
-      quiet);
+  const SpreadResult shared_outcomes =
+      shared.empty()
+          ? SpreadResult{}
+          : run_spread(
+                shared_rank,
+                [&](std::size_t i) {
+                  const RunRequest& request = requests[shared[i].request];
+                  try {
+                    shared_rows[i] = track_sequence(request.configurations[shared[i].configuration],
+                                                    request.sequences[shared[i].sequence],
+                                                    request.source, request.convention);
+                  } catch (const ExternalTrackerFailure& e) {
+                    return failure_bytes(e);
+                  }
+                  return std::string(1, kDone);
+                },
+                quiet, fingerprint);
   throw_first_failure(shared_outcomes.results);
   if (!shared_outcomes.complete) return std::nullopt;
 
@@ -251,7 +254,7 @@ std::optional<std::vector<RunResult>> run_requests(std::span<const RunRequest> r
         }
         return out.take();
       },
-      control);
+      control, fingerprint);
   throw_first_failure(outcomes.results);
   if (!outcomes.complete) return std::nullopt;
   std::vector<std::vector<ClassMetrics>> results;

@@ -54,18 +54,6 @@ void run_agreed(const std::function<void()>& step) {
   }
 }
 
-void check_same_work(const std::string& fingerprint, const std::string& what) {
-  const Cluster& cluster = Cluster::world();
-  if (cluster.size() == 1) return;
-  const std::vector<std::string> all = cluster.all_gather(fingerprint);
-  for (int r = 1; r < cluster.size(); ++r)
-    if (all[static_cast<std::size_t>(r)] != all[0])
-      throw AgreedFailure(2,
-                          fmt::format("rank {} of {} would run other {} than rank 0: do all ranks "
-                                      "run the same command on the same data?",
-                                      r, cluster.size(), what));
-}
-
 std::vector<int> assign_ranks(std::span<const double> costs, int ranks) {
   std::vector<double> load(static_cast<std::size_t>(std::max(ranks, 1)), 0.0);
   std::vector<int> owner;
@@ -80,7 +68,7 @@ std::vector<int> assign_ranks(std::span<const double> costs, int ranks) {
 
 SpreadResult run_spread(std::span<const int> owner,
                         const std::function<std::string(std::size_t)>& work,
-                        const RunControl& control) {
+                        const RunControl& control, const std::string& fingerprint) {
   const Cluster& cluster = Cluster::world();
   std::vector<std::size_t> mine;
   for (std::size_t i = 0; i < owner.size(); ++i)
@@ -95,13 +83,17 @@ SpreadResult run_spread(std::span<const int> owner,
     return out;
   }
   ByteWriter message;
+  message.put_string(fingerprint);
   message.put<char>(out.complete ? 1 : 0);
   for (const std::string& r : local) message.put_string(r);
   const std::vector<std::string> all = cluster.all_gather(message.take());
-  std::vector<ByteReader> from;
-  for (const std::string& a : all) {
-    from.emplace_back(a);
-    if (!from.back().get<char>()) out.complete = false;
+  std::vector<ByteReader> from(all.begin(), all.end());
+  for (std::size_t r = 0; r < from.size(); ++r) {
+    if (from[r].get_string() != fingerprint)
+      throw AgreedFailure(2, fmt::format("rank {} of {} ran other work than rank {}: do all ranks "
+                                         "run the same command on the same data?",
+                                         r, cluster.size(), cluster.rank()));
+    if (!from[r].get<char>()) out.complete = false;
   }
   for (std::size_t i = 0; i < owner.size(); ++i)
     out.results[i] = from[static_cast<std::size_t>(owner[i])].get_string();

@@ -71,10 +71,6 @@ struct AgreedFailure : std::runtime_error {
 // may fail alone: reading the data from its own file system.
 void run_agreed(const std::function<void()>& step);
 
-// Throws AgreedFailure (exit 2) on every rank unless every rank has the same `fingerprint` of
-// the work it is about to share (`what` names it in the message).
-void check_same_work(const std::string& fingerprint, const std::string& what);
-
 // Which rank runs each unit: in unit order, to the rank with the least estimated cost so far
 // (the first of equals), so that ranks get similar loads whatever the order of costs.
 std::vector<int> assign_ranks(std::span<const double> costs, int ranks);
@@ -85,11 +81,13 @@ struct SpreadResult {
 };
 
 // Runs work(i) for the units `owner` gives this rank, on the local runner (`control`: its
-// threads, stop flag and progress), and gathers every unit's result on every rank. An
-// exception from `work` is this rank's alone: it ends the job (main's abort_job); errors the
-// job must go on with belong in the result bytes.
+// threads, stop flag and progress), and gathers every unit's result on every rank, in one
+// collective call. `fingerprint` names the work (its units and their data): unless every rank
+// had the same, every rank throws AgreedFailure (exit 2) instead of combining parts of
+// different work. An exception from `work` is this rank's alone: it ends the job (main's
+// abort_job); errors the job must go on with belong in the result bytes.
 SpreadResult run_spread(std::span<const int> owner,
                         const std::function<std::string(std::size_t)>& work,
-                        const RunControl& control);
+                        const RunControl& control, const std::string& fingerprint);
 
 }  // namespace motbench

@@ -25,6 +25,41 @@ namespace {
 Cluster the_world;
 bool mpi_started = false;
 
+// MOTBENCH_MPI_STATS=1: rank 0 prints what its collective calls cost when the job ends (the
+// README's scaling numbers come from it).
+struct Traffic {
+  std::size_t calls = 0, sent = 0, received = 0;
+  double seconds = 0;
+};
+Traffic traffic;
+
+class Timed {
+ public:
+  Timed() { ++traffic.calls; }
+  void bytes(std::size_t sent, std::size_t received) const {
+    traffic.sent += sent;
+    traffic.received += received;
+  }
+  ~Timed() {
+    traffic.seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  Timed(const Timed&) = delete;
+  Timed& operator=(const Timed&) = delete;
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+void print_traffic() {
+  const char* wanted = std::getenv("MOTBENCH_MPI_STATS");
+  if (!wanted || std::string(wanted) != "1" || the_world.rank() != 0) return;
+  std::fprintf(stderr,
+               "motbench: rank 0 of %d: %zu collective calls, %zu bytes sent, %zu received, "
+               "%.6f s in them\n",
+               the_world.size(), traffic.calls, traffic.sent, traffic.received, traffic.seconds);
+}
+
 // Set by Open MPI's mpirun, by PMIx (srun --mpi=pmix, Open MPI 4 and 5) and by PMI-1/2 (srun,
 // MPICH's launchers). A process started otherwise stays single and never touches MPI, so the
 // plain command starts as fast as before and needs no launcher.
@@ -50,6 +85,7 @@ const Cluster& Cluster::world() {
 std::vector<std::string> Cluster::all_gather(std::string_view mine) const {
   if (size_ == 1) return {std::string(mine)};
   const int count = count_of(mine.size());
+  const Timed timed;
   std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(counts.size());
   MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
   std::size_t total = 0;
@@ -58,7 +94,8 @@ std::vector<std::string> Cluster::all_gather(std::string_view mine) const {
     total += static_cast<std::size_t>(counts[r]);
   }
   std::string all(total, '\0');
-  count_of(total);
+  count_of(total);  // the whole must fit an int count too
+  timed.bytes(mine.size(), total);
   MPI_Allgatherv(mine.data(), count, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE,
                  MPI_COMM_WORLD);
   std::vector<std::string> out;
@@ -71,14 +108,19 @@ std::vector<std::string> Cluster::all_gather(std::string_view mine) const {
 std::string Cluster::broadcast(std::string text) const {
   if (size_ == 1) return text;
   std::uint64_t size = text.size();
+  const Timed timed;
   MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  timed.bytes(rank_ == 0 ? size : 0, rank_ == 0 ? 0 : size);
   text.resize(size);
   MPI_Bcast(text.data(), count_of(size), MPI_BYTE, 0, MPI_COMM_WORLD);
   return text;
 }
 
 double Cluster::broadcast(double value) const {
-  if (size_ > 1) MPI_Bcast(&value, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  if (size_ == 1) return value;
+  const Timed timed;
+  timed.bytes(rank_ == 0 ? sizeof value : 0, rank_ == 0 ? 0 : sizeof value);
+  MPI_Bcast(&value, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
   return value;
 }
 
@@ -102,7 +144,9 @@ ClusterSession::ClusterSession(int& argc, char**& argv) {
 }
 
 ClusterSession::~ClusterSession() {
-  if (mpi_started) MPI_Finalize();
+  if (!mpi_started) return;
+  print_traffic();
+  MPI_Finalize();
 }
 
 void ClusterSession::abort_job(int code, const std::string& line) const {
