@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <numeric>
 
 #include "core/io/input_error.hpp"
 #include "optim/distributed/bytes.hpp"
@@ -55,13 +56,18 @@ void run_agreed(const std::function<void()>& step) {
 }
 
 std::vector<int> assign_ranks(std::span<const double> costs, int ranks) {
+  // Longest first, each to the least loaded rank (the first of equals): a long unit placed last
+  // would leave every other rank waiting for it. Results go back in unit order regardless.
+  std::vector<std::size_t> order(costs.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return costs[a] > costs[b]; });
   std::vector<double> load(static_cast<std::size_t>(std::max(ranks, 1)), 0.0);
-  std::vector<int> owner;
-  owner.reserve(costs.size());
-  for (const double cost : costs) {
+  std::vector<int> owner(costs.size(), 0);
+  for (const std::size_t i : order) {
     const auto least = std::min_element(load.begin(), load.end());
-    *least += cost;
-    owner.push_back(static_cast<int>(least - load.begin()));
+    *least += costs[i];
+    owner[i] = static_cast<int>(least - load.begin());
   }
   return owner;
 }

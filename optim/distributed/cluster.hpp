@@ -71,8 +71,8 @@ struct AgreedFailure : std::runtime_error {
 // may fail alone: reading the data from its own file system.
 void run_agreed(const std::function<void()>& step);
 
-// Which rank runs each unit: in unit order, to the rank with the least estimated cost so far
-// (the first of equals), so that ranks get similar loads whatever the order of costs.
+// Which rank runs each unit, given its estimated cost: the longest first, each to the rank with
+// the least cost so far (the first of equals), so that ranks end at about the same time.
 std::vector<int> assign_ranks(std::span<const double> costs, int ranks);
 
 struct SpreadResult {

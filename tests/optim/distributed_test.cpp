@@ -72,10 +72,11 @@ TEST(Distributed, AShortMessageIsAnError) {
   EXPECT_THROW(get_metrics(in), std::runtime_error);
 }
 
-TEST(Distributed, UnitsGoToTheLeastLoadedRankFirstOfEquals) {
+TEST(Distributed, TheLongestUnitsGoFirstToTheLeastLoadedRank) {
+  // Placed 5, then 3, then the 1s in unit order; two ranks end with 7 and 6.
   const std::vector<double> costs{5, 1, 1, 1, 1, 1, 3};
-  EXPECT_EQ(assign_ranks(costs, 2), (std::vector<int>{0, 1, 1, 1, 1, 1, 0}));
-  EXPECT_EQ(assign_ranks(costs, 3), (std::vector<int>{0, 1, 2, 1, 2, 1, 2}));
+  EXPECT_EQ(assign_ranks(costs, 2), (std::vector<int>{0, 1, 1, 0, 1, 0, 1}));
+  EXPECT_EQ(assign_ranks(costs, 3), (std::vector<int>{0, 2, 2, 2, 1, 2, 1}));
   EXPECT_EQ(assign_ranks(costs, 1), std::vector<int>(costs.size(), 0));
 }
 
