@@ -12,68 +12,92 @@ static_assert(std::is_trivially_copyable_v<Hota> && std::is_trivially_copyable_v
               std::is_trivially_copyable_v<Identity> && std::is_trivially_copyable_v<Count> &&
               std::is_trivially_copyable_v<SamotaValues> &&
               std::is_trivially_copyable_v<SamotaPair>);
-// sAMOTA's kept sequence is written field by field: a field added to it must be added below
-// (and this size updated), else ranks would drop it silently.
+// The others are written field by field: a field added to them must be added below (and these
+// sizes updated), else ranks would drop it silently.
 static_assert(sizeof(SamotaSequence) ==
                   sizeof(std::size_t) + 10 * sizeof(std::vector<int>) + 2 * sizeof(int),
-              "SamotaSequence changed: update put_sequence / get_sequence");
+              "SamotaSequence changed: update sequence_fields");
+static_assert(sizeof(ClassMetrics) == sizeof(Hota) + sizeof(Clear) + sizeof(Identity) +
+                                          sizeof(Count) + sizeof(std::optional<Samota>),
+              "ClassMetrics changed: update family_fields and put_metrics / get_metrics");
 static_assert(sizeof(SamotaSummary) ==
                   3 * sizeof(double) + sizeof(SamotaValues) + sizeof(std::vector<SamotaValues>),
-              "SamotaSummary changed: update put_samota / get_samota");
+              "SamotaSummary changed: update summary_fields");
 
-void put_sequence(ByteWriter& out, const SamotaSequence& s) {
-  out.put<std::uint64_t>(s.num_frames);
-  out.put_vector(s.gt_begin);
-  out.put_vector(s.gt_ignored);
-  out.put_vector(s.trajectory_begin);
-  out.put_vector(s.trajectory_rows);
-  out.put_vector(s.tracker_begin);
-  out.put_vector(s.tracker_track);
-  out.put_vector(s.tracker_score);
-  out.put_vector(s.tracker_forgivable);
-  out.put_vector(s.pair_begin);
-  out.put_vector(s.pairs);
-  out.put(s.num_trajectories);
-  out.put(s.num_tracks);
+// Each field list serves writing and reading alike, so the two cannot disagree on the order.
+template <class S, class Field>
+void sequence_fields(S& s, Field&& field) {
+  field(s.num_frames);
+  field(s.gt_begin);
+  field(s.gt_ignored);
+  field(s.trajectory_begin);
+  field(s.trajectory_rows);
+  field(s.tracker_begin);
+  field(s.tracker_track);
+  field(s.tracker_score);
+  field(s.tracker_forgivable);
+  field(s.pair_begin);
+  field(s.pairs);
+  field(s.num_trajectories);
+  field(s.num_tracks);
 }
 
-SamotaSequence get_sequence(ByteReader& in) {
-  SamotaSequence s;
-  s.num_frames = in.get<std::uint64_t>();
-  s.gt_begin = in.get_vector<int>();
-  s.gt_ignored = in.get_vector<char>();
-  s.trajectory_begin = in.get_vector<int>();
-  s.trajectory_rows = in.get_vector<int>();
-  s.tracker_begin = in.get_vector<int>();
-  s.tracker_track = in.get_vector<int>();
-  s.tracker_score = in.get_vector<double>();
-  s.tracker_forgivable = in.get_vector<char>();
-  s.pair_begin = in.get_vector<int>();
-  s.pairs = in.get_vector<SamotaPair>();
-  s.num_trajectories = in.get<int>();
-  s.num_tracks = in.get<int>();
-  return s;
+template <class S, class Field>
+void summary_fields(S& s, Field&& field) {
+  field(s.samota);
+  field(s.amota);
+  field(s.amotp);
+  field(s.best);
+  field(s.per_recall);
 }
+
+template <class M, class Field>
+void family_fields(M& m, Field&& field) {
+  field(m.hota);
+  field(m.clear);
+  field(m.identity);
+  field(m.count);
+}
+
+template <class T>
+constexpr bool is_vector = false;
+template <class T>
+constexpr bool is_vector<std::vector<T>> = true;
+
+// Writes one field: a plain value as its bytes, a vector as its length and elements.
+struct Put {
+  ByteWriter& out;
+  template <class T>
+  void operator()(const T& value) const {
+    if constexpr (is_vector<T>)
+      out.put_vector(value);
+    else
+      out.put(value);
+  }
+};
+
+struct Get {
+  ByteReader& in;
+  template <class T>
+  void operator()(T& value) const {
+    if constexpr (is_vector<T>)
+      value = in.get_vector<typename T::value_type>();
+    else
+      value = in.get<T>();
+  }
+};
 
 void put_samota(ByteWriter& out, const Samota& s) {
   out.put<std::uint64_t>(s.sequences.size());
-  for (const SamotaSequence& q : s.sequences) put_sequence(out, q);
-  out.put(s.summary.samota);
-  out.put(s.summary.amota);
-  out.put(s.summary.amotp);
-  out.put(s.summary.best);
-  out.put_vector(s.summary.per_recall);
+  for (const SamotaSequence& q : s.sequences) sequence_fields(q, Put{out});
+  summary_fields(s.summary, Put{out});
 }
 
 Samota get_samota(ByteReader& in) {
   Samota s;
-  const auto n = in.get<std::uint64_t>();
-  for (std::uint64_t i = 0; i < n; ++i) s.sequences.push_back(get_sequence(in));
-  s.summary.samota = in.get<double>();
-  s.summary.amota = in.get<double>();
-  s.summary.amotp = in.get<double>();
-  s.summary.best = in.get<SamotaValues>();
-  s.summary.per_recall = in.get_vector<SamotaValues>();
+  s.sequences.resize(in.get<std::uint64_t>());
+  for (SamotaSequence& q : s.sequences) sequence_fields(q, Get{in});
+  summary_fields(s.summary, Get{in});
   return s;
 }
 
@@ -82,10 +106,7 @@ Samota get_samota(ByteReader& in) {
 void put_metrics(ByteWriter& out, std::span<const ClassMetrics> metrics) {
   out.put<std::uint64_t>(metrics.size());
   for (const ClassMetrics& m : metrics) {
-    out.put(m.hota);
-    out.put(m.clear);
-    out.put(m.identity);
-    out.put(m.count);
+    family_fields(m, Put{out});
     out.put<char>(m.samota ? 1 : 0);
     if (m.samota) put_samota(out, *m.samota);
   }
@@ -94,10 +115,7 @@ void put_metrics(ByteWriter& out, std::span<const ClassMetrics> metrics) {
 std::vector<ClassMetrics> get_metrics(ByteReader& in) {
   std::vector<ClassMetrics> out(in.get<std::uint64_t>());
   for (ClassMetrics& m : out) {
-    m.hota = in.get<Hota>();
-    m.clear = in.get<Clear>();
-    m.identity = in.get<Identity>();
-    m.count = in.get<Count>();
+    family_fields(m, Get{in});
     if (in.get<char>()) m.samota = get_samota(in);
   }
   return out;
