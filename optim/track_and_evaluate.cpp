@@ -156,119 +156,150 @@ struct Job {
   WorkUnit unit;
 };
 
-// The rank of every shared run and every job. A job using a shared run's rows runs where they
-// are; the others go where the load is least, a unit costing its sequence's frames.
-std::pair<std::vector<int>, std::vector<int>> place(
-    std::span<const RunRequest> requests, const std::vector<SharedRun>& shared,
-    const std::vector<Job>& jobs, const std::map<SharedRunKey, std::size_t>& shared_of) {
+// Every unit of several requests as one batch, and the external trackers' shared runs.
+struct Batch {
+  std::span<const RunRequest> requests;
+  std::vector<std::vector<EvalSettings>> evaluations;  // of each request
+  std::vector<Job> jobs;
+  std::vector<std::size_t> first_job;  // of each request
+  std::vector<SharedRun> shared;
+  std::map<SharedRunKey, std::size_t> shared_of;
+
+  explicit Batch(std::span<const RunRequest> r) : requests(r), shared(shared_runs(r)) {
+    for (std::size_t i = 0; i < shared.size(); ++i)
+      shared_of[{shared[i].request, shared[i].configuration, shared[i].sequence}] = i;
+    for (std::size_t q = 0; q < requests.size(); ++q) {
+      evaluations.push_back(request_evaluations(requests[q]));
+      first_job.push_back(jobs.size());
+      for (const WorkUnit& u : work_units(requests[q])) jobs.push_back({q, u});
+    }
+  }
+  // The shared run whose rows job `i` evaluates, if any.
+  std::optional<std::size_t> shared_run_of(std::size_t i) const {
+    const auto it =
+        shared_of.find({jobs[i].request, jobs[i].unit.configuration, jobs[i].unit.sequence});
+    if (it == shared_of.end()) return std::nullopt;
+    return it->second;
+  }
+  std::size_t frames_of(std::size_t request, std::size_t sequence) const {
+    return requests[request].sequences[sequence].num_frames();
+  }
+};
+
+struct Placement {
+  std::vector<int> shared, jobs;  // the rank of each
+};
+
+// A job using a shared run's rows runs where they are; the others go where the load is least,
+// a unit costing its sequence's frames.
+Placement place(const Batch& b) {
   std::vector<double> costs;
   std::vector<std::size_t> free_jobs;
-  for (const SharedRun& r : shared)
-    costs.push_back(static_cast<double>(requests[r.request].sequences[r.sequence].num_frames() *
-                                        requests[r.request].classes.size()));
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    if (shared_of.count({jobs[i].request, jobs[i].unit.configuration, jobs[i].unit.sequence}))
-      continue;
-    free_jobs.push_back(i);
-    costs.push_back(static_cast<double>(
-        requests[jobs[i].request].sequences[jobs[i].unit.sequence].num_frames()));
-  }
+  for (const SharedRun& r : b.shared)
+    costs.push_back(static_cast<double>(b.frames_of(r.request, r.sequence) *
+                                        b.requests[r.request].classes.size()));
+  for (std::size_t i = 0; i < b.jobs.size(); ++i)
+    if (!b.shared_run_of(i)) {
+      free_jobs.push_back(i);
+      costs.push_back(static_cast<double>(b.frames_of(b.jobs[i].request, b.jobs[i].unit.sequence)));
+    }
   const std::vector<int> rank = assign_ranks(costs, Cluster::world().size());
-  std::vector<int> shared_rank(rank.begin(),
-                               rank.begin() + static_cast<std::ptrdiff_t>(shared.size()));
-  std::vector<int> job_rank(jobs.size());
+  Placement out{{rank.begin(), rank.begin() + static_cast<std::ptrdiff_t>(b.shared.size())},
+                std::vector<int>(b.jobs.size())};
   for (std::size_t k = 0; k < free_jobs.size(); ++k)
-    job_rank[free_jobs[k]] = rank[shared.size() + k];
-  for (std::size_t i = 0; i < jobs.size(); ++i)
-    if (const auto it =
-            shared_of.find({jobs[i].request, jobs[i].unit.configuration, jobs[i].unit.sequence});
-        it != shared_of.end())
-      job_rank[i] = shared_rank[it->second];
-  return {shared_rank, job_rank};
+    out.jobs[free_jobs[k]] = rank[b.shared.size() + k];
+  for (std::size_t i = 0; i < b.jobs.size(); ++i)
+    if (const auto s = b.shared_run_of(i)) out.jobs[i] = out.shared[*s];
+  return out;
+}
+
+// The shared runs, each on its rank: their rows stay there, beside the units using them.
+std::optional<std::vector<PerFrame<TrackedObject>>> run_shared(const Batch& b,
+                                                               const Placement& placement,
+                                                               const RunControl& control,
+                                                               const std::string& fingerprint) {
+  std::vector<PerFrame<TrackedObject>> rows(b.shared.size());
+  if (b.shared.empty()) return rows;
+  const SpreadResult outcomes = run_spread(
+      placement.shared,
+      [&](std::size_t i) {
+        const RunRequest& request = b.requests[b.shared[i].request];
+        try {
+          rows[i] = track_sequence(request.configurations[b.shared[i].configuration],
+                                   request.sequences[b.shared[i].sequence], request.source,
+                                   request.convention);
+        } catch (const ExternalTrackerFailure& e) {
+          return failure_bytes(e);
+        }
+        return std::string(1, kDone);
+      },
+      control, fingerprint);
+  throw_first_failure(outcomes.results);
+  if (!outcomes.complete) return std::nullopt;
+  return rows;
+}
+
+// Job `i` tracked (or its shared run's rows taken) and evaluated, as the bytes of its outcome.
+std::string run_job(const Batch& b, std::size_t i,
+                    const std::vector<PerFrame<TrackedObject>>& shared_rows) {
+  const RunRequest& request = b.requests[b.jobs[i].request];
+  const WorkUnit& u = b.jobs[i].unit;
+  const Sequence& sequence = request.sequences[u.sequence];
+  const std::vector<EvalSettings>& evaluations = b.evaluations[b.jobs[i].request];
+  ByteWriter out;
+  try {
+    const auto s = b.shared_run_of(i);
+    const std::vector<ClassMetrics> metrics =
+        s ? evaluate_class(sequence, shared_rows[*s], u.cls, evaluations)
+          : track_and_evaluate(request.configurations[u.configuration], sequence, request.source,
+                               u.cls, evaluations, request.convention);
+    out.put(kDone);
+    put_metrics(out, metrics);
+  } catch (const ExternalTrackerFailure& e) {
+    return failure_bytes(e);
+  }
+  return out.take();
+}
+
+// Every job's metrics, in job order, on every rank; nothing when stopped.
+std::optional<std::vector<std::vector<ClassMetrics>>> run_jobs(
+    const Batch& b, const Placement& placement,
+    const std::vector<PerFrame<TrackedObject>>& shared_rows, const RunControl& control,
+    const std::string& fingerprint) {
+  const SpreadResult outcomes = run_spread(
+      placement.jobs, [&](std::size_t i) { return run_job(b, i, shared_rows); }, control,
+      fingerprint);
+  throw_first_failure(outcomes.results);
+  if (!outcomes.complete) return std::nullopt;
+  std::vector<std::vector<ClassMetrics>> results;
+  results.reserve(outcomes.results.size());
+  for (const std::string& o : outcomes.results) {
+    ByteReader in(o);
+    in.get<char>();  // kDone: failures were thrown above
+    results.push_back(get_metrics(in));
+  }
+  return results;
 }
 
 }  // namespace
 
 std::optional<std::vector<RunResult>> run_requests(std::span<const RunRequest> requests,
                                                    const RunControl& control) {
+  const Batch batch(requests);
+  const Placement placement = place(batch);
   const std::string fingerprint = work_fingerprint(requests);
   RunControl quiet = control;
   quiet.progress = nullptr;
-  const std::vector<SharedRun> shared = shared_runs(requests);
-  std::map<SharedRunKey, std::size_t> shared_of;
-  for (std::size_t i = 0; i < shared.size(); ++i)
-    shared_of[{shared[i].request, shared[i].configuration, shared[i].sequence}] = i;
-
-  std::vector<std::vector<EvalSettings>> evaluations;
-  std::vector<Job> jobs;
-  std::vector<std::size_t> first_job;  // of each request
-  for (std::size_t r = 0; r < requests.size(); ++r) {
-    evaluations.push_back(request_evaluations(requests[r]));
-    first_job.push_back(jobs.size());
-    for (const WorkUnit& u : work_units(requests[r])) jobs.push_back({r, u});
-  }
-  const auto [shared_rank, job_rank] = place(requests, shared, jobs, shared_of);
-
-  // The rows of the shared runs stay on the rank that made them, beside the units using them.
-  std::vector<PerFrame<TrackedObject>> shared_rows(shared.size());
-  const SpreadResult shared_outcomes =
-      shared.empty()
-          ? SpreadResult{}
-          : run_spread(
-                shared_rank,
-                [&](std::size_t i) {
-                  const RunRequest& request = requests[shared[i].request];
-                  try {
-                    shared_rows[i] = track_sequence(request.configurations[shared[i].configuration],
-                                                    request.sequences[shared[i].sequence],
-                                                    request.source, request.convention);
-                  } catch (const ExternalTrackerFailure& e) {
-                    return failure_bytes(e);
-                  }
-                  return std::string(1, kDone);
-                },
-                quiet, fingerprint);
-  throw_first_failure(shared_outcomes.results);
-  if (!shared_outcomes.complete) return std::nullopt;
-
-  const SpreadResult outcomes = run_spread(
-      job_rank,
-      [&](std::size_t i) {
-        const RunRequest& request = requests[jobs[i].request];
-        const WorkUnit& u = jobs[i].unit;
-        const Sequence& sequence = request.sequences[u.sequence];
-        const auto it = shared_of.find({jobs[i].request, u.configuration, u.sequence});
-        ByteWriter out;
-        try {
-          const std::vector<ClassMetrics> metrics =
-              it != shared_of.end()
-                  ? evaluate_class(sequence, shared_rows[it->second], u.cls,
-                                   evaluations[jobs[i].request])
-                  : track_and_evaluate(request.configurations[u.configuration], sequence,
-                                       request.source, u.cls, evaluations[jobs[i].request],
-                                       request.convention);
-          out.put(kDone);
-          put_metrics(out, metrics);
-        } catch (const ExternalTrackerFailure& e) {
-          return failure_bytes(e);
-        }
-        return out.take();
-      },
-      control, fingerprint);
-  throw_first_failure(outcomes.results);
-  if (!outcomes.complete) return std::nullopt;
-  std::vector<std::vector<ClassMetrics>> results;
-  results.reserve(jobs.size());
-  for (const std::string& o : outcomes.results) {
-    ByteReader in(o);
-    in.get<char>();
-    results.push_back(get_metrics(in));
-  }
+  const auto shared_rows = run_shared(batch, placement, quiet, fingerprint);
+  if (!shared_rows) return std::nullopt;
+  auto results = run_jobs(batch, placement, *shared_rows, control, fingerprint);
+  if (!results) return std::nullopt;
   std::vector<RunResult> out;
   for (std::size_t r = 0; r < requests.size(); ++r) {
-    const std::size_t end = r + 1 < requests.size() ? first_job[r + 1] : jobs.size();
-    out.push_back(combine_request(requests[r], evaluations[r],
-                                  std::span(results).subspan(first_job[r], end - first_job[r])));
+    const std::size_t end = r + 1 < requests.size() ? batch.first_job[r + 1] : batch.jobs.size();
+    out.push_back(
+        combine_request(requests[r], batch.evaluations[r],
+                        std::span(*results).subspan(batch.first_job[r], end - batch.first_job[r])));
   }
   return out;
 }

@@ -18,7 +18,7 @@
 namespace motbench {
 
 // One unit of work as a plain value; indices refer to the run's configurations and sequences,
-// so units can be listed, serialised and spread over machines later.
+// so units can be listed, serialised and spread over the ranks of an MPI job.
 struct WorkUnit {
   std::size_t configuration = 0;
   std::size_t sequence = 0;
@@ -72,7 +72,9 @@ std::vector<WorkUnit> work_units(const RunRequest& request);
 using RunResult = std::vector<std::vector<Evaluation>>;
 std::optional<RunResult> run_configurations(const RunRequest& request, const RunControl& control);
 // Several requests as one batch of units on the runner (no idle tail between requests); one
-// RunResult per request, each identical to run_configurations of that request alone.
+// RunResult per request, each identical to run_configurations of that request alone. In an MPI
+// job (optim/distributed/cluster.hpp) every rank calls it alike: the units are spread over the
+// ranks and every rank returns the same result, bit for bit the single process's.
 std::optional<std::vector<RunResult>> run_requests(std::span<const RunRequest> requests,
                                                    const RunControl& control);
 
