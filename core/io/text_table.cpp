@@ -48,8 +48,11 @@ void discard_file_writes() {
 }
 
 void write_file_atomically(const std::string& path, std::string_view content) {
+  if (!writes_discarded) write_own_file_atomically(path, content);
+}
+
+void write_own_file_atomically(const std::string& path, std::string_view content) {
   namespace fs = std::filesystem;
-  if (writes_discarded) return;
   const fs::path target(path);
   if (target.has_parent_path()) fs::create_directories(target.parent_path());
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());

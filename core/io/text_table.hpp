@@ -22,6 +22,9 @@ void write_file_atomically(const std::string& path, std::string_view content);
 // From now on write_file_atomically writes nothing: this process is a rank of an MPI job other
 // than rank 0, which writes the job's files (optim/distributed/cluster.hpp).
 void discard_file_writes();
+// The same write for a file of this process's own, not an output of the job (an external
+// tracker's input in its private folder): written on every rank.
+void write_own_file_atomically(const std::string& path, std::string_view content);
 
 class TextTable {
  public:

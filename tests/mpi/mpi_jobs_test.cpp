@@ -67,10 +67,23 @@ std::string timeless_json(const fs::path& file) {
   return without_times(ordered_json::parse(read_whole_file(file))).dump(1);
 }
 
-std::string leaderboard(const fs::path& out, int threads) {
-  return "leaderboard --datasets synthetic --presets ab3dmot,castrack,simpletrack --split val "
-         "--threads " +
-         std::to_string(threads) + " --out " + out.string();
+// Presets and an external tracker (the test suite's program) that writes every class in one
+// run, whose rows the class units share: on the rank that ran it.
+std::string leaderboard(const fs::path& dir, const fs::path& out, int threads) {
+  return "leaderboard --datasets synthetic --presets ab3dmot,castrack,simpletrack," +
+         (dir / "external.json").string() + " --split val --threads " + std::to_string(threads) +
+         " --out " + out.string();
+}
+
+void write_external_tracker(const fs::path& file) {
+  const nlohmann::json definition = {
+      {"name", "fixture"},
+      {"command",
+       {test::external_tracker_exe(), "--config", "{config}", "--detections", "{detections}",
+        "--output", "{output}", "--frames", "{frames}", "--convention", "{convention}"}},
+      {"config",
+       {{"preset", "ab3dmot"}, {"params", "vod-smurf"}, {"layer", nlohmann::json::object()}}}};
+  std::ofstream(file) << definition.dump(2);
 }
 
 // Every class of synthetic radar, each a study with its SOBOL baseline: about 60 evaluations.
@@ -94,11 +107,12 @@ void expect_same_study(const fs::path& reference, const fs::path& other) {
 
 TEST_F(MpiJobs, LeaderboardFilesAreTheSameOnOneTwoAndThreeRanks) {
   const fs::path dir = test::fresh_dir("mpi_leaderboard");
-  const auto single = run_motbench(leaderboard(dir / "single", 2));
+  write_external_tracker(dir / "external.json");
+  const auto single = run_motbench(leaderboard(dir, dir / "single", 2));
   ASSERT_EQ(single.exit_code, 0) << single.err;
   for (int ranks : {2, 3}) {
     const fs::path out = dir / ("ranks" + std::to_string(ranks));
-    const auto r = run_motbench(leaderboard(out, 1), mpirun(ranks));
+    const auto r = run_motbench(leaderboard(dir, out, 1), mpirun(ranks));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     for (const char* file : {"leaderboard.json", "leaderboard.csv", "leaderboard.md"})
       EXPECT_EQ(read_whole_file(dir / "single" / file), read_whole_file(out / file))
