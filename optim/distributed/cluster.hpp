@@ -54,9 +54,6 @@ class ClusterSession {
   // `code`. A rank other than 0 waits a moment first: when every rank met the same error, rank
   // 0's report ends the job and the user reads one line, not one per rank.
   [[noreturn]] void abort_job(int code, const std::string& line) const;
-
- private:
-  int saved_stderr_ = -1;  // ranks other than 0: the real standard error, for abort_job
 };
 
 // An error every rank throws at the same point, after the ranks agreed on it: rank 0 reports it,

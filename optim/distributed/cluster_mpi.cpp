@@ -24,6 +24,7 @@ namespace {
 
 Cluster the_world;
 bool mpi_started = false;
+int saved_stderr = -1;  // ranks other than 0: the real standard error, for abort_job
 
 // MOTBENCH_MPI_STATS=1: rank 0 prints what its collective calls cost when the job ends (the
 // README's scaling numbers come from it).
@@ -135,7 +136,7 @@ ClusterSession::ClusterSession(int& argc, char**& argv) {
   if (the_world.rank_ == 0) return;
   std::fflush(stdout);
   std::fflush(stderr);
-  saved_stderr_ = ::dup(STDERR_FILENO);
+  saved_stderr = ::dup(STDERR_FILENO);
   const int null = ::open("/dev/null", O_WRONLY);
   ::dup2(null, STDOUT_FILENO);
   ::dup2(null, STDERR_FILENO);
@@ -151,11 +152,11 @@ ClusterSession::~ClusterSession() {
 
 void ClusterSession::abort_job(int code, const std::string& line) const {
   std::string text = line + "\n";
-  if (saved_stderr_ >= 0) {
+  if (saved_stderr >= 0) {
     std::this_thread::sleep_for(std::chrono::seconds(2));
     text = "(rank " + std::to_string(the_world.rank_) + " of " + std::to_string(the_world.size_) +
            ") " + text;
-    [[maybe_unused]] const auto written = ::write(saved_stderr_, text.data(), text.size());
+    [[maybe_unused]] const auto written = ::write(saved_stderr, text.data(), text.size());
   } else {
     std::fputs(text.c_str(), stderr);
     std::fflush(stderr);
