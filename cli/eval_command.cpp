@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/evaluation_options.hpp"
+#include "cli/option_lists.hpp"
 #include "cli/terminal.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/eval/metric_registry.hpp"
@@ -36,22 +37,6 @@ struct EvalOptions {
   std::string metrics;
 };
 
-std::vector<Category> parse_classes(const std::string& list) {
-  std::vector<Category> out;
-  std::size_t start = 0;
-  while (start <= list.size()) {
-    const std::size_t end = std::min(list.find(',', start), list.size());
-    const std::string name = list.substr(start, end - start);
-    const std::optional<Category> c = parse_tracked_category(name);
-    if (!c)
-      throw UsageError(
-          fmt::format("--classes: unknown class '{}' (car, pedestrian, cyclist)", name));
-    out.push_back(*c);
-    start = end + 1;
-  }
-  return out;
-}
-
 // Ground truth folder, sequences and default protocol of `--dataset NAME|DIR --split S`; returns
 // the convention its files are written in (a folder `simulate --from vod` wrote is in the KITTI
 // camera frame with KITTI type names, though evaluated under the vod protocol's rules).
@@ -77,7 +62,7 @@ FileConvention resolve_dataset(const EvalOptions& o, EvalInputs& in, std::string
 
 EvalSettings settings_of(const EvalOptions& o, const std::string& protocol_name) {
   EvalSettings s = evaluation_settings(o.evaluation, protocol_name);
-  if (!o.classes.empty()) s.classes = parse_classes(o.classes);
+  if (!o.classes.empty()) s.classes = class_list(o.classes, "--classes");
   if (!o.metrics.empty()) s.metrics = parse_metric_list(o.metrics, "--metrics");
   return s;
 }

@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/evaluation_options.hpp"
+#include "cli/option_lists.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/eval/tracking_file_evaluation.hpp"
 #include "core/io/input_error.hpp"
@@ -36,32 +37,11 @@ struct ShowOptions {
   EvaluationOptions evaluation;
 };
 
-std::string default_source(const Dataset& dataset) {
-  for (const std::string& s : dataset.detection_sources())
-    if (s != "labels") return s;
-  return "labels";
-}
-
 // The folder holding the dataset's files, where a radar/SEQ.json may be; none for synthetic.
 std::optional<fs::path> dataset_root(const ShowOptions& o, const std::string& data_root) {
   if (o.dataset == "synthetic") return std::nullopt;
   if (o.dataset == "kitti" || o.dataset == "vod") return fs::path(data_root) / o.dataset;
   return fs::path(o.dataset);
-}
-
-std::vector<Category> parse_classes(const std::string& list) {
-  std::vector<Category> out;
-  std::size_t start = 0;
-  while (start <= list.size()) {
-    const std::size_t end = std::min(list.find(',', start), list.size());
-    const std::string name = list.substr(start, end - start);
-    const std::optional<Category> c = parse_tracked_category(name);
-    if (!c)
-      throw UsageError(fmt::format("--class: unknown class '{}' (car, pedestrian, cyclist)", name));
-    out.push_back(*c);
-    start = end + 1;
-  }
-  return out;
 }
 
 // The tracker's rows of the sequence: read from DIR/SEQ.txt in the dataset's convention (boxes
@@ -119,7 +99,7 @@ void run(const ShowOptions& o) {
   SequenceViewPage page;
   page.settings = evaluation_settings(o.evaluation, dataset->protocol());
   page.settings.protocol.convention = dataset->convention();
-  if (!o.classes.empty()) page.settings.classes = parse_classes(o.classes);
+  if (!o.classes.empty()) page.settings.classes = class_list(o.classes, "--class");
   page.title = fmt::format("{} {} {}", o.dataset, source, o.sequence);
   page.command = command_line(o, source);
   page.sequence = &seq;

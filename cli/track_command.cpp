@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/option_lists.hpp"
 #include "cli/terminal.hpp"
 #include "core/data/tracking_results_file.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
@@ -46,12 +47,6 @@ void list_presets() {
     fmt::print("{:<14}{}\n{:<14}params: {}\n", name, json.value("description", ""), "",
                with.empty() ? std::string("none") : fmt::format("{}", fmt::join(with, ", ")));
   }
-}
-
-std::string default_source(const Dataset& dataset) {
-  for (const std::string& s : dataset.detection_sources())
-    if (s != "labels") return s;
-  return "labels";
 }
 
 void run(const TrackOptions& o) {
