@@ -151,6 +151,16 @@ void check_unique(const std::vector<int>& ids, std::vector<int>& sorted, std::st
                      fmt::format("{} id {} occurs more than once in one frame", side, *dup));
 }
 
+// Each candidate object's index in its frame (KeptObjects), taken before round_boxes points the
+// candidates at copies.
+void record_sources(const SequenceView& seq, std::size_t t, FrameBuffers& buf) {
+  buf.gt_index.clear(), buf.track_index.clear();
+  for (const GroundTruthObject* g : buf.gt)
+    buf.gt_index.push_back(static_cast<int>(g - seq.ground_truth[t].data()));
+  for (const TrackedObject* o : buf.tracks)
+    buf.track_index.push_back(static_cast<int>(o - seq.tracks[t].data()));
+}
+
 }  // namespace
 
 ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSettings& s,
@@ -165,25 +175,20 @@ ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSe
   if (kept) kept->gt.assign(num_frames, {}), kept->tracker.assign(num_frames, {});
   for (std::size_t t = 0; t < num_frames; ++t) {
     buf.gt.clear(), buf.regions.clear(), buf.tracks.clear(), buf.gt_is_distractor.clear();
-    buf.gt_index.clear(), buf.track_index.clear();
     if (t < seq.ground_truth.size())
-      for (std::size_t k = 0; k < seq.ground_truth[t].size(); ++k) {
-        const GroundTruthObject& g = seq.ground_truth[t][k];
+      for (const GroundTruthObject& g : seq.ground_truth[t]) {
         if (g.category == Category::DontCare) {
           buf.regions.push_back(&g);
         } else if (g.track_id >= 0 &&
                    (g.category == cls || is_distractor(g.category, distractors))) {
           buf.gt.push_back(&g);
           buf.gt_is_distractor.push_back(g.category != cls);
-          if (kept) buf.gt_index.push_back(static_cast<int>(k));
         }
       }
     if (t < seq.tracks.size())
-      for (std::size_t k = 0; k < seq.tracks[t].size(); ++k)
-        if (seq.tracks[t][k].track_id >= 0 && seq.tracks[t][k].category == cls) {
-          buf.tracks.push_back(&seq.tracks[t][k]);
-          if (kept) buf.track_index.push_back(static_cast<int>(k));
-        }
+      for (const TrackedObject& o : seq.tracks[t])
+        if (o.track_id >= 0 && o.category == cls) buf.tracks.push_back(&o);
+    if (kept) record_sources(seq, t, buf);
     if (s.protocol.camera_frame_decimals) round_boxes(buf, *s.protocol.camera_frame_decimals);
     fill_similarity(s.similarity, buf.gt, buf.tracks, buf.sim);
     mark_removed_tracks(buf, s);

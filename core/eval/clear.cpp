@@ -98,15 +98,15 @@ const std::vector<ClearMatch>& ClearMatcher::match(std::size_t t) {
       const double score = sim(i, j) < threshold_ - kEps ? 0.0 : 1000 * continues + sim(i, j);
       cost_(i, j) = -score;
     }
+  // Each gt row is matched once: its memory is updated as its match is found.
+  std::fill(previous_frame_tracker_.begin(), previous_frame_tracker_.end(), kNone);
   for (const AssignedPair& m : solver_.solve_nonzero(cost_)) {
     if (!(-cost_(m.row, m.col) > 0 + kEps)) continue;
-    const int last = last_tracker_[gids[m.row]];
-    matches_.push_back({m.row, m.col, sim(m.row, m.col), last != kNone && last != tids[m.col]});
-  }
-  std::fill(previous_frame_tracker_.begin(), previous_frame_tracker_.end(), kNone);
-  for (const ClearMatch& m : matches_) {
-    last_tracker_[gids[m.gt]] = tids[m.tracker];
-    previous_frame_tracker_[gids[m.gt]] = tids[m.tracker];
+    int& last = last_tracker_[gids[m.row]];
+    const int tracker = tids[m.col];
+    matches_.push_back({m.row, m.col, sim(m.row, m.col), last != kNone && last != tracker});
+    last = tracker;
+    previous_frame_tracker_[gids[m.row]] = tracker;
   }
   return matches_;
 }
@@ -127,9 +127,10 @@ Clear evaluate_clear(const ClassSequenceData& data, double threshold) {
   }
   const int ng = data.num_gt_ids;
   std::vector<double> gt_count(ng, 0), gt_matched(ng, 0), gt_frag(ng, 0);
-  // Whether a gt id was matched in the previous frame that had both sides (a fragment starts
-  // when it is matched again).
-  std::vector<char> tracked_before(ng, 0), tracked_now(ng, 0);
+  // A fragment starts when a gt id is matched and was not in the previous frame that had both
+  // sides (TrackEval skips the others): the number of that frame, counted, at its last match.
+  std::vector<long> matched_at(ng, -2);
+  long both_sides = 0;
   ClearMatcher matcher(data, threshold);
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
     const auto& gids = data.gt_ids[t];
@@ -149,13 +150,11 @@ Clear evaluate_clear(const ClassSequenceData& data, double threshold) {
       const int g = gids[m.gt];
       if (m.id_switch) r.idsw += 1;
       gt_matched[g] += 1;
-      tracked_now[g] = 1;
+      if (matched_at[g] != both_sides - 1) gt_frag[g] += 1;
+      matched_at[g] = both_sides;
       sim_sum += m.similarity;
     }
-    for (int g = 0; g < ng; ++g)
-      if (tracked_now[g] && !tracked_before[g]) gt_frag[g] += 1;
-    tracked_before.swap(tracked_now);
-    std::fill(tracked_now.begin(), tracked_now.end(), 0);
+    ++both_sides;
     const double n = static_cast<double>(matches.size());
     r.tp += n;
     r.fn += static_cast<double>(gids.size()) - n;
