@@ -92,7 +92,7 @@ std::string_view sequence_view_script() {
   var home = [-R[3], -R[1], R[3] - R[2], R[1] - R[0]], vb = home.slice();
   // Markers and labels scale with the area shown (metres), so they read alike on a 25 m radar
   // clip and an 80 m lidar sequence.
-  var FAR = Math.max(-R[0], R[1], -R[2], R[3]), U = Math.min(2, Math.max(0.4, FAR / 50));
+  var FAR = Math.max(-R[0], R[1], -R[2], R[3]), U = Math.min(1.5, Math.max(0.4, FAR / 70));
   var cur = 0, timer = null, panels = [];
   var slider = document.getElementById('slider'), label = document.getElementById('frame-label');
   var playButton = document.getElementById('play');
