@@ -116,18 +116,40 @@ const std::vector<T>& frame_or_empty(const PerFrame<T>& frames, std::size_t t) {
   return t < frames.size() ? frames[t] : none;
 }
 
+// Tracker k's part of a frame: {"t": its boxes, "v": the gt verdicts, "m": the gt's matches}.
+void append_tracker(std::string& s, const SequenceViewPage& p, std::size_t k, std::size_t t,
+                    const FrameVerdicts& v) {
+  s += k ? ",{\"t\":[" : "{\"t\":[";
+  IntList boxes(s);
+  const auto& tracks = frame_or_empty(p.trackers[k].tracks, t);
+  for (std::size_t j = 0; j < tracks.size(); ++j) {
+    const TrackedObject& o = tracks[j];
+    if (!drawn(p.settings, o.category)) continue;
+    boxes.add_box(o.box), boxes.add(o.track_id), boxes.add(class_index(p.settings, o.category));
+    boxes.add(static_cast<long>(v.tracks[j]));
+  }
+  const auto& gt = frame_or_empty(p.sequence->ground_truth, t);
+  s += "],\"v\":[";
+  IntList verdicts(s);
+  for (std::size_t i = 0; i < gt.size(); ++i)
+    if (gt[i].category != Category::DontCare) verdicts.add(static_cast<long>(v.gt[i]));
+  s += "],\"m\":[";
+  IntList matches(s);
+  for (std::size_t i = 0; i < gt.size(); ++i)
+    if (gt[i].category != Category::DontCare) matches.add(v.gt_matched_track[i]);
+  s += "]}";
+}
+
 // One frame's JSON object: "g" ground truth (x y l w yaw id class), "d" detections (x y l w yaw
-// class opacity%), "k" per tracker {"t": boxes (x y l w yaw id class verdict), "v": the gt
-// verdicts, "m": the gt's matched track ids}, "r" radar points (x y radial velocity in cm/s).
+// class opacity%), "k" per tracker (append_tracker), "r" radar points (x y, radial velocity in
+// cm/s).
 void append_frame(std::string& s, const SequenceViewPage& p, std::size_t t, const ScoreSpan& span,
                   const std::vector<std::vector<FrameVerdicts>>& verdicts) {
-  const auto& gt = frame_or_empty(p.sequence->ground_truth, t);
   s += "{\"g\":[";
   IntList g(s);
-  for (const GroundTruthObject& o : gt) {
-    if (o.category == Category::DontCare) continue;
-    g.add_box(o.box), g.add(o.track_id), g.add(class_index(p.settings, o.category));
-  }
+  for (const GroundTruthObject& o : frame_or_empty(p.sequence->ground_truth, t))
+    if (o.category != Category::DontCare)
+      g.add_box(o.box), g.add(o.track_id), g.add(class_index(p.settings, o.category));
   s += "],\"d\":[";
   IntList d(s);
   if (const PerFrame<Detection>* dets = detections_of(p))
@@ -135,27 +157,7 @@ void append_frame(std::string& s, const SequenceViewPage& p, std::size_t t, cons
       if (drawn(p.settings, o.category))
         d.add_box(o.box), d.add(class_index(p.settings, o.category)), d.add(span.percent(o.score));
   s += "],\"k\":[";
-  for (std::size_t k = 0; k < p.trackers.size(); ++k) {
-    const FrameVerdicts& v = verdicts[k][t];
-    s += k ? ",{\"t\":[" : "{\"t\":[";
-    IntList boxes(s);
-    const auto& tracks = frame_or_empty(p.trackers[k].tracks, t);
-    for (std::size_t j = 0; j < tracks.size(); ++j) {
-      const TrackedObject& o = tracks[j];
-      if (!drawn(p.settings, o.category)) continue;
-      boxes.add_box(o.box), boxes.add(o.track_id), boxes.add(class_index(p.settings, o.category));
-      boxes.add(static_cast<long>(v.tracks[j]));
-    }
-    s += "],\"v\":[";
-    IntList gv(s);
-    for (std::size_t i = 0; i < gt.size(); ++i)
-      if (gt[i].category != Category::DontCare) gv.add(static_cast<long>(v.gt[i]));
-    s += "],\"m\":[";
-    IntList gm(s);
-    for (std::size_t i = 0; i < gt.size(); ++i)
-      if (gt[i].category != Category::DontCare) gm.add(v.gt_matched_track[i]);
-    s += "]}";
-  }
+  for (std::size_t k = 0; k < p.trackers.size(); ++k) append_tracker(s, p, k, t, verdicts[k][t]);
   s += "]";
   if (!p.radar.empty()) {
     s += ",\"r\":[";
