@@ -84,6 +84,7 @@ Loaded load(const std::string& chromium, const fs::path& page, const std::string
   run({"--screenshot=" + base.string() + ".png", "--window-size=1600,1000", "--hide-scrollbars"},
       base.string() + ".screenshot.out", base.string() + ".screenshot.log");
   EXPECT_TRUE(fs::exists(base.string() + ".png"));
+  fs::remove_all(base.string() + ".profile");  // Chromium's profile: megabytes, of no use after
   return {read_file(base.string() + ".dom.html"),
           read_file(base.string() + ".log") + read_file(base.string() + ".screenshot.log")};
 }
