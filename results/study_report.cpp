@@ -20,7 +20,7 @@ std::string page_head(const std::string& title) {
          "</title>\n<style>\nbody{font-family:sans-serif;margin:2em;max-width:1200px}"
          "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px "
          "8px;text-align:right}td:first-child,th:first-child{text-align:left}"
-         ".plots{display:flex;flex-wrap:wrap;gap:8px}pre{background:#f4f4f4;padding:1em}\n"
+         ".plots{display:flex;flex-wrap:wrap;gap:8px}td.text{text-align:left}\n"
          "</style>\n</head>\n<body>\n<h1>" +
          xml_escape(title) + "</h1>\n";
 }
@@ -133,13 +133,14 @@ std::string combinations_table(const nlohmann::ordered_json& combinations,
         components += (components.empty() ? "" : ", ") + stage + ": " +
                       (value.is_string() ? value.get<std::string>() : value.dump());
     const nlohmann::ordered_json train = c.value("train", nlohmann::ordered_json::object());
-    s +=
-        fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                    ++rank, xml_escape(c.value("candidate", "")), xml_escape(components),
-                    train.contains(metric) && train[metric].is_number()
-                        ? fmt::format("{:.4f}", train[metric].get<double>())
-                        : std::string(),
-                    c.value("evaluations", 0), c.value("rung", 0));
+    s += fmt::format(
+        "<tr><td>{}</td><td class=\"text\">{}</td><td class=\"text\">{}</td><td>{}</td><td>{}</td>"
+        "<td>{}</td></tr>\n",
+        ++rank, xml_escape(c.value("candidate", "")), xml_escape(components),
+        train.contains(metric) && train[metric].is_number()
+            ? fmt::format("{:.4f}", train[metric].get<double>())
+            : std::string(),
+        c.value("evaluations", 0), c.value("rung", 0));
   }
   return s + "</table>\n";
 }
@@ -163,15 +164,17 @@ std::string pipeline_report_html(const nlohmann::ordered_json& study) {
     s += "<h2 id=\"class-" + xml_escape(cls) + "\">" + xml_escape(cls) + "</h2>\n";
     const nlohmann::ordered_json combinations =
         c.value("combinations", nlohmann::ordered_json::array());
-    BarChart bars{"Training " + metric + " of the combinations tried, best first — " + cls,
-                  metric,
-                  {},
-                  {{"train", {}}},
-                  1.0};
+    BarChart bars{
+        "Training " + metric + " of the best 20 combinations (# as in the table) — " + cls,
+        metric,
+        {},
+        {{"train", {}}},
+        1.0};
     for (const nlohmann::ordered_json& k : combinations) {
       if (bars.categories.size() == 20) break;
       const nlohmann::ordered_json train = k.value("train", nlohmann::ordered_json::object());
-      bars.categories.push_back(k.value("candidate", ""));
+      // Ranks, not the long candidate names, fit under the bars; the table names them.
+      bars.categories.push_back(fmt::format("#{}", bars.categories.size() + 1));
       bars.series[0].values.push_back(
           train.contains(metric) && train[metric].is_number() ? train[metric].get<double>() : NAN);
     }
