@@ -40,6 +40,11 @@ inline std::vector<Category> class_list(const std::string& text, const std::stri
   return out;
 }
 
+// The help of --dataset, for the commands that take a synthetic dataset as well as files.
+inline constexpr const char* kDatasetHelp =
+    "kitti, vod (real data, $MOTBENCH_DATA or ../shared/data), synthetic (built in; the default) "
+    "or a folder in KITTI layout";
+
 // --detections when not given: the dataset's first source that is not its labels.
 inline std::string default_source(const Dataset& dataset) {
   for (const std::string& s : dataset.detection_sources())

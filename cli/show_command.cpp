@@ -143,9 +143,7 @@ void add_show_command(CLI::App& app) {
       "--compare-preset, two trackers side by side on the same view.\n"
       "Example: motbench show --dataset kitti --detections pointrcnn --sequence 0001 "
       "--preset ab3dmot --params kitti-pointrcnn --compare-preset castrack --class car");
-  cmd->add_option("--dataset", o->dataset,
-                  "kitti, vod (real data, $MOTBENCH_DATA or ../shared/data), synthetic (built in; "
-                  "the default) or a folder in KITTI layout");
+  cmd->add_option("--dataset", o->dataset, kDatasetHelp);
   cmd->add_option("--data", o->data,
                   "Folder holding kitti/ and vod/ (default: $MOTBENCH_DATA or ../shared/data)");
   cmd->add_option("--detections", o->detections,

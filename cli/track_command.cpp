@@ -150,9 +150,7 @@ void add_track_command(CLI::App& app) {
       "Configuration errors name the JSON path and exit 2.\n"
       "Example: motbench track --dataset kitti --detections pointrcnn --preset ab3dmot "
       "--params kitti-pointrcnn --split val --out out/ab3dmot");
-  cmd->add_option("--dataset", opts->dataset,
-                  "kitti, vod (real data, $MOTBENCH_DATA or ../shared/data), synthetic (built in; "
-                  "the default) or a folder in KITTI layout");
+  cmd->add_option("--dataset", opts->dataset, kDatasetHelp);
   cmd->add_option("--detections", opts->detections,
                   "Detection source (kitti: pointrcnn; vod: smurf; synthetic: radar, lidar; any: "
                   "labels, results:DIR). Default: the dataset's first source");
