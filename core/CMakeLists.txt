@@ -9,8 +9,10 @@ motbench_library(core_filters DIR filters motbench::core_geometry Eigen3::Eigen)
 motbench_library(core_assign DIR assign Eigen3::Eigen)
 motbench_library(core_eval DIR eval motbench::core_data motbench::core_assign TBB::tbb)
 motbench_library(core_sim DIR sim motbench::core_data)
-# The catalogue of datasets by name (kitti, vod, synthetic, a folder): above data and sim.
-motbench_library(core_datasets DIR datasets motbench::core_data motbench::core_sim)
+# The catalogue of datasets by name (kitti, vod, synthetic, a folder) and their profiles: above
+# data, sim and eval (a profile names its evaluations).
+motbench_library(core_datasets DIR datasets motbench::core_data motbench::core_sim
+  motbench::core_eval)
 add_library(motbench_core INTERFACE)
 target_link_libraries(motbench_core INTERFACE motbench::core_io motbench::core_geometry
   motbench::core_data motbench::core_filters motbench::core_assign motbench::core_eval

@@ -6,26 +6,6 @@
 
 namespace motbench {
 
-std::string_view category_name(Category c) {
-  switch (c) {
-    case Category::Car:
-      return "car";
-    case Category::Pedestrian:
-      return "pedestrian";
-    case Category::Cyclist:
-      return "cyclist";
-    case Category::Van:
-      return "van";
-    case Category::PersonSitting:
-      return "person_sitting";
-    case Category::DontCare:
-      return "dontcare";
-    case Category::Other:
-      return "other";
-  }
-  return "other";
-}
-
 std::string_view kitti_type_name(Category c) {
   switch (c) {
     case Category::Car:
@@ -56,18 +36,13 @@ bool equals_lower_case(std::string_view lower, std::string_view name) {
   });
 }
 
-struct NamedCategory {
-  std::string_view name;  // lower case
-  Category category;
-};
-
-std::optional<Category> look_up(std::span<const NamedCategory> table, std::string_view name) {
+std::optional<Category> look_up(std::span<const TypeMapping> table, std::string_view name) {
   for (const auto& entry : table)
-    if (equals_lower_case(entry.name, name)) return entry.category;
+    if (equals_lower_case(entry.type, name)) return entry.category;
   return std::nullopt;
 }
 
-constexpr NamedCategory kKittiTypes[] = {
+constexpr TypeMapping kKittiTypes[] = {
     {"car", Category::Car},
     {"van", Category::Van},
     {"truck", Category::Other},
@@ -84,30 +59,45 @@ constexpr NamedCategory kKittiTypes[] = {
 // `cyclist` box (the cyclist box holds bicycle and rider), and 4D_Radar_MOT's evaluation keeps
 // rider as a class of its own that is never evaluated; counting it as a cyclist would double
 // every cyclist.
-constexpr NamedCategory kVodTypes[] = {{"car", Category::Car},
-                                       {"pedestrian", Category::Pedestrian},
-                                       {"cyclist", Category::Cyclist},
-                                       {"dontcare", Category::DontCare},
-                                       {"rider", Category::Other},
-                                       {"bicycle", Category::Other},
-                                       {"bicycle_rack", Category::Other},
-                                       {"human_depiction", Category::Other},
-                                       {"moped_scooter", Category::Other},
-                                       {"motor", Category::Other},
-                                       {"truck", Category::Other},
-                                       {"ride_other", Category::Other},
-                                       {"vehicle_other", Category::Other},
-                                       {"ride_uncertain", Category::Other}};
+constexpr TypeMapping kVodTypes[] = {{"car", Category::Car},
+                                     {"pedestrian", Category::Pedestrian},
+                                     {"cyclist", Category::Cyclist},
+                                     {"dontcare", Category::DontCare},
+                                     {"rider", Category::Other},
+                                     {"bicycle", Category::Other},
+                                     {"bicycle_rack", Category::Other},
+                                     {"human_depiction", Category::Other},
+                                     {"moped_scooter", Category::Other},
+                                     {"motor", Category::Other},
+                                     {"truck", Category::Other},
+                                     {"ride_other", Category::Other},
+                                     {"vehicle_other", Category::Other},
+                                     {"ride_uncertain", Category::Other}};
 
-constexpr NamedCategory kCategoryNames[] = {{"car", Category::Car},
-                                            {"pedestrian", Category::Pedestrian},
-                                            {"cyclist", Category::Cyclist},
-                                            {"van", Category::Van},
-                                            {"person_sitting", Category::PersonSitting},
-                                            {"dontcare", Category::DontCare},
-                                            {"other", Category::Other}};
+// category_name's table, in enum order.
+constexpr TypeMapping kCategoryNames[] = {{"car", Category::Car},
+                                          {"pedestrian", Category::Pedestrian},
+                                          {"cyclist", Category::Cyclist},
+                                          {"van", Category::Van},
+                                          {"person_sitting", Category::PersonSitting},
+                                          {"dontcare", Category::DontCare},
+                                          {"other", Category::Other}};
 
 }  // namespace
+
+std::string_view category_name(Category c) {
+  for (const TypeMapping& entry : kCategoryNames)
+    if (entry.category == c) return entry.type;
+  return "other";
+}
+
+std::span<const TypeMapping> kitti_type_mapping() {
+  return kKittiTypes;
+}
+
+std::span<const TypeMapping> vod_type_mapping() {
+  return kVodTypes;
+}
 
 std::optional<Category> parse_tracked_category(std::string_view name) {
   const auto c = parse_category(name);

@@ -4,6 +4,7 @@
 // DontCare marks ignore regions; everything else is Other.
 
 #include <optional>
+#include <span>
 #include <string_view>
 
 namespace motbench {
@@ -34,6 +35,16 @@ std::optional<Category> parse_category(std::string_view name);
 // write it, Cyclist, Tram, Misc, DontCare; any case); Truck, Tram and Misc are Other. Nothing when
 // the name is not a KITTI type.
 std::optional<Category> parse_kitti_type(std::string_view type);
+
+// One row of a dataset's class mapping: a type name as its label files write it (lower case;
+// matched in any case) and the category it stands for.
+struct TypeMapping {
+  std::string_view type;
+  Category category;
+};
+// The mappings parse_kitti_type and parse_vod_type apply, row by row.
+std::span<const TypeMapping> kitti_type_mapping();
+std::span<const TypeMapping> vod_type_mapping();
 
 // A View-of-Delft type: car, pedestrian, cyclist and dontcare map to themselves; rider (the
 // person on a bicycle, already inside its `cyclist` box), bicycle (without rider, mostly

@@ -27,7 +27,7 @@ namespace {
 }
 
 std::unique_ptr<Dataset> open_real(const std::string& name, const std::string& data_root,
-                                   FileConvention convention, const char* protocol) {
+                                   const DatasetProfile& profile) {
   const fs::path dir = fs::path(data_root) / name;
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
@@ -36,7 +36,7 @@ std::unique_ptr<Dataset> open_real(const std::string& name, const std::string& d
                     "--data to the folder holding kitti/ and vod/)",
                     name, dir.string()));
   return std::make_unique<KittiLayoutDataset>(
-      KittiLayout{name, dir.string(), convention, protocol});
+      KittiLayout{name, dir.string(), profile.convention, profile.protocol});
 }
 
 }  // namespace
@@ -59,11 +59,14 @@ bool synthetic_dataset_available() {
   return MOTBENCH_HAS_SYNTHETIC;
 }
 
+bool is_data_root_dataset(const std::string& name) {
+  return name == "kitti" || name == "vod";
+}
+
 std::unique_ptr<Dataset> open_dataset(const std::string& name_or_dir,
                                       const std::string& data_root) {
-  if (name_or_dir == "kitti")
-    return open_real("kitti", data_root, FileConvention::KittiCamera, "kitti");
-  if (name_or_dir == "vod") return open_real("vod", data_root, FileConvention::VodRadar, "vod");
+  if (name_or_dir == "kitti") return open_real("kitti", data_root, kitti_profile());
+  if (name_or_dir == "vod") return open_real("vod", data_root, vod_profile());
   if (name_or_dir == "synthetic") {
 #if MOTBENCH_HAS_SYNTHETIC
     return make_synthetic_dataset();
@@ -81,6 +84,18 @@ std::unique_ptr<Dataset> open_dataset(const std::string& name_or_dir,
   std::string name = dir.filename().string();
   if (name.empty()) name = dir.parent_path().filename().string();
   return std::make_unique<KittiLayoutDataset>(detect_kitti_layout(dir.string(), name));
+}
+
+DatasetProfile dataset_profile(const std::string& name_or_dir, const Dataset& dataset) {
+  if (name_or_dir == "kitti") return kitti_profile();
+  if (name_or_dir == "vod") return vod_profile();
+  if (name_or_dir == "synthetic") return synthetic_profile();
+  const fs::path file = fs::path(name_or_dir) / "dataset.json";
+  std::error_code ec;
+  std::optional<std::vector<SourceProfile>> declared;
+  if (fs::is_regular_file(file, ec)) declared = read_folder_profile_file(file.string());
+  return folder_profile(name_or_dir, dataset.protocol(), dataset.convention(),
+                        dataset.detection_sources(), declared);
 }
 
 }  // namespace motbench

@@ -1,12 +1,14 @@
 #pragma once
 // DatasetCatalogue: datasets by the short names every command uses — `kitti` and `vod` (real
-// data under the data root), `synthetic` (built in, no files) — or by a folder in KITTI layout.
+// data under the data root), `synthetic` (built in, no files) — or by a folder in KITTI layout,
+// and the profile of each (dataset_profile.hpp).
 
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/data/dataset.hpp"
+#include "core/datasets/dataset_profile.hpp"
 
 namespace motbench {
 
@@ -26,5 +28,14 @@ bool synthetic_dataset_available();
 // frames_info.json). Throws InputError (field "dataset") for an unknown name, absent data, or
 // a folder that is not a dataset.
 std::unique_ptr<Dataset> open_dataset(const std::string& name_or_dir, const std::string& data_root);
+
+// Whether `name` is a real dataset under the data root (kitti, vod), which a run may skip when
+// its data is absent; a folder the user names must exist.
+bool is_data_root_dataset(const std::string& name);
+
+// The profile of the dataset `open_dataset(name_or_dir, ...)` opened: built in for kitti, vod and
+// synthetic; a folder's from its dataset.json when it has one (folder_profile). Throws
+// InputError for a bad dataset.json.
+DatasetProfile dataset_profile(const std::string& name_or_dir, const Dataset& dataset);
 
 }  // namespace motbench

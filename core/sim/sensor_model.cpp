@@ -339,6 +339,14 @@ std::vector<std::string> sensor_model_preset_names() {
   return {"radar", "lidar", "perfect"};
 }
 
+ScoreUnits score_units_of(const SensorModel& model) {
+  if (model.score_units != ScoreUnits::Unknown) return model.score_units;
+  for (const ClassSensorModel* c : {&model.car, &model.pedestrian, &model.cyclist})
+    for (const ScoreDistribution* d : {&c->true_score, &c->false_score})
+      if (d->min < 0 || d->max > 1) return ScoreUnits::Unknown;
+  return ScoreUnits::Probabilities;
+}
+
 SensorModel sensor_model_preset(const std::string& name) {
   if (name == "radar") return radar_preset();
   if (name == "lidar") return lidar_preset();
@@ -349,10 +357,17 @@ SensorModel sensor_model_preset(const std::string& name) {
 
 SensorModel sensor_model_from_json(const nlohmann::json& j, const std::string& file) {
   const Reader r(j, file, "");
-  r.only({"name", "description", "max_range", "half_field_of_view", "classes"});
+  r.only({"name", "description", "score_units", "max_range", "half_field_of_view", "classes"});
   SensorModel m;
   r.text("name", m.name);
   r.text("description", m.description);
+  if (r.has("score_units")) {
+    std::string units;
+    r.text("score_units", units);
+    const auto parsed = parse_score_units(units);
+    if (!parsed) r.fail("score_units", fmt::format("'{}' is not probabilities or logits", units));
+    m.score_units = *parsed;
+  }
   r.number("max_range", m.max_range, 1, 10000);
   r.number("half_field_of_view", m.half_field_of_view, 1, 180);
   if (r.has("classes")) {
@@ -366,14 +381,16 @@ SensorModel sensor_model_from_json(const nlohmann::json& j, const std::string& f
 }
 
 nlohmann::json sensor_model_to_json(const SensorModel& m) {
-  return {{"name", m.name},
-          {"description", m.description},
-          {"max_range", m.max_range},
-          {"half_field_of_view", m.half_field_of_view},
-          {"classes",
-           {{"car", class_json(m.car)},
-            {"pedestrian", class_json(m.pedestrian)},
-            {"cyclist", class_json(m.cyclist)}}}};
+  nlohmann::json j{{"name", m.name},
+                   {"description", m.description},
+                   {"max_range", m.max_range},
+                   {"half_field_of_view", m.half_field_of_view},
+                   {"classes",
+                    {{"car", class_json(m.car)},
+                     {"pedestrian", class_json(m.pedestrian)},
+                     {"cyclist", class_json(m.cyclist)}}}};
+  if (m.score_units != ScoreUnits::Unknown) j["score_units"] = score_units_name(m.score_units);
+  return j;
 }
 
 SensorModel read_sensor_model_file(const std::string& path) {

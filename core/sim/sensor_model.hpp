@@ -13,6 +13,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "core/data/category.hpp"
+#include "core/data/score_units.hpp"
 
 namespace motbench::sim {
 
@@ -58,6 +59,9 @@ struct ClassSensorModel {
 struct SensorModel {
   std::string name = "perfect";
   std::string description;
+  // The units of its scores (sensor-fit: those of the source it was fitted to); Unknown when
+  // not declared (score_units_of then looks at its scores).
+  ScoreUnits score_units = ScoreUnits::Unknown;
   double max_range = 50;           // m: false positives fall within this range ...
   double half_field_of_view = 60;  // ... and azimuth (degrees)
   ClassSensorModel car, pedestrian, cyclist;
@@ -66,6 +70,10 @@ struct SensorModel {
   const ClassSensorModel* for_category(Category c) const;
   ClassSensorModel* for_category(Category c);
 };
+
+// The units of the model's scores: as declared, else probabilities when every score it draws
+// lies in [0, 1] (the presets, a fit of SMURF), else Unknown.
+ScoreUnits score_units_of(const SensorModel& model);
 
 // "radar", "lidar" or "perfect"; throws InputError for another name. See sensor_model.cpp for
 // what each preset is calibrated to.
