@@ -22,7 +22,7 @@ struct DataInfoOptions {
   std::string data;
 };
 
-void print_summary(const DatasetSummary& s) {
+void print_summary(const DatasetSummary& s, const DatasetProfile& profile) {
   fmt::print("dataset {}: convention {}, protocol {}\n", s.name, convention_name(s.convention),
              s.protocol);
   std::string splits;
@@ -40,6 +40,9 @@ void print_summary(const DatasetSummary& s) {
   for (const SourceSummary& src : s.sources) {
     fmt::print("\ndetections {}: {} of {} sequences, {} frames\n", src.name, src.sequences,
                s.sequences.size(), src.frames);
+    const SourceProfile source = profile.source(src.name);
+    fmt::print("  score units: {} (parameter set {})\n", score_units_name(source.units),
+               source.params.empty() ? "none" : source.params);
     if (src.classes.empty()) {
       fmt::print("  (no detections)\n");
       continue;
@@ -64,7 +67,9 @@ void run(const DataInfoOptions& o) {
       summarize_dataset(*dataset, o.split, sources,
                         [&](std::size_t done, std::size_t total) { progress.update(done, total); });
   progress.finish();
-  print_summary(summary);
+  const DatasetProfile profile = dataset_profile(o.dataset, *dataset);
+  print_summary(summary, profile);
+  for (const std::string& note : profile.notes) fmt::print(stderr, "motbench: note: {}\n", note);
 }
 
 }  // namespace
@@ -77,7 +82,8 @@ void add_data_command(CLI::App& app) {
       "info",
       "Print a dataset's splits, sequences and frames, ground-truth objects and tracks per "
       "class, and per detection source the detections per class and frame with score quantiles "
-      "(min, 10 %, median, 90 %, max). Sources: kitti pointrcnn/labels; vod smurf/labels; "
+      "(min, 10 %, median, 90 %, max) and its score units and parameter set (the dataset's "
+      "profile; a folder's dataset.json). Sources: kitti pointrcnn/labels; vod smurf/labels; "
       "synthetic radar/lidar/labels; a KITTI-layout folder's detections/ sub-folders and labels. "
       "Any dataset also takes labels:drop=CLASS+CLASS:keep-every=N:drop-frames=A-B+C (the "
       "ground truth as detections, thinned) and results:DIR (KITTI tracking results as "

@@ -11,6 +11,7 @@
 #include "cli/evaluation_options.hpp"
 #include "cli/option_lists.hpp"
 #include "cli/terminal.hpp"
+#include "core/data/kitti_layout_dataset.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/eval/metric_registry.hpp"
 #include "core/eval/results_json.hpp"
@@ -41,15 +42,13 @@ struct EvalOptions {
 // the convention its files are written in (a folder `simulate --from vod` wrote is in the KITTI
 // camera frame with KITTI type names, though evaluated under the vod protocol's rules).
 FileConvention resolve_dataset(const EvalOptions& o, EvalInputs& in, std::string& protocol) {
-  if (o.dataset == "synthetic")
-    throw UsageError(
-        "--dataset synthetic has no label files; export it first ('motbench simulate')");
   const std::string data_root = o.data.empty() ? find_data_root() : o.data;
   const std::unique_ptr<Dataset> dataset = open_dataset(o.dataset, data_root);
-  const fs::path root = (o.dataset == "kitti" || o.dataset == "vod")
-                            ? fs::path(data_root) / o.dataset
-                            : fs::path(o.dataset);
-  if (in.gt_dir.empty()) in.gt_dir = (root / "label_02").string();
+  const auto* files = dynamic_cast<const KittiLayoutDataset*>(dataset.get());
+  if (!files)
+    throw UsageError(fmt::format(
+        "--dataset {} has no label files; export it first ('motbench simulate')", o.dataset));
+  if (in.gt_dir.empty()) in.gt_dir = (fs::path(files->root()) / "label_02").string();
   if (!in.seqmap) {
     std::vector<SeqmapEntry> entries;
     for (const std::string& name : dataset->sequences(o.split))

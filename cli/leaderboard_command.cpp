@@ -62,6 +62,9 @@ void run(const LeaderboardOptions& o) {
     fmt::print(stderr, "motbench: leaderboard stopped; nothing written\n");
     throw UsageError("interrupted");
   }
+  if (run_info.contains("notes"))
+    for (const auto& note : run_info["notes"])
+      fmt::print(stderr, "motbench: note: {}\n", note.get<std::string>());
   // A study tuned on data this run does not show has no row; say so rather than drop it quietly.
   if (run_info.contains("tuned"))
     for (const auto& study : run_info["tuned"]) {
@@ -96,12 +99,16 @@ void add_leaderboard_command(CLI::App& app) {
       "split and write per-class HOTA leaderboards (HOTA DetA AssA LocA MOTA MOTP IDSW IDF1), "
       "the seed paper's Table 4 (approach x Label/Lidar/Radar) and Table 5 (IoU / Mahalanobis / "
       "A-LL x class) layouts, report.html (tables and SVG charts, self-contained) and run.json "
-      "(configurations, data, protocol, version, threads, wall time). Sources: synthetic "
-      "labels/lidar/radar; kitti labels/pointrcnn; vod labels/smurf. Presets use the parameter "
-      "set of their source's score units (kitti-pointrcnn for PointRCNN logits, vod-smurf for "
-      "scores in [0, 1]: SMURF, synthetic, labels). Each dataset is evaluated under its "
-      "protocol: kitti with 2D IoU and with 3D IoU without the height rule, vod with BEV "
-      "centre distance (d0 = 4 m), synthetic with 3D IoU and with BEV centre distance. "
+      "(configurations, data, protocol, version, threads, wall time). Sources and evaluations "
+      "come from each dataset's profile: synthetic labels/lidar/radar; kitti labels/pointrcnn; "
+      "vod labels/smurf; a folder every source it has, with the score units its dataset.json "
+      "declares (motbench simulate writes it). Presets use the parameter set of their source's "
+      "score units (kitti-pointrcnn for logits: PointRCNN; vod-smurf for probabilities: SMURF, "
+      "synthetic, labels); a catalogue preset without that set is refused (exit 2), and a "
+      "source of unknown units runs the presets' own thresholds with a note. Each dataset is "
+      "evaluated under its protocol: kitti with 2D IoU and with 3D IoU without the height rule, "
+      "vod with BEV centre distance (d0 = 4 m), synthetic with 3D IoU and with BEV centre "
+      "distance, a folder with its protocol's similarity. "
       "Studies of motbench tune join as rows tuned:FOLDER (--tuned); offline trackers are listed "
       "last and never marked best.");
   cmd->add_option("--datasets", o->datasets,

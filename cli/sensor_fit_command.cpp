@@ -79,7 +79,9 @@ void run(const SensorFitCommandOptions& o) {
   options.match_distance = o.match_distance;
   const std::string name =
       o.name.empty() ? fmt::format("{}-{}-fit", dataset->name(), o.detections) : o.name;
-  const sim::SensorFit fit = sim::fit_sensor_model(sequences, o.detections, name, options);
+  sim::SensorFit fit = sim::fit_sensor_model(sequences, o.detections, name, options);
+  // A simulation of the model then has the units of the fitted source (its parameter set).
+  fit.model.score_units = dataset_profile(o.dataset, *dataset).source(o.detections).units;
   const auto simulate = [&](const sim::SensorModel& model) {
     return sim::measure_simulated(sequences, model, o.seed, options, o.replicas);
   };

@@ -11,6 +11,7 @@
 #include "cli/option_lists.hpp"
 #include "cli/terminal.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
+#include "core/io/text_table.hpp"
 #include "core/sim/kitti_export.hpp"
 #include "core/sim/random.hpp"
 #include "core/sim/sensor_simulation.hpp"
@@ -94,6 +95,23 @@ std::vector<Sequence> degraded_sequences(const Dataset& dataset, const std::stri
   return out;
 }
 
+// OUT/dataset.json: each sensor's score units (so that the leaderboard picks the parameter set
+// of those units) and kind; a sensor of unknown units is left out, and a note says so.
+void write_simulated_profile(const std::string& out, const std::vector<sim::NamedSensor>& sensors) {
+  std::vector<SourceProfile> sources;
+  for (const sim::NamedSensor& s : sensors) {
+    SourceProfile source = simulated_source(s.name, s.model);
+    if (source.units != ScoreUnits::Unknown)
+      sources.push_back(std::move(source));
+    else
+      fmt::print(stderr,
+                 "motbench: note: the scores of sensor {} leave [0, 1] and its model declares no "
+                 "\"score_units\": declare them in {}/dataset.json\n",
+                 s.name, out);
+  }
+  write_file_atomically(out + "/dataset.json", folder_profile_json(sources));
+}
+
 void run(const SimulateOptions& o) {
   if (o.out.empty()) throw UsageError("--out is required");
   const std::vector<sim::NamedSensor> sensors = load_sensors(o.sensors);
@@ -129,6 +147,7 @@ void run(const SimulateOptions& o) {
     }
   }
   sim::write_kitti_simulation(o.out, sequences, sensors, splits);
+  write_simulated_profile(o.out, sensors);
   std::size_t frames = 0, objects = 0;
   for (const Sequence& s : sequences) {
     frames += s.num_frames();
@@ -152,7 +171,9 @@ void add_simulate_command(CLI::App& app) {
       "more sensor models. Files: OUT/label_02/SEQ.txt (ground truth, 17 columns, KITTI camera "
       "frame), OUT/detections/SENSOR/SEQ.txt (KITTI tracking format, id -1, score last), "
       "OUT/evaluate_tracking.seqmap (+ .train/.val), OUT/poses/SEQ.txt (ego pose per frame, "
-      "synthetic only), OUT/sensor.json (the first sensor's model) and OUT/sensors/SENSOR.json. "
+      "synthetic only), OUT/sensor.json (the first sensor's model), OUT/sensors/SENSOR.json and "
+      "OUT/dataset.json (each sensor's score units: the model's score_units, else probabilities "
+      "when its scores lie in [0, 1]; the leaderboard picks the parameter set by them). "
       "The folder reads back as --dataset OUT. Same options and seed -> same bytes. With the "
       "defaults and --sensor radar,lidar,perfect it holds the built-in `synthetic` benchmark "
       "(perfect = its `labels` source).");

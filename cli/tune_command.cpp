@@ -108,6 +108,7 @@ std::vector<Category> tuned_classes(const TuneOptions& o, const std::vector<Cate
 struct StudyInputs {
   std::unique_ptr<Dataset> dataset;
   std::string source;
+  SourceProfile source_profile;  // its score units and their parameter set
   std::vector<std::string> train, holdout;
   EvalSettings evaluation;
 
@@ -134,6 +135,10 @@ StudyInputs open_inputs(const TuneOptions& o) {
     throw InputError(
         "--detections", "", "detections",
         fmt::format("dataset {} has no detection source '{}'", in.dataset->name(), in.source));
+  const DatasetProfile profile = dataset_profile(o.dataset, *in.dataset);
+  in.source_profile = profile.source(in.source);
+  if (in.source_profile.units == ScoreUnits::Unknown)
+    for (const std::string& note : profile.notes) fmt::print(stderr, "motbench: note: {}\n", note);
   in.train = resolve_sequences(*in.dataset, o.train, "--train");
   if (o.folds < 2) in.holdout = resolve_sequences(*in.dataset, o.holdout, "--holdout");
   in.evaluation = evaluation_settings(o.evaluation, in.dataset->protocol());
@@ -235,7 +240,7 @@ void run(const TuneOptions& o) {
   const std::vector<std::string>& train = in.train;
 
   const std::string params =
-      o.params == "auto" ? params_for(o.preset, dataset->name(), source) : o.params;
+      o.params == "auto" ? params_for(o.preset, in.source_profile) : o.params;
   const TrackerConfig config = load_tracker_config(o.preset, params);
   const nlohmann::json base = config.resolved();
   const std::vector<Category> classes = tuned_classes(o, config.classes(), "preset " + o.preset);
@@ -254,8 +259,7 @@ void run(const TuneOptions& o) {
         "tracker declares \"offline\": true in its definition instead");
   if (o.offline)
     for (Category c : classes)
-      space = with_offline_filter(*space, std::string(category_name(c)),
-                                  default_params(dataset->name(), source));
+      space = with_offline_filter(*space, std::string(category_name(c)), in.source_profile.params);
   // Every class checked before any study starts (a study takes minutes).
   for (Category c : classes)
     (void)class_space(*space, std::string(category_name(c)), base,
@@ -370,17 +374,16 @@ void run(const TuneOptions& o) {
 
 // The candidates of one class: every preset of --presets (with its parameter set and space),
 // then every combination of the pipeline space that can work.
-std::vector<PipelineCandidate> pipeline_candidates(const TuneOptions& o, const Dataset& dataset,
-                                                   const std::string& source,
+std::vector<PipelineCandidate> pipeline_candidates(const TuneOptions& o,
+                                                   const SourceProfile& source,
                                                    const PipelineSpace& pipelines, Category c,
                                                    std::vector<RejectedCombination>* rejected) {
   const std::string cls(category_name(c));
-  const std::string unit_params = default_params(dataset.name(), source);
   std::vector<PipelineCandidate> out;
   const auto names = o.presets == "all" ? leaderboard_presets(preset_names())
                                         : leaderboard_presets(comma_list(o.presets));
   for (const auto& preset : names) {
-    const std::string params = params_for(preset, dataset.name(), source);
+    const std::string params = params_for(preset, source);
     const TrackerConfig config = load_tracker_config(preset, params);
     if (config.external())
       throw UsageError("--presets: " + preset +
@@ -395,7 +398,7 @@ std::vector<PipelineCandidate> pipeline_candidates(const TuneOptions& o, const D
     out.push_back(std::move(combination));
   if (o.offline)
     for (auto& candidate : out)
-      candidate.space = with_offline_filter(candidate.space, cls, unit_params);
+      candidate.space = with_offline_filter(candidate.space, cls, source.params);
   return out;
 }
 
@@ -405,7 +408,7 @@ void run_pipeline(const TuneOptions& o) {
   const StudyInputs in = open_inputs(o);
   const Dataset* dataset = in.dataset.get();
   const std::string& source = in.source;
-  const std::string unit_params = default_params(dataset->name(), source);
+  const std::string unit_params = in.source_profile.params;
   const PipelineSpace pipelines =
       o.pipeline_space.empty()
           ? PipelineSpace::embedded(unit_params.empty() ? "vod-smurf" : unit_params)
@@ -427,7 +430,7 @@ void run_pipeline(const TuneOptions& o) {
   for (Category c : classes) {
     PipelineTuningTask t;
     t.cls = std::string(category_name(c));
-    t.candidates = pipeline_candidates(o, *dataset, source, pipelines, c, &t.rejected);
+    t.candidates = pipeline_candidates(o, in.source_profile, pipelines, c, &t.rejected);
     t.train = in.train;
     t.holdout = in.holdout;
     t.folds = o.folds;
@@ -526,9 +529,10 @@ void add_tune_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--params", o->params,
                   "parameter set (catalogue name or .json file) layered on the preset; 'auto' = "
-                  "the set of the source's score units when the preset has one (kitti-pointrcnn "
-                  "for pointrcnn, vod-smurf for scores in [0, 1]: smurf, radar, lidar, labels); "
-                  "'' = none")
+                  "the set of the source's score units, from its dataset's profile "
+                  "(kitti-pointrcnn for logits: pointrcnn; vod-smurf for probabilities: smurf, "
+                  "radar, lidar, labels, a folder's dataset.json), none for unknown units; a "
+                  "catalogue preset without that set is refused; '' = none")
       ->capture_default_str();
   cmd->add_option("--dataset", o->dataset, "synthetic, kitti, vod or a KITTI-layout folder")
       ->capture_default_str();

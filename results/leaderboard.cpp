@@ -219,11 +219,18 @@ std::string row_label(const LeaderboardCell& cell) {
   return fmt::format("{} ({})", cell.tracker, fmt::join(notes, "; "));
 }
 
-std::string detection_kind(const std::string& source) {
-  if (source == "labels") return "Label";
-  if (source == "lidar" || source == "pointrcnn") return "Lidar";
-  if (source == "radar" || source == "smurf") return "Radar";
-  return source;
+std::string detection_kind(const LeaderboardCell& cell) {
+  switch (cell.sensor) {
+    case SensorKind::Label:
+      return "Label";
+    case SensorKind::Lidar:
+      return "Lidar";
+    case SensorKind::Radar:
+      return "Radar";
+    case SensorKind::Other:
+      break;
+  }
+  return cell.source;
 }
 
 std::vector<BoardKey> board_keys(const Leaderboard& lb) {
@@ -336,7 +343,7 @@ Table table4(const Leaderboard& lb, const std::string& dataset, const std::strin
         for (const auto& c : lb.cells)
           if (c.dataset == dataset && c.evaluation == evaluation && c.tracker == trackers[i] &&
               c.source == source) {
-            t.rows.push_back(row_label(c) + " / " + detection_kind(source));
+            t.rows.push_back(row_label(c) + " / " + detection_kind(c));
             t.unranked.push_back(c.offline);
             t.values.push_back(paper_values(c.result.class_averaged));
           }
@@ -355,7 +362,7 @@ Table table5(const Leaderboard& lb, const std::string& dataset, const std::strin
   for (const auto& [tracker, label] : metrics)
     for (const auto& c : lb.cells)
       if (c.dataset == dataset && c.evaluation == evaluation && c.tracker == tracker &&
-          detection_kind(c.source) == "Radar")
+          c.sensor == SensorKind::Radar)
         rows.push_back(&c);
   if (rows.size() != std::size(metrics)) return t;
   for (std::size_t m = 0; m < rows.size(); ++m) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/datasets/dataset_profile.hpp"
 #include "core/eval/evaluation.hpp"
 #include "results/table.hpp"
 
@@ -38,6 +39,8 @@ struct LeaderboardCell {
   // Classes of the evaluation the tracker's configuration does not track (they have no tracks),
   // so that no gain over a preset is claimed for them. Empty: it tracks every class.
   std::vector<Category> untracked;
+  // The kind of sensor of the source (its dataset's profile): the seed paper's Table 4 and 5.
+  SensorKind sensor = SensorKind::Other;
 };
 
 struct Leaderboard {
@@ -59,8 +62,9 @@ std::vector<Column> leaderboard_columns();
 // The eight leaderboard values of one class's metrics (fractions; IDSW a count).
 std::vector<std::optional<double>> leaderboard_values(const ClassMetrics& m);
 
-// "Label", "Lidar" or "Radar" for a detection source name (the seed paper's Table 4 rows).
-std::string detection_kind(const std::string& source);
+// "Label", "Lidar" or "Radar" for a cell's sensor kind (the seed paper's Table 4 rows); the
+// source's name when the kind is Other.
+std::string detection_kind(const LeaderboardCell& cell);
 
 // One table per class (car, pedestrian, cyclist) and the class average, for one
 // (dataset, source, evaluation); rows are trackers in run order, offline ones last and unranked

@@ -19,28 +19,16 @@
 
 namespace motbench {
 
-std::vector<std::string> leaderboard_sources(const Dataset& dataset) {
-  const std::string name = dataset.name();
-  if (name == "synthetic") return {"labels", "lidar", "radar"};
-  if (name == "kitti") return {"labels", "pointrcnn"};
-  if (name == "vod") return {"labels", "smurf"};
-  return dataset.detection_sources();
-}
-
-std::string default_params(const std::string& dataset, const std::string& source) {
-  (void)dataset;  // the detector decides the score units, whatever the dataset
-  if (source == "pointrcnn") return "kitti-pointrcnn";
-  // Scores in [0, 1] (labels have 1): the thresholds chosen for SMURF fit them; the presets'
-  // own defaults are in PointRCNN logits for some (CasTrack's init_score 4).
-  if (source == "smurf" || source == "radar" || source == "lidar" || source == "labels")
-    return "vod-smurf";
-  return "";
-}
-
-std::string params_for(const std::string& preset, const std::string& dataset,
-                       const std::string& source) {
-  const std::string params = default_params(dataset, source);
-  return !params.empty() && params_json(params, preset) ? params : "";
+std::string params_for(const std::string& preset, const SourceProfile& source) {
+  if (source.params.empty() || params_json(source.params, preset)) return source.params;
+  // A preset file or an external tracker has no parameter sets: its thresholds are its own.
+  if (!preset_json(preset)) return "";
+  throw InputError(
+      "", "", "params",
+      fmt::format("preset {} has no parameter set {} for the {} scores of source {}: its own "
+                  "thresholds are in other units (add trackers/params/{}/{}.json)",
+                  preset, source.params, score_units_name(source.units), source.name, source.params,
+                  preset));
 }
 
 std::vector<std::string> leaderboard_presets(const std::vector<std::string>& names) {
@@ -64,7 +52,7 @@ std::vector<std::string> available_datasets(const std::vector<std::string>& name
       out.push_back(name);
     } catch (const InputError& e) {
       // Only the real datasets may be absent; a folder the user named must exist.
-      if (name != "kitti" && name != "vod") throw;
+      if (!is_data_root_dataset(name)) throw;
       if (skipped) skipped->push_back(name + ": " + e.what());
     }
   }
@@ -99,9 +87,8 @@ namespace {
 const std::vector<Category> kTrackedClasses(std::begin(kTrackedCategories),
                                             std::end(kTrackedCategories));
 
-TrackerConfig preset_config(const std::string& preset, const std::string& dataset,
-                            const std::string& source) {
-  return load_tracker_config(preset, params_for(preset, dataset, source));
+TrackerConfig preset_config(const std::string& preset, const SourceProfile& source) {
+  return load_tracker_config(preset, params_for(preset, source));
 }
 
 struct NamedEvaluation {
@@ -109,28 +96,22 @@ struct NamedEvaluation {
   EvalSettings settings;
 };
 
-NamedEvaluation evaluation_with(const Protocol& protocol, SimilarityKind kind, double min_height) {
-  EvalSettings e = default_settings(protocol);
-  e.similarity.kind = kind;
-  e.min_height = min_height;
-  return {std::string(similarity_name(kind)), e};
+NamedEvaluation named_evaluation(const Protocol& protocol, const EvaluationProfile& e) {
+  EvalSettings s = default_settings(protocol);
+  s.similarity.kind = e.similarity;
+  if (e.zero_distance) s.similarity.zero_distance = *e.zero_distance;
+  if (e.min_height) s.min_height = *e.min_height;
+  s.metrics.insert(s.metrics.end(), e.extra_metrics.begin(), e.extra_metrics.end());
+  return {e.label(), std::move(s)};
 }
 
-// The evaluations of a dataset's leaderboards: KITTI's official 2D IoU and 3D IoU without the
-// image-height rule; View-of-Delft's centre distance; synthetic 3D IoU and centre distance.
-std::vector<NamedEvaluation> leaderboard_evaluations(const Dataset& dataset) {
-  const Protocol protocol = *find_protocol(dataset.protocol());
-  const EvalSettings d = default_settings(protocol);
-  if (dataset.name() == "kitti") {
-    // The 3D board also shows AB3DMOT's metrics (its evaluate.py defaults: 3D IoU 0.25).
-    NamedEvaluation iou3d = evaluation_with(protocol, SimilarityKind::Iou3d, -1);
-    iou3d.settings.metrics.push_back("samota");
-    return {evaluation_with(protocol, SimilarityKind::ImageIou, d.min_height), std::move(iou3d)};
-  }
-  if (dataset.name() == "synthetic")
-    return {evaluation_with(protocol, SimilarityKind::Iou3d, d.min_height),
-            evaluation_with(protocol, SimilarityKind::CenterDistance, d.min_height)};
-  return {evaluation_with(protocol, d.similarity.kind, d.min_height)};
+// The evaluations of a dataset's leaderboards, as its profile lists them.
+std::vector<NamedEvaluation> leaderboard_evaluations(const DatasetProfile& profile) {
+  const Protocol protocol = *find_protocol(profile.protocol);
+  std::vector<NamedEvaluation> out;
+  for (const EvaluationProfile& e : profile.evaluations)
+    out.push_back(named_evaluation(protocol, e));
+  return out;
 }
 
 // The loaded sequences that have detections of `source`, in split order.
@@ -146,6 +127,11 @@ std::vector<Sequence> sequences_with(const std::vector<Sequence>& loaded,
 
 namespace {
 
+struct OpenedDataset {
+  std::unique_ptr<Dataset> dataset;
+  DatasetProfile profile;
+};
+
 // A board's row: what its cells say besides the numbers.
 struct BoardRow {
   std::string name;
@@ -156,8 +142,9 @@ struct BoardRow {
 // One (dataset, source) of the run: what its units share and how its cells are labelled.
 struct BoardInput {
   std::string dataset, source;
-  std::vector<TrackerConfig> configs;  // the plan's presets, then the studies shown here
-  std::vector<BoardRow> rows;          // parallel to configs
+  SensorKind sensor = SensorKind::Other;  // the source's
+  std::vector<TrackerConfig> configs;     // the plan's presets, then the studies shown here
+  std::vector<BoardRow> rows;             // parallel to configs
   std::vector<Sequence> sequences;
   std::vector<NamedEvaluation> evaluations;
   FileConvention convention = FileConvention::KittiCamera;  // the dataset's
@@ -233,15 +220,19 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
   // Every study is checked, against every board it would be shown on, before any sequence is
   // loaded: a study is never scored on the sequences it was tuned on.
   const std::vector<TunedStudy> studies = read_studies(plan.tuned);
-  std::vector<std::unique_ptr<Dataset>> datasets;
+  std::vector<OpenedDataset> datasets;
   for (const std::string& dataset_name : plan.datasets) {
-    datasets.push_back(open_dataset(dataset_name, plan.data_root));
-    const Dataset& dataset = *datasets.back();
-    for (const std::string& source : leaderboard_sources(dataset))
+    std::unique_ptr<Dataset> dataset = open_dataset(dataset_name, plan.data_root);
+    DatasetProfile profile = dataset_profile(dataset_name, *dataset);
+    for (const SourceProfile& source : profile.sources) {
+      // A preset without the parameter set of a source's units is refused before any loading.
+      for (const std::string& preset : plan.presets) (void)params_for(preset, source);
       for (const TunedStudy& study : studies)
-        if (shown_on(study, dataset.name(), source))
-          check_not_tuned_on(study, sequences_with_detections(dataset, plan.split, source),
-                             fmt::format("{} / {} / {}", dataset.name(), source, plan.split));
+        if (shown_on(study, dataset->name(), source.name))
+          check_not_tuned_on(study, sequences_with_detections(*dataset, plan.split, source.name),
+                             fmt::format("{} / {} / {}", dataset->name(), source.name, plan.split));
+    }
+    datasets.push_back({std::move(dataset), std::move(profile)});
   }
   if (!studies.empty()) {
     run_info["tuned"] = nlohmann::ordered_json::array();
@@ -256,14 +247,17 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
   }
 
   std::vector<BoardInput> boards;
-  for (const auto& dataset : datasets) {
-    const std::vector<std::string> sources = leaderboard_sources(*dataset);
+  nlohmann::ordered_json notes = nlohmann::ordered_json::array();
+  for (const auto& [dataset, profile] : datasets) {
+    std::vector<std::string> sources;
+    for (const SourceProfile& s : profile.sources) sources.push_back(s.name);
     // Every sequence is loaded once with every source it has; sources run on shared copies.
     const auto loaded = load_dataset_sequences(*dataset, dataset->sequences(plan.split), sources,
                                                RunControl{control.threads, control.stop, {}});
     if (!loaded) return std::nullopt;
+    for (const std::string& note : profile.notes) notes.push_back(note);
 
-    const std::vector<NamedEvaluation> named = leaderboard_evaluations(*dataset);
+    const std::vector<NamedEvaluation> named = leaderboard_evaluations(profile);
     nlohmann::ordered_json info{{"name", dataset->name()},
                                 {"protocol", dataset->protocol()},
                                 {"evaluations", nlohmann::ordered_json::array()},
@@ -273,20 +267,27 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
                                      {"similarity", similarity_name(e.settings.similarity.kind)},
                                      {"zero_distance", e.settings.similarity.zero_distance},
                                      {"min_height", e.settings.min_height}});
-    for (const std::string& source : sources) {
-      BoardInput b{dataset->name(),      source, {}, {}, sequences_with(*loaded, source), named,
+    for (const SourceProfile& source : profile.sources) {
+      BoardInput b{dataset->name(),
+                   source.name,
+                   source.sensor,
+                   {},
+                   {},
+                   sequences_with(*loaded, source.name),
+                   named,
                    dataset->convention()};
       if (b.sequences.empty()) continue;
-      nlohmann::ordered_json source_info{{"params", default_params(dataset->name(), source)},
+      nlohmann::ordered_json source_info{{"params", source.params},
+                                         {"score_units", score_units_name(source.units)},
                                          {"sequences", nlohmann::ordered_json::object()},
                                          {"configurations", nlohmann::ordered_json::object()}};
       for (const Sequence& s : b.sequences) source_info["sequences"][s.name] = s.num_frames();
       for (const std::string& preset : plan.presets) {
-        b.configs.push_back(preset_config(preset, dataset->name(), source));
+        b.configs.push_back(preset_config(preset, source));
         b.rows.push_back({preset, std::nullopt, is_offline(b.configs.back())});
       }
       for (const TunedStudy& study : studies)
-        if (shown_on(study, b.dataset, source)) {
+        if (shown_on(study, b.dataset, b.source)) {
           b.configs.push_back(study.config);
           b.rows.push_back({study.name, study.tuned_on, study.offline});
         }
@@ -298,11 +299,12 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
       check_unique_rows(b);
       for (std::size_t c = 0; c < b.configs.size(); ++c)
         source_info["configurations"][b.rows[c].name] = b.configs[c].resolved();
-      info["sources"][source] = std::move(source_info);
+      info["sources"][source.name] = std::move(source_info);
       boards.push_back(std::move(b));
     }
     run_info["datasets"].push_back(std::move(info));
   }
+  if (!notes.empty()) run_info["notes"] = std::move(notes);
 
   // Every unit of every board in one batch, so no core idles between boards.
   std::vector<RunRequest> requests;
@@ -329,7 +331,7 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
         board.cells.push_back(LeaderboardCell{b.rows[c].name, b.dataset, b.source, plan.split,
                                               b.evaluations[e].label, names, (*results)[i][c][e],
                                               frames, b.rows[c].tuned_on, b.rows[c].offline,
-                                              untracked_classes(b.configs[c])});
+                                              untracked_classes(b.configs[c]), b.sensor});
   }
   run_info["wall_seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

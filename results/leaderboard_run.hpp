@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/data/dataset.hpp"
+#include "core/datasets/dataset_profile.hpp"
 #include "optim/parallel_runner.hpp"
 #include "results/leaderboard.hpp"
 
@@ -41,18 +42,12 @@ struct LeaderboardPlan {
   std::vector<ResultsRow> results;
 };
 
-// The detection sources a leaderboard uses for a dataset (synthetic: labels, lidar, radar;
-// kitti: labels, pointrcnn; vod: labels, smurf; a folder: all it has).
-std::vector<std::string> leaderboard_sources(const Dataset& dataset);
-
-// The parameter set that adapts presets to a (dataset, source)'s score units:
-// "kitti-pointrcnn" for PointRCNN logits, "vod-smurf" for scores in [0, 1] (SMURF, the
-// synthetic sensors, labels as detections), none for an unknown detector.
-std::string default_params(const std::string& dataset, const std::string& source);
-// The parameter set `preset` runs with on that (dataset, source): default_params when the
-// preset has that set, else none ("").
-std::string params_for(const std::string& preset, const std::string& dataset,
-                       const std::string& source);
+// The parameter set `preset` runs with on a source: the source's (the set of its score units,
+// dataset_profile.hpp) when the preset has it; none ("") for a source of unknown units, and for
+// a preset file or an external tracker (its thresholds are as its file gives them). Throws
+// InputError when a catalogue preset has no set for the source's units rather than run it with
+// thresholds in other units.
+std::string params_for(const std::string& preset, const SourceProfile& source);
 
 // `names` in the seed paper's order (ab3dmot, ab3dmot-mh, ab3dmot-all, castrack, simpletrack,
 // centerpoint), then the others in their order.
@@ -68,9 +63,13 @@ struct LeaderboardProgress {
   std::function<void(const std::string& label, std::size_t units)> start;
 };
 
-// Runs the plan. Returns nullopt when stopped. `run_info` receives the description of the run.
+// Runs the plan: the boards of each dataset are those of its profile (its sources, each with the
+// parameter set of its score units, and its evaluations). Returns nullopt when stopped.
+// `run_info` receives the description of the run, with "notes" (what the profiles could not
+// tell, e.g. a source of unknown score units) when there are any.
 // Throws InputError before loading or tracking anything for a bad study folder, two folders of
-// one name, or a study tuned on a sequence of a board it would be shown on.
+// one name, a study tuned on a sequence of a board it would be shown on, a bad dataset.json, or
+// a preset without the parameter set of a source's units (params_for).
 std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const RunControl& control,
                                            const LeaderboardProgress& progress,
                                            nlohmann::ordered_json& run_info);

@@ -99,8 +99,12 @@ TEST(SimulateCommand, SameSeedSameBytesOtherSeedOtherBytes) {
             .exit_code,
         0);
   const auto a = folder_bytes(dir / "a"), b = folder_bytes(dir / "b"), c = folder_bytes(dir / "c");
-  // seqmap (2 / 3 = no val split), 2 labels, 2 detections, 2 poses, sensor.json, sensors/radar.json
-  EXPECT_EQ(a.size(), 9u);
+  // seqmap (2 / 3 = no val split), 2 labels, 2 detections, 2 poses, sensor.json,
+  // sensors/radar.json, dataset.json (the radar's score units)
+  EXPECT_EQ(a.size(), 10u);
+  EXPECT_EQ(a.at("dataset.json"),
+            "{\n  \"sources\": {\n    \"radar\": {\n      \"score_units\": \"probabilities\",\n"
+            "      \"sensor\": \"radar\"\n    }\n  }\n}\n");
   EXPECT_EQ(a, b);
   EXPECT_NE(a.at("detections/radar/0000.txt"), c.at("detections/radar/0000.txt"));
   EXPECT_NE(a.at("label_02/0001.txt"), c.at("label_02/0001.txt"));

@@ -258,7 +258,7 @@ TEST(TunedRows, EachClassOfATunedRowHasItsPairedBootstrapGainOverTheBestPresetRo
   ASSERT_TRUE(sequences.has_value());
   std::vector<TrackerConfig> configs;
   for (const std::string& p : presets)
-    configs.push_back(load_tracker_config(p, params_for(p, "synthetic", "lidar")));
+    configs.push_back(load_tracker_config(p, params_for(p, synthetic_profile().source("lidar"))));
   for (const fs::path& dir : {no_cyclist, no_pedestrian})
     configs.push_back(load_tracker_config((dir / "tracker.json").string(), ""));
   std::vector<EvalSettings> settings;
