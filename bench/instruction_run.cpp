@@ -12,7 +12,7 @@
 #include "bench/instruction_reporter.hpp"
 #include "bench/measured_loop.hpp"
 #include "bench/toolchain.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 
 namespace motbench::bench {
 

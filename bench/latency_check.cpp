@@ -9,7 +9,7 @@
 #include "bench/toolchain.hpp"
 #include "core/io/input_error.hpp"
 #include "core/io/json_document.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "results/latency_report.hpp"
 
 namespace motbench::bench {

@@ -17,7 +17,7 @@
 #include "core/eval/results_json.hpp"
 #include "core/eval/tracking_file_evaluation.hpp"
 #include "core/io/input_error.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "optim/track_and_evaluate.hpp"
 #include "results/board_layout.hpp"
 #include "results/leaderboard.hpp"

@@ -10,7 +10,7 @@
 #include "cli/terminal.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/io/input_error.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "core/sim/sensor_fit.hpp"
 
 namespace motbench::cli {

@@ -11,7 +11,7 @@
 #include "cli/option_lists.hpp"
 #include "cli/terminal.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "core/sim/kitti_export.hpp"
 #include "core/sim/random.hpp"
 #include "core/sim/sensor_simulation.hpp"

@@ -22,7 +22,7 @@
 #include "core/eval/protocol.hpp"
 #include "core/io/input_error.hpp"
 #include "core/io/json_document.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "optim/default_space.hpp"
 #include "optim/pipeline_report.hpp"
 #include "optim/pipeline_tuning.hpp"

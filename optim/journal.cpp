@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "core/io/input_error.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "optim/distributed/cluster.hpp"
 
 namespace motbench {

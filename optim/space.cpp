@@ -9,7 +9,7 @@
 #include "core/data/category.hpp"
 #include "core/io/input_error.hpp"
 #include "core/io/json_document.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 
 namespace motbench {
 

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "core/eval/results_json.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "results/board_layout.hpp"
 #include "results/leaderboard_gain.hpp"
 #include "results/leaderboard_report.hpp"

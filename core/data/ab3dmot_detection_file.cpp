@@ -4,6 +4,7 @@
 
 #include "core/data/frame_order.hpp"
 #include "core/geometry/frames.hpp"
+#include "core/io/text_file.hpp"
 #include "core/io/text_table.hpp"
 
 namespace motbench {

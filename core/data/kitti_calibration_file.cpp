@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "core/io/text_file.hpp"
 #include "core/io/text_table.hpp"
 
 namespace motbench {

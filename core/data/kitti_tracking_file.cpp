@@ -7,6 +7,7 @@
 #include <span>
 
 #include "core/geometry/frames.hpp"
+#include "core/io/text_file.hpp"
 #include "core/io/text_table.hpp"
 
 namespace motbench {

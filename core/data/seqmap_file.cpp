@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "core/io/text_file.hpp"
 #include "core/io/text_table.hpp"
 
 namespace motbench {

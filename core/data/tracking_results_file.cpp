@@ -8,7 +8,7 @@
 #include "core/data/frame_order.hpp"
 #include "core/data/ground_truth_file.hpp"
 #include "core/io/input_error.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 
 namespace motbench {
 

@@ -7,7 +7,7 @@
 
 #include "core/data/ground_truth_file.hpp"
 #include "core/data/kitti_tracking_file.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 
 namespace motbench::sim {
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <thread>
 
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "optim/distributed/cluster.hpp"
 
 namespace motbench {

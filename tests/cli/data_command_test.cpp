@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "core/sim/synthetic_dataset.hpp"
 #include "run_motbench.hpp"
 

@@ -11,7 +11,7 @@
 #include <fmt/format.h>
 
 #include "core/data/kitti_layout_dataset.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "core/sim/kitti_export.hpp"
 #include "core/sim/synthetic_dataset.hpp"
 #include "run_motbench.hpp"

@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "core/io/input_error.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "optim/journal.hpp"
 
 namespace motbench {

@@ -19,7 +19,7 @@
 
 #include "core/data/tracking_results_file.hpp"
 #include "core/io/json_document.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "trackers/tracker_factory.hpp"
 
 namespace {

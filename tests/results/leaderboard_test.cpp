@@ -17,7 +17,7 @@
 #include "core/eval/results_json.hpp"
 #include "core/eval/tracking_file_evaluation.hpp"
 #include "core/io/input_error.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "results/leaderboard_run.hpp"
 #include "trackers/config/tracker_config.hpp"
 #include "trackers/multi_class_tracker.hpp"

@@ -16,7 +16,7 @@
 #include <set>
 #include <thread>
 
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "optim/synthetic_objective.hpp"
 #include "optim/tuning.hpp"
 #include "robustness_support.hpp"

@@ -16,7 +16,7 @@
 #include "core/data/seqmap_file.hpp"
 #include "core/data/smurf_detection_file.hpp"
 #include "core/data/tracking_results_file.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "core/sim/sensor_model.hpp"
 #include "optim/journal.hpp"
 #include "optim/space.hpp"

@@ -16,6 +16,7 @@
 #include "core/data/sequence.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/geometry/frames.hpp"
+#include "core/io/text_file.hpp"
 #include "core/io/text_table.hpp"
 #include "support/paths.hpp"
 #include "trackers/tracker_factory.hpp"

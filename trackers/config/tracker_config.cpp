@@ -5,7 +5,7 @@
 
 #include "core/io/input_error.hpp"
 #include "core/io/json_document.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "trackers/config/preset_catalog.hpp"
 
 namespace motbench {

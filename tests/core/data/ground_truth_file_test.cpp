@@ -8,7 +8,7 @@
 #include "core/data/ground_truth_file.hpp"
 #include "core/data/kitti_layout_dataset.hpp"
 #include "core/data/seqmap_file.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "data_test_support.hpp"
 
 namespace motbench {

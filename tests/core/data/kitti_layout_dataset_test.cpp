@@ -15,7 +15,7 @@
 #include "core/data/labels_as_detections.hpp"
 #include "core/data/smurf_detection_file.hpp"
 #include "core/data/tracking_results_file.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "data_test_support.hpp"
 
 namespace motbench {

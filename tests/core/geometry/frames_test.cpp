@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/geometry/frames.hpp"
+#include "core/io/text_file.hpp"
 #include "core/io/text_table.hpp"
 #include "support/paths.hpp"
 

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/geometry/overlap.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "support/paths.hpp"
 
 namespace motbench {
