@@ -220,17 +220,10 @@ std::string row_label(const LeaderboardCell& cell) {
 }
 
 std::string detection_kind(const LeaderboardCell& cell) {
-  switch (cell.sensor) {
-    case SensorKind::Label:
-      return "Label";
-    case SensorKind::Lidar:
-      return "Lidar";
-    case SensorKind::Radar:
-      return "Radar";
-    case SensorKind::Other:
-      break;
-  }
-  return cell.source;
+  if (cell.sensor == SensorKind::Other) return cell.source;
+  std::string kind(sensor_kind_name(cell.sensor));  // "label" -> "Label"
+  kind[0] = static_cast<char>(kind[0] - 'a' + 'A');
+  return kind;
 }
 
 std::vector<BoardKey> board_keys(const Leaderboard& lb) {
