@@ -231,6 +231,18 @@ ParameterSpace with_offline_filter(const ParameterSpace& space, const std::strin
   return ParameterSpace::parse(j, space.source().empty() ? "--offline" : space.source());
 }
 
+// The library names a study's settings by their field; this command line by its flags.
+[[noreturn]] void rethrow_naming_flag(const InputError& e) {
+  constexpr std::pair<std::string_view, const char*> kFlags[] = {
+      {"algorithm", "--algo"}, {"local_algorithm", "--local-algo"},
+      {"train", "--train"},    {"holdout", "--holdout"},
+      {"folds", "--folds"},    {"params", "--params"}};
+  if (e.file().empty() && e.where().empty())
+    for (const auto& [field, flag] : kFlags)
+      if (e.field() == field) throw InputError(flag, "", e.field(), e.message());
+  throw;
+}
+
 void run(const TuneOptions& o) {
   install_stop_handler();
   const auto started = std::chrono::steady_clock::now();
@@ -614,10 +626,14 @@ void add_tune_command(CLI::App& app) {
                 "also search AB3DMOT's offline track filter (drop tracks whose mean score is "
                 "low); non-causal, so results are labelled offline");
   cmd->callback([o] {
-    if (o->search == "pipeline")
-      run_pipeline(*o);
-    else
-      run(*o);
+    try {
+      if (o->search == "pipeline")
+        run_pipeline(*o);
+      else
+        run(*o);
+    } catch (const InputError& e) {
+      rethrow_naming_flag(e);
+    }
   });
 }
 

@@ -122,7 +122,7 @@ Journal Journal::resume(const std::string& path, const nlohmann::json& identity)
       if (recorded != identity)
         throw InputError(path, where, first_difference(recorded, identity),
                          "the journal belongs to a different study; use a new output folder or "
-                         "start again without --resume");
+                         "start again without resuming it");
       header_seen = true;
     } else {
       j.entries_.push_back(entry_from_json(parsed, path, where));

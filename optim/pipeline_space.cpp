@@ -155,7 +155,7 @@ PipelineSpace PipelineSpace::embedded(const std::string& params) {
       const std::string origin = "optim/pipelines/" + params + ".json";
       return parse(parse_json_document(origin, f.content), origin);
     }
-  throw InputError("--params", "", "params",
+  throw InputError("", "", "params",
                    "no pipeline space for parameter set '" + params +
                        "' (the search ships kitti-pointrcnn and vod-smurf)");
 }

@@ -33,12 +33,12 @@ std::vector<std::string> search_algorithm_names() {
   return names;
 }
 
-SearchAlgorithm parse_search_algorithm(std::string_view name, const std::string& source) {
+SearchAlgorithm parse_search_algorithm(std::string_view name, const std::string& field) {
   for (const auto& a : catalogue())
     if (a.name == name) return a;
   std::string known;
   for (const auto& n : search_algorithm_names()) known += (known.empty() ? "" : ", ") + n;
-  throw InputError(source, "", "algorithm",
+  throw InputError("", "", field,
                    "unknown algorithm '" + std::string(name) + "' (expected one of " + known + ")");
 }
 

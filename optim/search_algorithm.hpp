@@ -21,8 +21,9 @@ struct SearchAlgorithm {
   bool min_two_dimensions = false;  // LN_BOBYQA's quadratic model needs n >= 2
 };
 
-// Throws InputError naming `source` (e.g. "--algo") and listing the known names.
-SearchAlgorithm parse_search_algorithm(std::string_view name, const std::string& source);
+// Throws InputError naming the setting's `field` ("algorithm", "local_algorithm") and listing the
+// known names.
+SearchAlgorithm parse_search_algorithm(std::string_view name, const std::string& field);
 std::vector<std::string> search_algorithm_names();
 
 }  // namespace motbench

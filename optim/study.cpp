@@ -134,11 +134,11 @@ void check_algorithm(const SearchAlgorithm& algo, const SearchAlgorithm& local,
     throw InputError(space.source(), "/parameters", "parameters",
                      "no parameter of the space applies to this class");
   if (algo.min_two_dimensions && space.size() < 2)
-    throw InputError("--algo", "", "algorithm", algo.name + " needs at least 2 parameters");
+    throw InputError("", "", "algorithm", algo.name + " needs at least 2 parameters");
   if (algo.kind == SearchAlgorithm::Kind::Sobol && space.size() > SobolSequence::kMaxDimensions)
-    throw InputError("--algo", "", "algorithm", "SOBOL supports at most 31 parameters");
+    throw InputError("", "", "algorithm", "SOBOL supports at most 31 parameters");
   if (algo.needs_local && !local.local)
-    throw InputError("--local-algo", "", "algorithm",
+    throw InputError("", "", "local_algorithm",
                      local.name + " is not a local algorithm (use an LN_ algorithm)");
 }
 
@@ -204,8 +204,8 @@ std::size_t StudyResult::failures() const {
 StudyResult run_study(const ParameterSpace& space, std::span<const double> start,
                       const StudySettings& settings, const std::string& stage,
                       EvaluationCache& cache, const PointEvaluator& evaluate) {
-  const auto algo = parse_search_algorithm(settings.algorithm, "--algo");
-  const auto local = parse_search_algorithm(settings.local_algorithm, "--local-algo");
+  const auto algo = parse_search_algorithm(settings.algorithm, "algorithm");
+  const auto local = parse_search_algorithm(settings.local_algorithm, "local_algorithm");
   check_algorithm(algo, local, space);
   StudyRun run(space, settings, stage, cache, evaluate);
   if (algo.kind == SearchAlgorithm::Kind::Nlopt)

@@ -111,12 +111,12 @@ TuningOutcome run_tuning(const TuningTask& task, const Objective& objective,
   const ParameterSpace space =
       class_space(task.space, task.cls, task.config,
                   task.preset.empty() ? "configuration" : "preset " + task.preset);
-  if (task.train.empty()) throw InputError("--train", "", "train", "the training split is empty");
+  if (task.train.empty()) throw InputError("", "", "train", "the training split is empty");
   if (!task.holdout.empty())
     check_split(task.train, task.holdout);
   else if (task.folds < 2)
-    throw InputError("--holdout", "", "holdout",
-                     "a held-out split or k-fold cross-validation (--folds) is needed");
+    throw InputError("", "", "holdout",
+                     "a held-out split or k-fold cross-validation (folds) is needed");
   const auto folds = task.folds >= 2 ? k_folds(task.train, task.folds) : std::vector<Fold>{};
 
   auto journal = open_journal(task.journal_path, tuning_identity(task), task.resume);

@@ -8,7 +8,7 @@ namespace motbench {
 
 std::vector<Fold> k_folds(const std::vector<std::string>& sequences, std::size_t k) {
   if (k < 2 || k > sequences.size())
-    throw InputError("--folds", "", "folds",
+    throw InputError("", "", "folds",
                      "needs 2 to " + std::to_string(sequences.size()) +
                          " folds (one per training sequence at most), got " + std::to_string(k));
   std::vector<Fold> folds(k);
@@ -19,11 +19,11 @@ std::vector<Fold> k_folds(const std::vector<std::string>& sequences, std::size_t
 }
 
 void check_split(const std::vector<std::string>& train, const std::vector<std::string>& holdout) {
-  if (train.empty()) throw InputError("--train", "", "train", "the training split is empty");
-  if (holdout.empty()) throw InputError("--holdout", "", "holdout", "the held-out split is empty");
+  if (train.empty()) throw InputError("", "", "train", "the training split is empty");
+  if (holdout.empty()) throw InputError("", "", "holdout", "the held-out split is empty");
   for (const auto& s : holdout)
     if (std::find(train.begin(), train.end(), s) != train.end())
-      throw InputError("--holdout", "", "holdout",
+      throw InputError("", "", "holdout",
                        "sequence " + s + " is in both the training and the held-out split");
 }
 

@@ -18,6 +18,7 @@ InputError::InputError(std::string file, std::string where, std::string field,
     : std::runtime_error(compose(file, where, field, what)),
       file_(std::move(file)),
       where_(std::move(where)),
-      field_(std::move(field)) {}
+      field_(std::move(field)),
+      message_(what) {}
 
 }  // namespace motbench

@@ -15,9 +15,11 @@ class InputError : public std::runtime_error {
   const std::string& file() const { return file_; }
   const std::string& where() const { return where_; }
   const std::string& field() const { return field_; }
+  // What is wrong, without the file, place and field.
+  const std::string& message() const { return message_; }
 
  private:
-  std::string file_, where_, field_;
+  std::string file_, where_, field_, message_;
 };
 
 }  // namespace motbench

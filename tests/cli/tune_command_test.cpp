@@ -206,6 +206,18 @@ TEST(TuneCommand, BadSpaceFilesExit2NamingTheJsonPath) {
   EXPECT_FALSE(fs::exists(dir / "study" / "study.json"));
 }
 
+// The library names the setting (field 'algorithm'); the command names its flag.
+TEST(TuneCommand, AnUnknownAlgorithmNamesTheFlag) {
+  const fs::path dir = test::fresh_dir("tune_bad_algo");
+  std::string command = small_study(dir / "study");
+  command.replace(command.find("LN_SBPLX"), 8, "NO_SUCH");
+  const auto r = run_motbench(command);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--algo: field 'algorithm': unknown algorithm 'NO_SUCH'"), std::string::npos)
+      << r.err;
+  fs::remove_all(dir);
+}
+
 TEST(TuneCommand, NoClassIsAUsageError) {
   const fs::path dir = test::fresh_dir("tune_no_class");
   const auto r =

@@ -563,8 +563,8 @@ TEST(PipelineSpaceCombinations, TheEmbeddedCataloguesCountAsByHand) {
   EXPECT_EQ(PipelineSpace::embedded("vod-smurf").combinations("pedestrian", &rejected).size(),
             1242u);
   EXPECT_EQ(rejected.size(), 2916u - 1242);
-  test::expect_named_error([] { (void)PipelineSpace::embedded("nuscenes"); }, "--params", "",
-                           "params", "no pipeline space for parameter set 'nuscenes'");
+  test::expect_named_error([] { (void)PipelineSpace::embedded("nuscenes"); }, "", "", "params",
+                           "no pipeline space for parameter set 'nuscenes'");
 }
 
 }  // namespace

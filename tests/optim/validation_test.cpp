@@ -32,6 +32,25 @@ TEST(KFolds, RejectsImpossibleCounts) {
   EXPECT_THROW(k_folds({"a", "b"}, 3), InputError);
 }
 
+// The library names the setting, not a command-line flag (the CLI maps fields to its flags).
+TEST(KFolds, ErrorsNameTheSettingNotAFlag) {
+  try {
+    (void)k_folds({"a", "b"}, 1);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "");
+    EXPECT_EQ(e.field(), "folds");
+    EXPECT_EQ(e.message(), "needs 2 to 2 folds (one per training sequence at most), got 1");
+  }
+  try {
+    check_split({}, {"0001"});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "");
+    EXPECT_EQ(e.field(), "train");
+  }
+}
+
 TEST(CheckSplit, RefusesOverlapAndEmptySplits) {
   EXPECT_NO_THROW(check_split({"0000", "0002"}, {"0001"}));
   try {
