@@ -15,7 +15,7 @@
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/eval/tracking_file_evaluation.hpp"
 #include "core/io/input_error.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "results/sequence_view.hpp"
 #include "trackers/sequence_tracking.hpp"
 

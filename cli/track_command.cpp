@@ -18,7 +18,7 @@
 #include "core/data/tracking_results_file.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/io/input_error.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "optim/distributed/bytes.hpp"
 #include "optim/distributed/cluster.hpp"
 #include "trackers/config/preset_catalog.hpp"

@@ -41,6 +41,8 @@ struct LeaderboardCell {
   std::vector<Category> untracked;
   // The kind of sensor of the source (its dataset's profile): the seed paper's Table 4 and 5.
   SensorKind sensor = SensorKind::Other;
+  // The parameter set a preset row ran with (its source's units); "" for other rows or none.
+  std::string params;
 };
 
 struct Leaderboard {

@@ -76,8 +76,7 @@ std::string weakest_sequence_command(const Leaderboard& lb, const BoardKey& key)
   std::string s =
       fmt::format("motbench show --dataset {} --detections {} --sequence {} --preset {}",
                   key.dataset, key.source, weakest->name, best->tracker);
-  const std::string params = params_for(best->tracker, key.dataset, key.source);
-  if (!params.empty()) s += " --params " + params;
+  if (!best->params.empty()) s += " --params " + best->params;
   const EvalSettings& e = best->result.settings;
   s += fmt::format(" --protocol {} --sim {}", e.protocol.name, similarity_name(e.similarity.kind));
   if (e.similarity.kind == SimilarityKind::CenterDistance)

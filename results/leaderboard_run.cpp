@@ -137,6 +137,7 @@ struct BoardRow {
   std::string name;
   std::optional<TunedOn> tuned_on;
   bool offline = false;
+  std::string params;  // the parameter set a preset row runs with; "" for others
 };
 
 // One (dataset, source) of the run: what its units share and how its cells are labelled.
@@ -284,17 +285,18 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
       for (const Sequence& s : b.sequences) source_info["sequences"][s.name] = s.num_frames();
       for (const std::string& preset : plan.presets) {
         b.configs.push_back(preset_config(preset, source));
-        b.rows.push_back({preset, std::nullopt, is_offline(b.configs.back())});
+        b.rows.push_back(
+            {preset, std::nullopt, is_offline(b.configs.back()), params_for(preset, source)});
       }
       for (const TunedStudy& study : studies)
         if (shown_on(study, b.dataset, b.source)) {
           b.configs.push_back(study.config);
-          b.rows.push_back({study.name, study.tuned_on, study.offline});
+          b.rows.push_back({study.name, study.tuned_on, study.offline, ""});
         }
       for (const ResultsRow& r : plan.results)
         if (shows_results(r, b)) {
           b.configs.push_back(results_config(r));
-          b.rows.push_back({r.name, std::nullopt, false});
+          b.rows.push_back({r.name, std::nullopt, false, ""});
         }
       check_unique_rows(b);
       for (std::size_t c = 0; c < b.configs.size(); ++c)
@@ -328,10 +330,10 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
     }
     for (std::size_t e = 0; e < b.evaluations.size(); ++e)
       for (std::size_t c = 0; c < b.configs.size(); ++c)
-        board.cells.push_back(LeaderboardCell{b.rows[c].name, b.dataset, b.source, plan.split,
-                                              b.evaluations[e].label, names, (*results)[i][c][e],
-                                              frames, b.rows[c].tuned_on, b.rows[c].offline,
-                                              untracked_classes(b.configs[c]), b.sensor});
+        board.cells.push_back(LeaderboardCell{
+            b.rows[c].name, b.dataset, b.source, plan.split, b.evaluations[e].label, names,
+            (*results)[i][c][e], frames, b.rows[c].tuned_on, b.rows[c].offline,
+            untracked_classes(b.configs[c]), b.sensor, b.rows[c].params});
   }
   run_info["wall_seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/child_process.hpp"
-#include "core/io/text_table.hpp"
+#include "core/io/text_file.hpp"
 #include "results/leaderboard_run.hpp"
 #include "results/sequence_view.hpp"
 #include "support/paths.hpp"
