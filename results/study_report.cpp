@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "optim/tuning_report.hpp"
 #include "results/svg_chart.hpp"
@@ -36,10 +37,10 @@ std::string scatter_svg(const std::string& title, const std::vector<double>& x,
     if (!(hi > lo)) lo -= 0.5, hi += 0.5;
     return std::pair{lo, hi};
   };
-  const auto [x0, x1] = span(x);
-  const auto [y0, y1] = span(y);
-  auto px = [&](double v) { return L + (v - x0) / (x1 - x0) * (W - L - R); };
-  auto py = [&](double v) { return H - B - (v - y0) / (y1 - y0) * (H - T - B); };
+  // Pairs, not structured bindings: clang 14 (the asan preset) cannot capture those.
+  const std::pair<double, double> xs = span(x), ys = span(y);
+  auto px = [&](double v) { return L + (v - xs.first) / (xs.second - xs.first) * (W - L - R); };
+  auto py = [&](double v) { return H - B - (v - ys.first) / (ys.second - ys.first) * (H - T - B); };
   std::string s = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"scatter\" width=\"{0}\" height=\"{1}\" "
       "viewBox=\"0 0 {0} {1}\"><rect x=\"{2}\" y=\"{3}\" width=\"{4}\" height=\"{5}\" "
@@ -49,7 +50,7 @@ std::string scatter_svg(const std::string& title, const std::vector<double>& x,
       "<text x=\"{}\" y=\"{}\" font-size=\"10\">{:.4g}</text><text x=\"{}\" y=\"{}\" "
       "font-size=\"10\" text-anchor=\"end\">{:.4g}</text><text x=\"2\" y=\"{}\" "
       "font-size=\"10\">{:.3g}</text><text x=\"2\" y=\"{}\" font-size=\"10\">{:.3g}</text>",
-      L, H - 12, x0, W - R, H - 12, x1, H - B, y0, T + 10, y1);
+      L, H - 12, xs.first, W - R, H - 12, xs.second, H - B, ys.first, T + 10, ys.second);
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i]) || !std::isfinite(y[i])) continue;
     s += fmt::format(
