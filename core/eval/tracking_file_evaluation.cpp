@@ -83,8 +83,10 @@ class DuplicateIdCheck {
     std::sort(first, keys_.end(), [](const Key& a, const Key& b) { return a.rank() < b.rank(); });
     const Key* earlier = nullptr;
     const Key* later = nullptr;
-    for (auto k = first; k + 1 < keys_.end(); ++k)
-      if (k->same_object(k[1]) && (!later || k[1].line < later->line)) earlier = &*k, later = &k[1];
+    // Indices, not `k + 1 < end`: with no keys that would offset a null pointer (UB).
+    for (std::size_t i = begin; i + 1 < keys_.size(); ++i)
+      if (keys_[i].same_object(keys_[i + 1]) && (!later || keys_[i + 1].line < later->line))
+        earlier = &keys_[i], later = &keys_[i + 1];
     if (later)
       throw InputError(
           path_, std::to_string(later->line), "id",

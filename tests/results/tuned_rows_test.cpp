@@ -156,7 +156,10 @@ TEST(TunedRows, ARowBesideThePresetsWithTheNumbersOfItsTrackerJson) {
             std::string::npos);
   EXPECT_EQ(run.info["tuned"][0]["name"], "tuned:ab3dmot-car");
   EXPECT_EQ(run.info["tuned"][0]["folder"], dir.string());
-  EXPECT_EQ(run.info["datasets"][0]["sources"]["lidar"]["configurations"]["tuned:ab3dmot-car"],
+  // As plain json (run.info is ordered): one comparison, not two viable ones (clang).
+  EXPECT_EQ(nlohmann::json::parse(
+                run.info["datasets"][0]["sources"]["lidar"]["configurations"]["tuned:ab3dmot-car"]
+                    .dump()),
             load_tracker_config(preset_file, "").resolved());
   EXPECT_FALSE(
       run.info["datasets"][0]["sources"]["radar"]["configurations"].contains("tuned:ab3dmot-car"));
@@ -303,9 +306,11 @@ TEST(TunedRows, EachClassOfATunedRowHasItsPairedBootstrapGainOverTheBestPresetRo
           continue;
         }
         const std::size_t s = study - tuned_names.begin();
-        const std::size_t k = std::find_if(classes.begin(), classes.end(),
-                                           [&](Category c) { return category_name(c) == cls; }) -
-                              classes.begin();
+        const std::string class_name = cls;  // clang 14 cannot capture a structured binding
+        const std::size_t k =
+            std::find_if(classes.begin(), classes.end(),
+                         [&](Category c) { return category_name(c) == class_name; }) -
+            classes.begin();
         ASSERT_LT(k, classes.size()) << cls;
         const ExpectedGain want = expected_gain(*direct, presets, presets.size() + s, e, k);
         expect_gain_json(cell["gain_over_best_preset"], want);

@@ -39,7 +39,9 @@ TEST(MinCostMatching, SolveNonzeroGivesTheNonzeroPairsOfTheFullSolve) {
     // Does every row and column hold at most one nonzero cell, none positive?
     bool simple = (cost.array() <= 0).all();
     for (int i = 0; i < rows; ++i) simple = simple && (cost.row(i).array() != 0).count() <= 1;
-    for (int j = 0; j < cols; ++j) simple = simple && (cost.col(j).array() != 0).count() <= 1;
+    // A column of a 0-row matrix would offset its null data pointer (UB): none to look at.
+    for (int j = 0; rows > 0 && j < cols; ++j)
+      simple = simple && (cost.col(j).array() != 0).count() <= 1;
     shortcut_cases += simple;
     EXPECT_EQ(pairs_of(reused.solve_nonzero(cost)), nonzero_pairs_of_full_solve(cost))
         << "trial " << trial << "\n"
