@@ -44,11 +44,11 @@ struct EvalOptions {
 FileConvention resolve_dataset(const EvalOptions& o, EvalInputs& in, std::string& protocol) {
   const std::string data_root = o.data.empty() ? find_data_root() : o.data;
   const std::unique_ptr<Dataset> dataset = open_dataset(o.dataset, data_root);
-  const auto* files = dynamic_cast<const KittiLayoutDataset*>(dataset.get());
-  if (!files)
+  const std::optional<std::string> root = files_root(*dataset);
+  if (!root)
     throw UsageError(fmt::format(
         "--dataset {} has no label files; export it first ('motbench simulate')", o.dataset));
-  if (in.gt_dir.empty()) in.gt_dir = (fs::path(files->root()) / "label_02").string();
+  if (in.gt_dir.empty()) in.gt_dir = (fs::path(*root) / "label_02").string();
   if (!in.seqmap) {
     std::vector<SeqmapEntry> entries;
     for (const std::string& name : dataset->sequences(o.split))

@@ -12,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/evaluation_options.hpp"
 #include "cli/option_lists.hpp"
+#include "core/data/kitti_layout_dataset.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/eval/tracking_file_evaluation.hpp"
 #include "core/io/input_error.hpp"
@@ -36,13 +37,6 @@ struct ShowOptions {
   TrackerSource tracker, compare;
   EvaluationOptions evaluation;
 };
-
-// The folder holding the dataset's files, where a radar/SEQ.json may be; none for synthetic.
-std::optional<fs::path> dataset_root(const ShowOptions& o, const std::string& data_root) {
-  if (o.dataset == "synthetic") return std::nullopt;
-  if (o.dataset == "kitti" || o.dataset == "vod") return fs::path(data_root) / o.dataset;
-  return fs::path(o.dataset);
-}
 
 // The tracker's rows of the sequence: read from DIR/SEQ.txt in the dataset's convention (boxes
 // as in memory: the protocol's camera-frame rounding is applied by the evaluation), or tracked.
@@ -107,8 +101,8 @@ void run(const ShowOptions& o) {
   page.trackers.push_back(load_tracks(o.tracker, *dataset, seq, source, page.settings));
   if (o.compare.given())
     page.trackers.push_back(load_tracks(o.compare, *dataset, seq, source, page.settings));
-  if (const auto root = dataset_root(o, data_root)) {
-    const fs::path radar = *root / "radar" / (o.sequence + ".json");
+  if (const auto root = files_root(*dataset)) {  // a radar/SEQ.json beside its files
+    const fs::path radar = fs::path(*root) / "radar" / (o.sequence + ".json");
     if (fs::exists(radar)) page.radar = read_radar_points(radar.string(), seq.num_frames());
   }
   const std::string html = sequence_view_html(page);

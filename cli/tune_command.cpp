@@ -6,9 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
-#include <limits>
 #include <memory>
 #include <optional>
 #include <set>
@@ -31,7 +29,6 @@
 #include "optim/tuning_report.hpp"
 #include "results/leaderboard_run.hpp"
 #include "results/study_report.hpp"
-#include "results/svg_chart.hpp"
 #include "trackers/config/preset_catalog.hpp"
 #include "trackers/config/tracker_config.hpp"
 
@@ -177,41 +174,6 @@ auto run_studies(Run&& run, Progress& progress, const std::atomic<std::size_t>& 
                     "journal-*.jsonl: run again with --resume to continue",
                     done.load(), out));
   }
-}
-
-std::string convergence_svg(const std::vector<TuningOutcome>& outcomes) {
-  LineChart chart;
-  chart.title = "Convergence: best " + std::string(metric_name(outcomes[0].settings.metric)) +
-                " on the training split";
-  chart.x_label = "evaluation";
-  chart.y_label = std::string(metric_name(outcomes[0].settings.metric));
-  std::size_t n = 1;
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  std::vector<Series> series;
-  const auto add = [&](const std::string& name, std::vector<double> values) {
-    for (double v : values) lo = std::min(lo, v), hi = std::max(hi, v);
-    n = std::max(n, values.size());
-    series.push_back({name, std::move(values)});
-  };
-  for (const auto& o : outcomes) {
-    add(o.cls + " " + o.settings.algorithm, best_so_far(o.study));
-    if (o.baseline) add(o.cls + " " + o.baseline->algorithm, best_so_far(o.baseline->study));
-    const double d = o.train_default.get(o.settings.metric);
-    add(o.cls + " defaults", std::vector<double>(2, d));
-  }
-  for (auto& s : series) {
-    // A flat line across the whole chart for the defaults; NaN (a gap) after a study ended.
-    const bool flat = s.name.ends_with(" defaults");
-    const double last = s.values.back();
-    s.values.resize(n, flat ? last : std::nan(""));
-  }
-  for (std::size_t i = 0; i < n; ++i) chart.x.push_back(static_cast<double>(i + 1));
-  chart.series = std::move(series);
-  const double margin = std::max(0.01, (hi - lo) * 0.1);
-  chart.y_min = std::max(0.0, lo - margin);
-  chart.y_max = std::min(1.0, hi + margin);
-  if (chart.y_max <= chart.y_min) chart.y_max = chart.y_min + 0.01;
-  return to_svg(chart);
 }
 
 // The offline track filter's threshold as a parameter of `space` for class `cls`, in the score

@@ -287,7 +287,9 @@ std::optional<std::vector<RunResult>> run_requests(std::span<const RunRequest> r
                                                    const RunControl& control) {
   const Batch batch(requests);
   const Placement placement = place(batch);
-  const std::string fingerprint = work_fingerprint(requests);
+  // Only ranks of a job compare fingerprints: a single process does not build one.
+  const std::string fingerprint =
+      Cluster::world().size() > 1 ? work_fingerprint(requests) : std::string();
   RunControl quiet = control;
   quiet.progress = nullptr;
   const auto shared_rows = run_shared(batch, placement, quiet, fingerprint);

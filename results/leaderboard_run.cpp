@@ -87,10 +87,6 @@ namespace {
 const std::vector<Category> kTrackedClasses(std::begin(kTrackedCategories),
                                             std::end(kTrackedCategories));
 
-TrackerConfig preset_config(const std::string& preset, const SourceProfile& source) {
-  return load_tracker_config(preset, params_for(preset, source));
-}
-
 struct NamedEvaluation {
   std::string label;
   EvalSettings settings;
@@ -284,9 +280,9 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
                                          {"configurations", nlohmann::ordered_json::object()}};
       for (const Sequence& s : b.sequences) source_info["sequences"][s.name] = s.num_frames();
       for (const std::string& preset : plan.presets) {
-        b.configs.push_back(preset_config(preset, source));
-        b.rows.push_back(
-            {preset, std::nullopt, is_offline(b.configs.back()), params_for(preset, source)});
+        const std::string params = params_for(preset, source);
+        b.configs.push_back(load_tracker_config(preset, params));
+        b.rows.push_back({preset, std::nullopt, is_offline(b.configs.back()), params});
       }
       for (const TunedStudy& study : studies)
         if (shown_on(study, b.dataset, b.source)) {

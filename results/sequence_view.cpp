@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <iterator>
 #include <limits>
 
@@ -13,7 +12,10 @@
 
 #include "core/eval/clear.hpp"
 #include "core/io/input_error.hpp"
+#include "core/io/json_document.hpp"
+#include "core/io/text_file.hpp"
 #include "results/sequence_view_script.hpp"
+#include "results/svg_chart.hpp"
 
 namespace motbench {
 
@@ -200,21 +202,6 @@ std::string page_data(const SequenceViewPage& p) {
   return s + "]}";
 }
 
-std::string html_text(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '&')
-      out += "&amp;";
-    else if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else
-      out += c;
-  }
-  return out;
-}
-
 const nlohmann::json& member(const nlohmann::json& j, const std::string& key,
                              const std::string& file, const std::string& where) {
   const auto it = j.find(key);
@@ -258,14 +245,7 @@ std::vector<FrameVerdicts> clear_verdicts(const SequenceView& seq, const EvalSet
 }
 
 PerFrame<RadarPoint> read_radar_points(const std::string& path, std::size_t num_frames) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "file", "cannot be opened");
-  nlohmann::json root;
-  try {
-    root = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path, "", "json", e.what());
-  }
+  const nlohmann::json root = parse_json_document(path, read_text_file(path));
   const nlohmann::json& order = member(root, "ordered_frame_info", path, "");
   const nlohmann::json& clouds = member(root, "radar_point_cloud_info", path, "");
   if (!order.is_array() || order.size() != num_frames)
@@ -286,9 +266,9 @@ std::string sequence_view_html(const SequenceViewPage& p) {
   std::string s =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>motbench "
       "show: " +
-      html_text(p.title) + "</title>\n<script>" + std::string(sequence_view_error_trap()) +
+      xml_escape(p.title) + "</title>\n<script>" + std::string(sequence_view_error_trap()) +
       "</script>\n<style>" + std::string(sequence_view_style()) + "</style>\n</head>\n<body>\n";
-  s += "<header><h1>" + html_text(p.title) + "</h1><code>" + html_text(p.command) +
+  s += "<header><h1>" + xml_escape(p.title) + "</h1><code>" + xml_escape(p.command) +
        "</code></header>\n" + std::string(sequence_view_body());
   s += "<script type=\"application/json\" id=\"data\">" + page_data(p) + "</script>\n<script>" +
        std::string(sequence_view_script()) + "</script>\n</body>\n</html>\n";

@@ -12,6 +12,10 @@
 
 namespace motbench {
 
+// convergence.svg of a study of a preset's numbers: per class the best training score so far
+// against the evaluations, of the study, of its SOBOL baseline and of the defaults.
+std::string convergence_svg(const std::vector<TuningOutcome>& outcomes);
+
 // A study of a preset's numbers (`motbench tune`).
 std::string tuning_report_html(const std::vector<TuningOutcome>& outcomes);
 

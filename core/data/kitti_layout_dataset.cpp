@@ -256,4 +256,9 @@ Sequence KittiLayoutDataset::load(const std::string& sequence,
   return seq;
 }
 
+std::optional<std::string> files_root(const Dataset& dataset) {
+  if (const auto* files = dynamic_cast<const KittiLayoutDataset*>(&dataset)) return files->root();
+  return std::nullopt;
+}
+
 }  // namespace motbench

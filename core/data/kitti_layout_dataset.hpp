@@ -4,6 +4,7 @@
 // lazily, one sequence per load. KITTI itself, View-of-Delft and any exported folder are this.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,5 +76,9 @@ class KittiLayoutDataset final : public Dataset {
   std::vector<std::pair<std::string, std::vector<std::string>>> splits_;
   std::vector<Source> sources_;
 };
+
+// The folder of a dataset's files (kitti, vod, an exported folder), where files beside them
+// (label_02/, radar/) are found; none for a dataset held in memory (synthetic).
+std::optional<std::string> files_root(const Dataset& dataset);
 
 }  // namespace motbench

@@ -1,11 +1,13 @@
 #include "core/datasets/dataset_profile.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "core/data/labels_as_detections.hpp"
+#include "core/eval/protocol.hpp"
 #include "core/io/input_error.hpp"
 #include "core/io/json_document.hpp"
 #include "core/io/text_file.hpp"
@@ -34,12 +36,6 @@ std::optional<SourceProfile> known_detector(const std::string& name) {
 EvaluationProfile evaluation(SimilarityKind similarity, std::optional<double> min_height = {},
                              std::vector<std::string> extra_metrics = {}) {
   return EvaluationProfile{similarity, std::nullopt, min_height, std::move(extra_metrics)};
-}
-
-std::string sources_listed(const std::vector<std::string>& names) {
-  std::string s;
-  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
 }
 
 SourceProfile declared_source(const std::string& file, const std::string& name,
@@ -213,14 +209,15 @@ DatasetProfile folder_profile(const std::string& folder, const std::string& prot
       {},
       {}};
   // The protocol's own similarity, zero distance and height rule.
-  p.evaluations.push_back(
-      evaluation(protocol == "vod" ? SimilarityKind::CenterDistance : SimilarityKind::ImageIou));
+  const std::optional<Protocol> rules = find_protocol(protocol);
+  if (!rules) throw InputError(folder, "", "protocol", "unknown protocol '" + protocol + "'");
+  p.evaluations.push_back(evaluation(rules->default_similarity.kind));
   if (declared)
     for (const SourceProfile& s : *declared)
       if (std::find(available.begin(), available.end(), s.name) == available.end())
         throw InputError(folder + "/dataset.json", "/sources/" + s.name, s.name,
                          fmt::format("the folder has no detections of that name (it has: {})",
-                                     sources_listed(available)));
+                                     fmt::join(available, ", ")));
   std::vector<std::string> unknown;
   for (const std::string& name : available) {
     p.sources.push_back(declared ? declared_or_unknown(p, *declared, name)
@@ -232,7 +229,7 @@ DatasetProfile folder_profile(const std::string& folder, const std::string& prot
         "{}: the score units of {} are not declared{}, so presets run on them with their own "
         "thresholds (no parameter set); declare them in {}/dataset.json (\"sources\": {{\"{}\": "
         "{{\"score_units\": \"probabilities\"}}}})",
-        folder, sources_listed(unknown), declared ? "" : " (the folder has no dataset.json)",
+        folder, fmt::join(unknown, ", "), declared ? "" : " (the folder has no dataset.json)",
         folder, unknown.front()));
   return p;
 }

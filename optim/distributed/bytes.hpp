@@ -52,7 +52,7 @@ class ByteReader {
   std::vector<T> get_vector() {
     static_assert(std::is_trivially_copyable_v<T>);
     const auto n = get<std::uint64_t>();
-    if (n > bytes_.size() / (sizeof(T) == 0 ? 1 : sizeof(T))) fail();
+    if (n > bytes_.size() / sizeof(T)) fail();
     std::vector<T> values(n);
     if (n) std::memcpy(values.data(), take(n * sizeof(T)).data(), n * sizeof(T));
     return values;
