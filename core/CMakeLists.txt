@@ -2,7 +2,7 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in ${PROJECT_BINARY_DIR}/
 # core is one library made of one part per sub-folder, so that each part builds (and is
 # tested) on its own: core/geometry -> motbench::core_geometry, and so on.
 motbench_library(core_io DIR io nlohmann_json::nlohmann_json fmt::fmt)
-motbench_library(core_geometry DIR geometry)
+motbench_library(core_geometry DIR geometry Eigen3::Eigen)
 motbench_library(core_data DIR data motbench::core_geometry motbench::core_io Eigen3::Eigen
   INTERNAL_HEADERS frame_order.hpp)
 motbench_library(core_filters DIR filters motbench::core_geometry Eigen3::Eigen)

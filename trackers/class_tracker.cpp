@@ -6,12 +6,32 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/geometry/image_projection.hpp"
+#include "core/io/input_error.hpp"
+
 namespace motbench {
 
 bool ReportRule::passes(const Track& track) const {
   if (score == Score::Detection) return track.detection.score >= min_score;
   return track.scored_hits > 0 && track.score_sum / track.scored_hits >= min_score;
 }
+
+bool ReportRule::projects_image_box(const Track& track) const {
+  return image_box == ImageBox::Projected ||
+         (image_box == ImageBox::ProjectedWhenMissed && !track.matched);
+}
+
+namespace {
+
+ImageBox projected_image_box(const FrameContext& context, const Box& box) {
+  if (!context.calibration)
+    throw InputError("", "", "image_box",
+                     "a projected image box (\"report\": {\"image_box\": ...}) needs the "
+                     "sequence's KITTI calibration");
+  return project_to_image(context.calibration->p2, to_kitti_camera(box));
+}
+
+}  // namespace
 
 ClassTracker::ClassTracker(Category category, PipelineComponents components)
     : category_(category), c_(std::move(components)) {
@@ -162,7 +182,11 @@ void ClassTracker::step(const FrameContext& context, FrameDetections& frame, IdS
   TrackedObject object;
   const std::size_t first_reported = out.size();
   for (const Track& t : tracks_)
-    if (life.report(t, context, object) && c_.report.passes(t)) out.push_back(object);
+    if (life.report(t, context, object) && c_.report.passes(t)) {
+      if (c_.report.projects_image_box(t))
+        object.image_box = projected_image_box(context, object.box);
+      out.push_back(object);
+    }
   if (c_.frame) c_.frame->from_tracking(context, std::span(out).subspan(first_reported));
   std::erase_if(tracks_, [&](const Track& t) { return life.is_dead(t, context); });
 }

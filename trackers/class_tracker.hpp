@@ -23,12 +23,19 @@ namespace motbench {
 // Which of the tracks the life cycle reports are written: a row only when its score is at least
 // `min_score`, the score being the matched detection's (the row's own score column) or the
 // track's running mean over its matched detections so far. Online: nothing from later frames.
+//
+// `image_box` is the 2D box a row carries: the last matched detection's (as AB3DMOT; stale on
+// every frame a track coasts), the projection of the row's 3D box by the sequence's camera (as
+// CasTrack), or that projection only on the rows of tracks missed this frame.
 struct ReportRule {
   enum class Score { Detection, TrackMean };
+  enum class ImageBox { Detection, Projected, ProjectedWhenMissed };
   double min_score = -std::numeric_limits<double>::infinity();
   Score score = Score::Detection;
+  ImageBox image_box = ImageBox::Detection;
 
   bool passes(const Track& track) const;
+  bool projects_image_box(const Track& track) const;
 };
 
 // AB3DMOT's track-confidence post-processing: after the whole sequence, every row of a track

@@ -31,6 +31,14 @@ PipelineComponents build_pipeline(const ConfigNode& node) {
         report->choice("score", {"detection", "track_mean"}, "detection") == "track_mean"
             ? ReportRule::Score::TrackMean
             : ReportRule::Score::Detection;
+    const std::string image_box = report->choice(
+        "image_box", {"detection", "projected", "projected_when_missed"}, "detection");
+    c.report.image_box = image_box == "projected"   ? ReportRule::ImageBox::Projected
+                         : image_box == "detection" ? ReportRule::ImageBox::Detection
+                                                    : ReportRule::ImageBox::ProjectedWhenMissed;
+    // The lidar frame projects every row itself, after the report stage.
+    if (c.frame && c.report.image_box != ReportRule::ImageBox::Detection)
+      report->fail("image_box", "the kitti_lidar frame already reports projected image boxes");
     report->reject_unknown_keys();
   }
   if (const auto filter = node.optional_child("offline_filter")) {

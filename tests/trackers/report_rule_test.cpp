@@ -22,6 +22,7 @@
 
 #include "core/data/tracking_results_file.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
+#include "core/geometry/image_projection.hpp"
 #include "core/io/input_error.hpp"
 #include "support/paths.hpp"
 #include "trackers/kitti_reference_run.hpp"
@@ -494,6 +495,80 @@ TEST(ReportRule, KittiReferenceRunsWriteTheSameRowsAsBefore) {
 }
 
 // (e) Bad values are InputErrors naming the JSON path and the layer.
+// "image_box": a car driving 1 m per frame, detected in frames 0 and 1 (each detection's image
+// box a marker of its frame), missed in frame 2, where AB3DMOT (max_age 2) reports the
+// prediction. "detection" keeps the frame-1 marker on the coasted row; "projected" writes the
+// projection of every row's own 3D box by the sequence's P2; "projected_when_missed" only that
+// of the coasted row. Every other field of the rows is the same in the three modes.
+std::vector<TrackedObject> image_box_rows(const std::string& mode,
+                                          const CameraCalibration& camera) {
+  SceneStepper stepper(
+      tracker_with("ab3dmot", ab3dmot_min_hits_1({{"report", {{"image_box", mode}}}})), camera);
+  std::vector<TrackedObject> out;  // the car's row, frame by frame
+  for (int f = 0; f < 3; ++f) {
+    std::vector<Detection> frame;
+    if (f < 2) {
+      frame.push_back(car(10 + f, 0, 5));
+      frame.back().image_box = ImageBox{double(f), 1, 100, 101};
+    }
+    const auto rows = stepper.step(frame);
+    EXPECT_EQ(rows.size(), 1u) << mode << " frame " << f;
+    if (!rows.empty()) out.push_back(rows[0]);
+  }
+  return out;
+}
+
+CameraCalibration pinhole_camera() {
+  CameraCalibration c;
+  c.p2 << 700, 0, 600, 0, 0, 700, 180, 0, 0, 0, 1, 0;
+  return c;
+}
+
+void expect_image_box(const TrackedObject& row, const ImageBox& expected, const std::string& at) {
+  ASSERT_TRUE(row.image_box.has_value()) << at;
+  EXPECT_EQ(row.image_box->x1, expected.x1) << at;
+  EXPECT_EQ(row.image_box->y1, expected.y1) << at;
+  EXPECT_EQ(row.image_box->x2, expected.x2) << at;
+  EXPECT_EQ(row.image_box->y2, expected.y2) << at;
+}
+
+TEST(ReportImageBox, DetectionProjectedOrProjectedOnlyWhenMissed) {
+  const CameraCalibration camera = pinhole_camera();
+  const auto projection = [&](const TrackedObject& row) {
+    return project_to_image(camera.p2, to_kitti_camera(row.box));
+  };
+  const auto detection = image_box_rows("detection", camera);
+  const auto projected = image_box_rows("projected", camera);
+  const auto when_missed = image_box_rows("projected_when_missed", camera);
+  ASSERT_EQ(detection.size(), 3u);
+  ASSERT_EQ(projected.size(), 3u);
+  ASSERT_EQ(when_missed.size(), 3u);
+  for (int f = 0; f < 3; ++f) {
+    const std::string at = "frame " + std::to_string(f);
+    const ImageBox marker{double(std::min(f, 1)), 1, 100, 101};  // frame 2: frame 1's, stale
+    expect_image_box(detection[f], marker, "detection " + at);
+    expect_image_box(projected[f], projection(projected[f]), "projected " + at);
+    expect_image_box(when_missed[f], f < 2 ? marker : projection(when_missed[f]),
+                     "projected_when_missed " + at);
+    EXPECT_TRUE(same_row(detection[f], projected[f])) << at;
+    EXPECT_TRUE(same_row(detection[f], when_missed[f])) << at;
+  }
+  // The car is straight ahead, so its projection straddles the principal column u = 600.
+  EXPECT_LT(projected[2].image_box->x1, 600);
+  EXPECT_GT(projected[2].image_box->x2, 600);
+}
+
+TEST(ReportImageBox, AProjectionNeedsTheSequencesCalibration) {
+  SceneStepper stepper(
+      tracker_with("ab3dmot", ab3dmot_min_hits_1({{"report", {{"image_box", "projected"}}}})));
+  try {
+    stepper.step({car(10, 0, 5)});
+    ADD_FAILURE() << "projected without a calibration";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("calibration"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ReportRule, BadValuesAreInputErrorsNamingTheJsonPath) {
   struct Bad {
     json layer;
@@ -511,6 +586,9 @@ TEST(ReportRule, BadValuesAreInputErrorsNamingTheJsonPath) {
        "/classes/car/offline_filter/min_mean_score"},
       {{{"pipeline", {{"offline_filter", {{"min_mean_score", 1}, {"threshold", 2}}}}}},
        "/classes/car/offline_filter/threshold"},
+      {{{"pipeline", {{"report", {{"image_box", "smoothed"}}}}}}, "/classes/car/report/image_box"},
+      {{{"pipeline", {{"frame", "kitti_lidar"}, {"report", {{"image_box", "projected"}}}}}},
+       "/classes/car/report/image_box"},
   };
   for (const Bad& c : cases) {
     try {

@@ -24,6 +24,9 @@ inline MultiClassTracker tracker_with(const std::string& preset, const nlohmann:
 class SceneStepper {
  public:
   explicit SceneStepper(MultiClassTracker tracker) : tracker_(std::move(tracker)) {}
+  // Every frame's context carries this camera (kept by reference).
+  SceneStepper(MultiClassTracker tracker, const CameraCalibration& calibration)
+      : tracker_(std::move(tracker)), calibration_(&calibration) {}
 
   // One frame; returns the objects reported in it.
   std::vector<TrackedObject> step(const std::vector<Detection>& detections = {}) {
@@ -31,6 +34,7 @@ class SceneStepper {
     context.frame_index = frame_;
     context.time = 0.1 * frame_;
     context.dt = frame_ == 0 ? 0.0 : 0.1;
+    context.calibration = calibration_;
     ++frame_;
     std::vector<TrackedObject> out;
     tracker_.step(context, detections, out);
@@ -45,6 +49,7 @@ class SceneStepper {
 
  private:
   MultiClassTracker tracker_;
+  const CameraCalibration* calibration_ = nullptr;
   int frame_ = 0;
 };
 

@@ -1,5 +1,7 @@
 #include "trackers/castrack/kitti_lidar_frame.hpp"
 
+#include "core/geometry/image_projection.hpp"
+
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -69,25 +71,7 @@ KittiCameraBox KittiLidarFrame::to_camera(const Box& b) const {
 
 ImageBox KittiLidarFrame::project(const KittiCameraBox& b, double image_width,
                                   double image_height) const {
-  const double c = std::cos(kPi - b.rotation_y);
-  const double s = std::sin(kPi - b.rotation_y);
-  double u_min = INFINITY, v_min = INFINITY, u_max = -INFINITY, v_max = -INFINITY;
-  for (const double px : {b.l / 2, -b.l / 2}) {
-    for (const double py : {0.0, -b.h}) {
-      for (const double pz : {b.w / 2, -b.w / 2}) {
-        const Eigen::Vector4d corner(px * c - pz * s + b.x, py + b.y, px * s + pz * c + b.z, 1.0);
-        const Eigen::Vector3d image = p2_ * corner;
-        const double u = image.x() / image.z(), v = image.y() / image.z();
-        u_min = std::min(u_min, u);
-        u_max = std::max(u_max, u);
-        v_min = std::min(v_min, v);
-        v_max = std::max(v_max, v);
-      }
-    }
-  }
-  const auto clip_u = [&](double u) { return std::clamp(u, 0.0, image_width - 1); };
-  const auto clip_v = [&](double v) { return std::clamp(v, 0.0, image_height - 1); };
-  return ImageBox{clip_u(u_min), clip_v(v_min), clip_u(u_max), clip_v(v_max)};
+  return project_to_image(p2_, b, image_width, image_height);
 }
 
 double detector_rotation_y(const KittiCameraBox& camera, double alpha) {

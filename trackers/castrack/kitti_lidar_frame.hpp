@@ -12,6 +12,7 @@
 
 #include "core/data/sequence.hpp"
 #include "core/geometry/frames.hpp"
+#include "core/geometry/image_projection.hpp"
 
 namespace motbench {
 
@@ -30,10 +31,9 @@ class KittiLidarFrame {
   Box to_lidar(const KittiCameraBox& camera) const;
   // The inverse: rotation_y = −yaw − π/2 (unwrapped), bottom centre = float32(V2C [float32 xyz 1]).
   KittiCameraBox to_camera(const Box& lidar) const;
-  // The 8 corners of the camera box projected by P2: min / max of u and v, clipped to the image
-  // ([0, width − 1] × [0, height − 1]); corners behind the camera are not treated specially.
-  ImageBox project(const KittiCameraBox& camera, double image_width = 1242,
-                   double image_height = 375) const;
+  // The camera box's image box by this frame's (float32) P2: see project_to_image.
+  ImageBox project(const KittiCameraBox& camera, double image_width = kKittiImageWidth,
+                   double image_height = kKittiImageHeight) const;
 
  private:
   Eigen::Matrix<double, 3, 4> velo_to_cam_;
