@@ -214,19 +214,23 @@ void register_tracker_step_benchmarks() {
           ->Apply(counted<32>);
     }
   }
-  // The probabilistic presets with the physical bound on their gate (max_distance 4 m,
-  // distance_bounded_similarity.hpp): named preset/bounded_4m/frames, outside the latency
-  // gate's preset/frames pattern.
-  for (const char* preset : {"ab3dmot-mh", "ab3dmot-all"})
-    for (int objects : kSyntheticObjects)
-      benchmark::RegisterBenchmark(
-          ("BM_TrackerStep/" + std::string(preset) + "/bounded_4m/synthetic_" +
-           std::to_string(objects))
-              .c_str(),
-          BM_TrackerStep, preset, kSyntheticParams, std::to_string(objects),
-          nlohmann::json{{"pipeline", {{"similarity", {{"max_distance", 4.0}}}}}})
-          ->Unit(benchmark::kMicrosecond)
-          ->Apply(counted<32>);
+  // The probabilistic presets with an option, named preset/option/frames (outside the latency
+  // gate's preset/frames pattern): the physical bound on their gate (max_distance 4 m,
+  // distance_bounded_similarity.hpp) and Doppler as a measurement (doppler_measurement.hpp;
+  // the synthetic radar's detections carry radial velocities).
+  const std::pair<const char*, nlohmann::json> options[] = {
+      {"bounded_4m", {{"pipeline", {{"similarity", {{"max_distance", 4.0}}}}}}},
+      {"doppler", {{"pipeline", {{"prediction", {{"doppler", nlohmann::json::object()}}}}}}}};
+  for (const auto& [option, layer] : options)
+    for (const char* preset : {"ab3dmot-mh", "ab3dmot-all"})
+      for (int objects : kSyntheticObjects)
+        benchmark::RegisterBenchmark(("BM_TrackerStep/" + std::string(preset) + "/" + option +
+                                      "/synthetic_" + std::to_string(objects))
+                                         .c_str(),
+                                     BM_TrackerStep, preset, kSyntheticParams,
+                                     std::to_string(objects), layer)
+            ->Unit(benchmark::kMicrosecond)
+            ->Apply(counted<32>);
 }
 
 }  // namespace motbench::bench

@@ -50,7 +50,8 @@ Detection detection(Bytes& in) {
   d.score = in.u8() / 255.0;
   const std::uint8_t extra = in.u8();
   if (extra & 1) d.velocity = std::array<double, 2>{in.i16() * 0.01, in.i16() * 0.01};
-  if (extra & 2) d.radar = RadarSummary{1 + in.u8() % 20, in.i16() * 0.01, in.i16() * 0.01};
+  if (extra & 2)
+    d.radar = RadarSummary{1 + in.u8() % 20, in.i16() * 0.01, in.i16() * 0.01, std::nullopt};
   return d;
 }
 

@@ -12,6 +12,7 @@ motbench_library(trackers motbench::core INTERNAL_HEADERS
   life/two_stage_life_cycle.hpp
   prediction/motion_model_factory.hpp prediction/constant_acceleration.hpp
   prediction/constant_velocity.hpp prediction/detection_velocity.hpp
+  prediction/doppler_measurement.hpp
   preprocessing/preprocessor_factory.hpp preprocessing/nms.hpp preprocessing/score_threshold.hpp
   preprocessing/secondary_candidates.hpp
   similarity/similarity_factory.hpp similarity/aggregated_pairwise_cost.hpp

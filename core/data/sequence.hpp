@@ -21,6 +21,8 @@ struct RadarSummary {
   int num_points = 0;
   double mean_radial_velocity = 0;  // ego-motion compensated, m/s
   double mean_rcs = 0;
+  // As the radar measured it, relative to the moving sensor, m/s (when the source has it).
+  std::optional<double> mean_relative_radial_velocity = std::nullopt;
 };
 
 struct GroundTruthObject {

@@ -124,6 +124,15 @@ void add_radar_summaries(const JsonReader& in, const json& radar, const std::str
   if (rcs.size() != velocity.size())
     in.fail(where + "/RCS", "RCS",
             fmt::format("has {} points, velocity_r_compensated {}", rcs.size(), velocity.size()));
+  // velocity_r (as measured, relative to the moving radar) is optional.
+  const auto relative_it = radar.find("velocity_r");
+  const json* relative = relative_it == radar.end()
+                             ? nullptr
+                             : &in.array(*relative_it, where + "/velocity_r", "velocity_r");
+  if (relative && relative->size() != velocity.size())
+    in.fail(
+        where + "/velocity_r", "velocity_r",
+        fmt::format("has {} points, velocity_r_compensated {}", relative->size(), velocity.size()));
   for (std::size_t b = 0; b < detections.size(); ++b) {
     const std::string row_where = where + "/bbox_mask/" + std::to_string(b);
     const json& row = in.array(mask[b], row_where, "bbox_mask");
@@ -131,7 +140,7 @@ void add_radar_summaries(const JsonReader& in, const json& radar, const std::str
       in.fail(row_where, "bbox_mask",
               fmt::format("has {} entries for {} radar points", row.size(), velocity.size()));
     RadarSummary s;
-    double sum_v = 0, sum_rcs = 0;
+    double sum_v = 0, sum_rcs = 0, sum_relative = 0;
     for (std::size_t p = 0; p < row.size(); ++p) {
       if (!row[p].is_boolean())
         in.fail(row_where + "/" + std::to_string(p), "bbox_mask", "is not true or false");
@@ -140,10 +149,14 @@ void add_radar_summaries(const JsonReader& in, const json& radar, const std::str
       sum_v += in.number(velocity[p], where + "/velocity_r_compensated/" + std::to_string(p),
                          "velocity_r_compensated");
       sum_rcs += in.number(rcs[p], where + "/RCS/" + std::to_string(p), "RCS");
+      if (relative)
+        sum_relative +=
+            in.number((*relative)[p], where + "/velocity_r/" + std::to_string(p), "velocity_r");
     }
     if (s.num_points > 0) {
       s.mean_radial_velocity = sum_v / s.num_points;
       s.mean_rcs = sum_rcs / s.num_points;
+      if (relative) s.mean_relative_radial_velocity = sum_relative / s.num_points;
     }
     detections[b].radar = s;
   }

@@ -1,5 +1,7 @@
 #include "core/filters/constant_acceleration_kf.hpp"
 
+#include <Eigen/Cholesky>
+
 namespace motbench {
 
 namespace {
@@ -74,6 +76,40 @@ void ConstantAccelerationKf::update(State& x, Covariance& P, const Measurement& 
     x(i) += gain * y(m);
     P(i, i) -= gain * P(i, i);
   }
+}
+
+namespace {
+
+// Whether an entry links two axes' (p, v, a) blocks or a kinematic entry with size or heading.
+bool beyond_blocks(const Kf::Covariance& P) {
+  for (int i = 0; i < Kf::kStateSize; ++i)
+    for (int j = 0; j < i; ++j) {
+      const bool same_axis = i < 9 && j < 9 && i % 3 == j % 3;
+      if (!same_axis && P(i, j) != 0) return true;
+    }
+  return false;
+}
+
+}  // namespace
+
+void ConstantAccelerationKf::predict_dense(State& x, Covariance& P, double dt) const {
+  if (!beyond_blocks(P)) return predict(x, P, dt);
+  const Covariance a = transition(dt);
+  x = a * x;
+  P = a * P * a.transpose();
+  for (int i = 0; i < kStateSize; ++i) P(i, i) += noise_.process[i];
+}
+
+void ConstantAccelerationKf::update_dense(State& x, Covariance& P, const Measurement& y) const {
+  if (!beyond_blocks(P)) return update(x, P, y);
+  // H selects the measured entries: P H' is their columns, H P H' + R their rows of those.
+  Eigen::Matrix<double, kStateSize, kMeasurementSize> pht;
+  for (int m = 0; m < kMeasurementSize; ++m) pht.col(m) = P.col(kMeasuredIndex[m]);
+  const MeasurementCovariance s = innovation_covariance(P);
+  const Eigen::Matrix<double, kStateSize, kMeasurementSize> gain =
+      pht * s.ldlt().solve(MeasurementCovariance::Identity());
+  x += gain * y;
+  P -= gain * pht.transpose();
 }
 
 Kf::Measurement ConstantAccelerationKf::measured(const State& x) {

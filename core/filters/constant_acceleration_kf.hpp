@@ -51,6 +51,12 @@ class ConstantAccelerationKf {
   // The transition matrix A of a step dt (dense; for tests and documentation).
   static Covariance transition(double dt);
 
+  // predict and update on a covariance of any structure (dense A P A' + Q; P = (I − K H) P⁻):
+  // for a state that another measurement coupled across the blocks (Doppler links the axes).
+  // On the block-diagonal structure they are predict / update, bit for bit.
+  void predict_dense(State& x, Covariance& P, double dt) const;
+  void update_dense(State& x, Covariance& P, const Measurement& y) const;
+
  private:
   Noise noise_;
 };

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 #include "core/geometry/box.hpp"
 
@@ -75,6 +76,71 @@ void ConstantVelocityKf::predict(StateRef x, CovarianceRef P, double dt) const {
 void ConstantVelocityKf::update(StateRef x, CovarianceRef P, const Measurement& y) const {
   const auto& r = noise_.measurement;
   for (int i = 0; i < 3; ++i) update_pair(x, P, i, 7 + i, y(i), r[i]);
+  if (yaw_rate_)
+    update_pair(x, P, kYaw, kYawRate, y(kYaw), r[kYaw]);
+  else
+    update_single(x, P, kYaw, y(kYaw), r[kYaw]);
+  for (int i = 4; i < 7; ++i) update_single(x, P, i, y(i), r[i]);
+}
+
+namespace {
+
+// The BEV block (x, y, vx, vy) of the state.
+constexpr int kBev[4] = {0, 1, 7, 8};
+
+bool bev_coupled(ConstantVelocityKf::ConstCovarianceRef P) {
+  return P(0, 1) != 0 || P(0, 8) != 0 || P(1, 7) != 0 || P(7, 8) != 0;
+}
+
+Eigen::Matrix4d bev_block(ConstantVelocityKf::ConstCovarianceRef P) {
+  Eigen::Matrix4d b;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) b(i, j) = P(kBev[i], kBev[j]);
+  return b;
+}
+
+void set_bev_block(ConstantVelocityKf::CovarianceRef P, const Eigen::Matrix4d& b) {
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) P(kBev[i], kBev[j]) = b(i, j);
+}
+
+}  // namespace
+
+void ConstantVelocityKf::predict_bev_coupled(StateRef x, CovarianceRef P, double dt) const {
+  if (!bev_coupled(P)) return predict(x, P, dt);
+  const auto& q = noise_.process;
+  Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
+  F(0, 2) = F(1, 3) = dt;
+  x(0) += dt * x(7);
+  x(1) += dt * x(8);
+  Eigen::Matrix4d b = F * bev_block(P) * F.transpose();
+  for (int i = 0; i < 4; ++i) b(i, i) += q[kBev[i]];
+  set_bev_block(P, b);
+  predict_pair(x, P, 2, 9, dt, q[2], q[9]);
+  if (yaw_rate_)
+    predict_pair(x, P, kYaw, kYawRate, dt, q[kYaw], q[kYawRate]);
+  else
+    P(kYaw, kYaw) += q[kYaw];
+  for (int i = 4; i < 7; ++i) P(i, i) += q[i];
+}
+
+void ConstantVelocityKf::update_bev_coupled(StateRef x, CovarianceRef P,
+                                            const Measurement& y) const {
+  if (!bev_coupled(P)) return update(x, P, y);
+  const auto& r = noise_.measurement;
+  // x and y measured with variances r0, r1: H = [I2 0] on the block, Joseph form.
+  const Eigen::Matrix4d b = bev_block(P);
+  Eigen::Matrix2d S = b.topLeftCorner<2, 2>();
+  S(0, 0) += r[0];
+  S(1, 1) += r[1];
+  const Eigen::Matrix<double, 4, 2> K = b.leftCols<2>() * S.inverse();
+  const Eigen::Vector4d dx = K * y.head<2>();
+  for (int i = 0; i < 4; ++i) x(kBev[i]) += dx(i);
+  Eigen::Matrix4d i_kh = Eigen::Matrix4d::Identity();
+  i_kh.leftCols<2>() -= K;
+  const Eigen::Matrix2d R = Eigen::Vector2d(r[0], r[1]).asDiagonal();
+  set_bev_block(P, i_kh * b * i_kh.transpose() + K * R * K.transpose());
+  update_pair(x, P, 2, 9, y(2), r[2]);
   if (yaw_rate_)
     update_pair(x, P, kYaw, kYawRate, y(kYaw), r[kYaw]);
   else

@@ -50,6 +50,12 @@ class ConstantVelocityKf {
   // S = H P H^T + R.
   MeasurementCovariance innovation_covariance(ConstCovarianceRef P) const;
 
+  // predict and update when (x, y, vx, vy) form one coupled 4 x 4 block, the rest as above —
+  // the structure a Doppler update leaves (it links x, y, vx, vy and nothing else). On the
+  // plain block-diagonal structure they fall back to predict / update, bit for bit.
+  void predict_bev_coupled(StateRef x, CovarianceRef P, double dt) const;
+  void update_bev_coupled(StateRef x, CovarianceRef P, const Measurement& y) const;
+
  private:
   Noise noise_;
   bool yaw_rate_;

@@ -142,7 +142,7 @@ TEST(CenterPointBehaviour, RadarDopplerMovesDetectionsBackAlongTheLineOfSight) {
     for (int f = 0; f < 4; ++f) {
       const double r = 10 + 5 * f;
       Detection d = object(Category::Car, 0.6 * r, 0.8 * r);
-      d.radar = RadarSummary{12, 50.0, 1.0};
+      d.radar = RadarSummary{12, 50.0, 1.0, std::nullopt};
       for (const TrackedObject& o : scene.step({d})) ids.insert(o.track_id);
     }
     return ids.size();

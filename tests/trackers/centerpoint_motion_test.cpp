@@ -85,7 +85,7 @@ TEST(CenterPointMotion, RadarDopplerPointsAlongTheLineOfSight) {
   const DetectionVelocityMotion m(VelocitySource::RadarDoppler);
   Detection d = at(3, 4);
   EXPECT_EQ(m.detection_velocity(d), (std::array<double, 2>{0, 0}));  // no radar summary
-  d.radar = RadarSummary{5, -5.0, 0};                                 // approaching at 5 m/s
+  d.radar = RadarSummary{5, -5.0, 0, std::nullopt};                   // approaching at 5 m/s
   const auto v = m.detection_velocity(d);
   EXPECT_NEAR(v[0], -3, 1e-12);
   EXPECT_NEAR(v[1], -4, 1e-12);

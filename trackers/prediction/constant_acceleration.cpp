@@ -23,8 +23,16 @@ constexpr int kInterfaceFromFilter[7] = {0, 1, 2, 6, 3, 4, 5};
 
 ConstantAccelerationMotion::ConstantAccelerationMotion(const ConstantAccelerationKf& filter,
                                                        VelocityReinit reinit,
-                                                       bool wrap_heading_residual)
-    : filter_(filter), reinit_(reinit), wrap_heading_residual_(wrap_heading_residual) {}
+                                                       bool wrap_heading_residual,
+                                                       std::optional<DopplerMeasurement> doppler)
+    : filter_(filter),
+      reinit_(reinit),
+      wrap_heading_residual_(wrap_heading_residual),
+      doppler_(std::move(doppler)) {}
+
+std::optional<double> ConstantAccelerationMotion::doppler(const Detection& detection) const {
+  return doppler_ ? doppler_->of(detection) : std::nullopt;
+}
 
 void ConstantAccelerationMotion::refresh_box(Track& track) const {
   const auto& x = track.x;
@@ -34,11 +42,16 @@ void ConstantAccelerationMotion::refresh_box(Track& track) const {
 void ConstantAccelerationMotion::init(Track& track, const Detection& detection) const {
   filter_.init(track.x, track.P, filter_measurement(detection.box));
   track.state_dim = Kf::kStateSize;
+  if (doppler_) doppler_->init_velocity(track, detection);
   refresh_box(track);
 }
 
 void ConstantAccelerationMotion::predict(Track& track, double dt) const {
-  filter_.predict(track.x, track.P, dt);
+  // Doppler couples the axes, so the filter's block structure no longer holds.
+  if (doppler_)
+    filter_.predict_dense(track.x, track.P, dt);
+  else
+    filter_.predict(track.x, track.P, dt);
   refresh_box(track);
 }
 
@@ -48,7 +61,10 @@ void ConstantAccelerationMotion::update(Track& track, const Detection& detection
   if (wrap_heading_residual_) y(6) = wrap_angle(y(6));
   // The birth state had zero velocity and acceleration, so its position is the predicted one.
   const Eigen::Vector3d birth_position = track.x.head<3>();
-  filter_.update(track.x, track.P, y);
+  if (doppler_)
+    filter_.update_dense(track.x, track.P, y);
+  else
+    filter_.update(track.x, track.P, y);
   // age 1: the update in the frame right after the birth (CasTrack's len(trajectory) == 2).
   if (track.age == 1 && reinit_.enabled) {
     const Eigen::Vector3d dp = z.head<3>() - birth_position;
@@ -56,11 +72,15 @@ void ConstantAccelerationMotion::update(Track& track, const Detection& detection
     for (int m = 0; m < Kf::kMeasurementSize; ++m) track.x(Kf::kMeasuredIndex[m]) = z(m);
     track.x.segment<3>(3) = reinit_.factor * dp;
   }
+  if (doppler_) doppler_->update(track, detection);
   refresh_box(track);
 }
 
 void ConstantAccelerationMotion::confirm_prediction(Track& track) const {
-  filter_.update(track.x, track.P, Kf::Measurement::Zero());
+  if (doppler_)
+    filter_.update_dense(track.x, track.P, Kf::Measurement::Zero());
+  else
+    filter_.update(track.x, track.P, Kf::Measurement::Zero());
   refresh_box(track);
 }
 
@@ -83,6 +103,7 @@ Innovation ConstantAccelerationMotion::innovation(const Track& track) const {
     inn.predicted(i) = z(kInterfaceFromFilter[i]);
     for (int j = 0; j < 7; ++j) inn.S(i, j) = s(kInterfaceFromFilter[i], kInterfaceFromFilter[j]);
   }
+  if (doppler_) inn.doppler = doppler_->innovation(track);
   return inn;
 }
 
@@ -115,8 +136,9 @@ std::unique_ptr<MotionModel> make_constant_acceleration_motion(const ConfigNode&
     if (!(r[m] > 0)) node.fail("measurement_variance", "entries must be positive");
     noise.measurement[m] = r[m];
   }
-  return std::make_unique<ConstantAccelerationMotion>(ConstantAccelerationKf(noise), reinit,
-                                                      residual == "wrapped");
+  return std::make_unique<ConstantAccelerationMotion>(
+      ConstantAccelerationKf(noise), reinit, residual == "wrapped",
+      doppler_of(node, ConstantAccelerationMotion::kDopplerLayout));
 }
 
 }  // namespace motbench

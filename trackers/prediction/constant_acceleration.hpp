@@ -17,12 +17,15 @@
 //   heading_residual     "raw" (default, CasTrack: z − x, never wrapped, so the heading must stay
 //                        on one branch; see trackers/castrack/kitti_lidar_tracking.hpp) or
 //                        "wrapped" (to [−π, π)).
+//   doppler              the radar's radial velocity as a measurement (doppler_measurement.hpp),
+//                        applied after the box update (and after velocity_reinit)
 // The state heading is never wrapped (CasTrack); track.box carries it wrapped to [−π, π).
 
 #include <memory>
 
 #include "core/filters/constant_acceleration_kf.hpp"
 #include "trackers/config/config_node.hpp"
+#include "trackers/prediction/doppler_measurement.hpp"
 #include "trackers/prediction/motion_model.hpp"
 
 namespace motbench {
@@ -36,7 +39,8 @@ struct VelocityReinit {
 class ConstantAccelerationMotion : public MotionModel {
  public:
   ConstantAccelerationMotion(const ConstantAccelerationKf& filter, VelocityReinit reinit,
-                             bool wrap_heading_residual);
+                             bool wrap_heading_residual,
+                             std::optional<DopplerMeasurement> doppler = std::nullopt);
 
   void init(Track& track, const Detection& detection) const override;
   void predict(Track& track, double dt) const override;
@@ -49,8 +53,11 @@ class ConstantAccelerationMotion : public MotionModel {
   // In the interface's order [x y z yaw l w h].
   Innovation innovation(const Track& track) const override;
   MeasurementVector measurement(const Detection& detection) const override;
+  std::optional<double> doppler(const Detection& detection) const override;
 
   const ConstantAccelerationKf& filter() const { return filter_; }
+  // Where Doppler reads the state: [x y z vx vy vz ax ay az l w h yaw].
+  static constexpr DopplerStateLayout kDopplerLayout{0, 1, 3, 4, {0, 1, 2, 12, 9, 10, 11}};
 
  private:
   void refresh_box(Track& track) const;
@@ -58,6 +65,7 @@ class ConstantAccelerationMotion : public MotionModel {
   ConstantAccelerationKf filter_;
   VelocityReinit reinit_;
   bool wrap_heading_residual_;
+  std::optional<DopplerMeasurement> doppler_;
 };
 
 std::unique_ptr<MotionModel> make_constant_acceleration_motion(const ConfigNode& node);

@@ -22,12 +22,18 @@ auto covariance_of(const Track& t) {
 ConstantVelocityMotion::ConstantVelocityMotion(const ConstantVelocityKf& filter,
                                                ReferencePoint reference, double time_unit,
                                                bool heading_correction,
-                                               bool process_noise_per_update)
+                                               bool process_noise_per_update,
+                                               std::optional<DopplerMeasurement> doppler)
     : filter_(filter),
       reference_(reference),
       time_unit_(time_unit),
       heading_correction_(heading_correction),
-      process_noise_per_update_(process_noise_per_update) {}
+      process_noise_per_update_(process_noise_per_update),
+      doppler_(std::move(doppler)) {}
+
+std::optional<double> ConstantVelocityMotion::doppler(const Detection& detection) const {
+  return doppler_ ? doppler_->of(detection) : std::nullopt;
+}
 
 MeasurementVector ConstantVelocityMotion::measurement(const Detection& detection) const {
   const Box& b = detection.box;
@@ -48,6 +54,7 @@ void ConstantVelocityMotion::init(Track& track, const Detection& detection) cons
   filter_.init(state_of(track), covariance_of(track), measurement(detection));
   track.x(kPredictedFlag) = 0;
   track.state_dim = filter_.state_size();
+  if (doppler_) doppler_->init_velocity(track, detection);
   refresh_box(track);
 }
 
@@ -59,7 +66,11 @@ void ConstantVelocityMotion::predict(Track& track, double dt) const {
       for (int i = 0; i < filter_.state_size(); ++i) track.P(i, i) -= filter_.noise().process[i];
     track.x(kPredictedFlag) = 1;
   }
-  filter_.predict(state_of(track), covariance_of(track), dt / time_unit_);
+  // Doppler couples x, y, vx, vy into one block of the covariance.
+  if (doppler_)
+    filter_.predict_bev_coupled(state_of(track), covariance_of(track), dt / time_unit_);
+  else
+    filter_.predict(state_of(track), covariance_of(track), dt / time_unit_);
   track.x(ConstantVelocityKf::kYaw) = wrap_angle(track.x(ConstantVelocityKf::kYaw));
   refresh_box(track);
 }
@@ -69,14 +80,22 @@ void ConstantVelocityMotion::update(Track& track, const Detection& detection) co
   MeasurementVector y = z - track.x.head<7>();
   double& yaw = track.x(ConstantVelocityKf::kYaw);
   y(3) = heading_correction_ ? correct_heading(yaw, z(3)) : wrap_angle(z(3) - yaw);
-  filter_.update(state_of(track), covariance_of(track), y);
+  if (doppler_) {
+    filter_.update_bev_coupled(state_of(track), covariance_of(track), y);
+    doppler_->update(track, detection);
+  } else {
+    filter_.update(state_of(track), covariance_of(track), y);
+  }
   yaw = wrap_angle(yaw);
   track.x(kPredictedFlag) = 0;
   refresh_box(track);
 }
 
 void ConstantVelocityMotion::confirm_prediction(Track& track) const {
-  filter_.update(state_of(track), covariance_of(track), MeasurementVector::Zero());
+  if (doppler_)
+    filter_.update_bev_coupled(state_of(track), covariance_of(track), MeasurementVector::Zero());
+  else
+    filter_.update(state_of(track), covariance_of(track), MeasurementVector::Zero());
   track.x(kPredictedFlag) = 0;
   refresh_box(track);
 }
@@ -95,6 +114,7 @@ Innovation ConstantVelocityMotion::innovation(const Track& track) const {
   Innovation inn;
   inn.predicted = track.x.head<7>();
   inn.S = filter_.innovation_covariance(covariance_of(track));
+  if (doppler_) inn.doppler = doppler_->innovation(track);
   return inn;
 }
 
@@ -130,7 +150,7 @@ std::unique_ptr<MotionModel> make_constant_velocity_motion(const ConfigNode& nod
   return std::make_unique<ConstantVelocityMotion>(
       ConstantVelocityKf(noise, yaw_rate),
       ref == "bottom" ? ReferencePoint::Bottom : ReferencePoint::Centre, time_unit, heading,
-      per_update);
+      per_update, doppler_of(node, ConstantVelocityMotion::kDopplerLayout, 1 / time_unit));
 }
 
 }  // namespace motbench

@@ -20,9 +20,11 @@
 //                        state over the whole gap, so Q enters once per correction (SimpleTrack
 //                        never advances an unmatched track's filter: its next prediction spans
 //                        the gap with one F and one Q). Same mean; the covariance differs.
+//   doppler              the radar's radial velocity as a measurement (doppler_measurement.hpp)
 
 #include "core/filters/constant_velocity_kf.hpp"
 #include "trackers/config/config_node.hpp"
+#include "trackers/prediction/doppler_measurement.hpp"
 #include "trackers/prediction/motion_model.hpp"
 
 namespace motbench {
@@ -33,7 +35,8 @@ class ConstantVelocityMotion : public MotionModel {
  public:
   ConstantVelocityMotion(const ConstantVelocityKf& filter, ReferencePoint reference,
                          double time_unit, bool heading_correction,
-                         bool process_noise_per_update = false);
+                         bool process_noise_per_update = false,
+                         std::optional<DopplerMeasurement> doppler = std::nullopt);
 
   void init(Track& track, const Detection& detection) const override;
   void predict(Track& track, double dt) const override;
@@ -46,8 +49,11 @@ class ConstantVelocityMotion : public MotionModel {
   bool has_innovation() const override { return true; }
   Innovation innovation(const Track& track) const override;
   MeasurementVector measurement(const Detection& detection) const override;
+  std::optional<double> doppler(const Detection& detection) const override;
 
   const ConstantVelocityKf& filter() const { return filter_; }
+  // Where Doppler reads the state: [x y z yaw l w h vx vy vz (w)].
+  static constexpr DopplerStateLayout kDopplerLayout{0, 1, 7, 8, {0, 1, 2, 3, 4, 5, 6}};
 
  private:
   void refresh_box(Track& track) const;
@@ -61,6 +67,7 @@ class ConstantVelocityMotion : public MotionModel {
   double time_unit_;
   bool heading_correction_;
   bool process_noise_per_update_;
+  std::optional<DopplerMeasurement> doppler_;
 };
 
 std::unique_ptr<MotionModel> make_constant_velocity_motion(const ConfigNode& node);

@@ -3,6 +3,8 @@
 // to the next frame, updates it with a matched detection, and (for probabilistic similarities)
 // gives the predicted measurement with its innovation covariance S = H P H^T + R.
 
+#include <optional>
+
 #include <Eigen/Core>
 
 #include "core/data/sequence.hpp"
@@ -14,9 +16,19 @@ namespace motbench {
 using MeasurementVector = Eigen::Matrix<double, 7, 1>;
 using MeasurementCovariance = Eigen::Matrix<double, 7, 7>;
 
+// A track's predicted Doppler (trackers/prediction/doppler_measurement.hpp), for a similarity's
+// residual: with the box residual y and S, the joint residual [y; vr − predicted] has the
+// covariance [[S, cross], [crossᵀ, variance]].
+struct DopplerInnovation {
+  double predicted = 0;                                 // h(x)
+  MeasurementVector cross = MeasurementVector::Zero();  // H P h'ᵀ
+  double variance = 1;                                  // h' P h'ᵀ + R
+};
+
 struct Innovation {
   MeasurementVector predicted = MeasurementVector::Zero();      // H x of the predicted state
   MeasurementCovariance S = MeasurementCovariance::Identity();  // H P H^T + R
+  std::optional<DopplerInnovation> doppler;                     // when the model measures Doppler
 };
 
 class MotionModel {
@@ -40,6 +52,11 @@ class MotionModel {
   virtual bool has_innovation() const { return false; }
   virtual Innovation innovation(const Track& track) const;
   virtual MeasurementVector measurement(const Detection& detection) const;
+  // The detection's radial velocity as the model measures it (none without Doppler).
+  virtual std::optional<double> doppler(const Detection& detection) const {
+    (void)detection;
+    return std::nullopt;
+  }
 };
 
 }  // namespace motbench

@@ -7,8 +7,9 @@
 namespace motbench {
 
 namespace {
-const double kGaussianConstant = 7 * std::log(2 * std::numbers::pi);
-}
+const double kLog2Pi = std::log(2 * std::numbers::pi);
+const double kGaussianConstant = 7 * kLog2Pi;
+}  // namespace
 
 double DetectionProbability::operator()(double score) const {
   switch (kind) {
@@ -28,7 +29,9 @@ void AssociationLogLikelihood::prepare(std::span<const Track* const> tracks,
   cache_.prepare(tracks, detections, motion);
   gates_.resize(tracks.size());
   for (std::size_t t = 0; t < tracks.size(); ++t) {
-    const double d2_max = threshold_ - cache_.log_det(t) - kGaussianConstant;
+    // A pair with Doppler adds ln(2π s) to the cost: the gate allows for it when it is negative.
+    const double doppler_term = std::min(0.0, cache_.doppler_log_variance(t) + kLog2Pi);
+    const double d2_max = threshold_ - cache_.log_det(t) - kGaussianConstant - doppler_term;
     gates_[t] = d2_max > 0 ? std::sqrt(d2_max) * cache_.gate_scale(t) : 0.0;
   }
   log_pd_.resize(detections.size());
@@ -37,7 +40,9 @@ void AssociationLogLikelihood::prepare(std::span<const Track* const> tracks,
 }
 
 double AssociationLogLikelihood::cost(std::size_t t, std::size_t d) const {
-  return cache_.squared_distance(t, d) + cache_.log_det(t) + kGaussianConstant - 2 * log_pd_[d];
+  const double doppler = cache_.uses_doppler(t, d) ? cache_.doppler_log_variance(t) + kLog2Pi : 0.0;
+  return cache_.squared_distance(t, d) + cache_.log_det(t) + kGaussianConstant + doppler -
+         2 * log_pd_[d];
 }
 
 namespace {

@@ -1,5 +1,6 @@
 #include "trackers/similarity/innovation_cache.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -27,17 +28,32 @@ void InnovationCache::prepare(std::span<const Track* const> tracks,
     const double a = inn.S(0, 0), b = inn.S(0, 1), c = inn.S(1, 1);
     const double lambda_max = (a + c) / 2 + std::sqrt((a - c) * (a - c) / 4 + b * b);
     e.gate_scale = std::sqrt(lambda_max);
+    e.doppler.reset();
+    if (inn.doppler) {
+      DopplerEntry& de = e.doppler.emplace();
+      de.predicted = inn.doppler->predicted;
+      de.s_inverse_cross = e.s_inverse * inn.doppler->cross;
+      // A Schur complement of a covariance with R > 0 added: positive but for rounding.
+      de.conditional_variance =
+          std::max(inn.doppler->variance - inn.doppler->cross.dot(de.s_inverse_cross), 1e-12);
+    }
   }
   measurements_.resize(detections.size());
-  for (std::size_t d = 0; d < detections.size(); ++d)
+  dopplers_.resize(detections.size());
+  for (std::size_t d = 0; d < detections.size(); ++d) {
     measurements_[d] = motion.measurement(detections[d]);
+    dopplers_[d] = motion.doppler(detections[d]);
+  }
 }
 
 double InnovationCache::squared_distance(std::size_t t, std::size_t d) const {
   const Entry& e = entries_[t];
   MeasurementVector y = measurements_[d] - e.predicted;
   y(3) = fold_half_turn(y(3));
-  return y.dot(e.s_inverse * y);
+  const double d2 = y.dot(e.s_inverse * y);
+  if (!e.doppler || !dopplers_[d]) return d2;
+  const double r = *dopplers_[d] - e.doppler->predicted - e.doppler->s_inverse_cross.dot(y);
+  return d2 + r * r / e.doppler->conditional_variance;
 }
 
 }  // namespace motbench

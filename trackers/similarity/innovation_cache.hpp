@@ -1,8 +1,12 @@
 #pragma once
 // InnovationCache: per track of one association, the predicted measurement, the inverse and
 // log-determinant of its innovation covariance S = H P H^T + R and a BEV gate scale, so that
-// Mahalanobis-type costs cost one 7 x 7 quadratic form per pair.
+// Mahalanobis-type costs cost one 7 x 7 quadratic form per pair. With a Doppler-measuring model,
+// a pair whose detection has a radial velocity adds it to the residual (8 dimensions) through
+// the Schur complement of S, so the 7 x 7 form is still the only matrix work per pair.
 
+#include <cmath>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -19,22 +23,40 @@ class InnovationCache {
   void prepare(std::span<const Track* const> tracks, std::span<const Detection> detections,
                const MotionModel& motion);
 
-  // d^2 = y^T S^-1 y with y = z - H x, its heading entry folded into [-pi/2, pi/2].
+  // d^2 = y^T S^-1 y with y = z - H x, its heading entry folded into [-pi/2, pi/2]; with
+  // Doppler, + (e - c^T S^-1 y)^2 / s with e the radial-velocity residual, c the cross
+  // covariance and s = variance - c^T S^-1 c (the joint 8-dimensional form).
   double squared_distance(std::size_t t, std::size_t d) const;
+  // ln |S|, 7 dimensions.
   double log_det(std::size_t t) const { return entries_[t].log_det; }
+  // Whether the pair's residual holds the radial velocity (8 dimensions).
+  bool uses_doppler(std::size_t t, std::size_t d) const {
+    return entries_[t].doppler && dopplers_[d].has_value();
+  }
+  // ln s of the Doppler part (the joint ln |S| is log_det + this); 0 without Doppler.
+  double doppler_log_variance(std::size_t t) const {
+    return entries_[t].doppler ? std::log(entries_[t].doppler->conditional_variance) : 0.0;
+  }
   // sqrt of the largest eigenvalue of S's (x, y) block: ||dxy|| <= d * gate_scale.
   double gate_scale(std::size_t t) const { return entries_[t].gate_scale; }
   const MeasurementVector& measurement(std::size_t d) const { return measurements_[d]; }
 
  private:
+  struct DopplerEntry {
+    double predicted = 0;
+    MeasurementVector s_inverse_cross;  // S^-1 c
+    double conditional_variance = 1;    // variance - c^T S^-1 c
+  };
   struct Entry {
     MeasurementVector predicted;
     MeasurementCovariance s_inverse;
     double log_det = 0;
     double gate_scale = 0;
+    std::optional<DopplerEntry> doppler;
   };
   std::vector<Entry> entries_;
   std::vector<MeasurementVector> measurements_;
+  std::vector<std::optional<double>> dopplers_;
 };
 
 // Folds an angle difference into [-pi/2, pi/2] (a heading and its reverse are one box).

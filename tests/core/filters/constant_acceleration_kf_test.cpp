@@ -149,3 +149,56 @@ TEST(ConstantAccelerationKf, SteadyGainsOfCastracksConfiguration) {
 
 }  // namespace
 }  // namespace motbench
+
+namespace motbench {
+namespace {
+
+// A covariance coupled across the axes (as a Doppler update leaves it): the dense steps are the
+// textbook filter (A P A' + Q; K = P H' S⁻¹, P = (I − K H) P), and on a block-diagonal
+// covariance they equal the structured steps.
+TEST(ConstantAccelerationKf, DenseStepsOnACoupledCovariance) {
+  Kf::Noise noise = castrack_noise();
+  for (int i = 0; i < 13; ++i) noise.process[i] = 0.5 + 0.1 * i;
+  for (int m = 0; m < 7; ++m) noise.measurement[m] = 0.02 * (m + 1);
+  const Kf kf(noise);
+  Eigen::Matrix<double, 13, 13> L = Eigen::Matrix<double, 13, 13>::Zero();
+  for (int i = 0; i < 13; ++i)
+    for (int j = 0; j <= i; ++j)
+      L(i, j) = i == j ? 1.0 + 0.1 * i : 0.05 * ((i * 7 + j * 3) % 5 - 2);
+  Kf::Covariance P = L * L.transpose(), P_ref = P;
+  Kf::State x = Kf::State::LinSpaced(0.5, 7), x_ref = x;
+  Eigen::Matrix<double, 7, 13> H = Eigen::Matrix<double, 7, 13>::Zero();
+  for (int m = 0; m < 7; ++m) H(m, Kf::kMeasuredIndex[m]) = 1;
+  Kf::Covariance Q = Kf::Covariance::Zero();
+  for (int i = 0; i < 13; ++i) Q(i, i) = noise.process[i];
+  Kf::MeasurementCovariance R = Kf::MeasurementCovariance::Zero();
+  for (int m = 0; m < 7; ++m) R(m, m) = noise.measurement[m];
+  kf.predict_dense(x, P, 0.1);
+  const Kf::Covariance A = Kf::transition(0.1);
+  x_ref = A * x_ref;
+  P_ref = A * P_ref * A.transpose() + Q;
+  EXPECT_LT((x - x_ref).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((P - P_ref).cwiseAbs().maxCoeff(), 1e-12);
+  const Kf::Measurement y = measurement(0.3, -0.2, 0.1) - measurement(0, 0, 0);
+  kf.update_dense(x, P, y);
+  const Kf::MeasurementCovariance S = H * P_ref * H.transpose() + R;
+  const Eigen::Matrix<double, 13, 7> K = P_ref * H.transpose() * S.inverse();
+  x_ref += K * y;
+  P_ref = (Kf::Covariance::Identity() - K * H) * P_ref;
+  EXPECT_LT((x - x_ref).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((P - P_ref).cwiseAbs().maxCoeff(), 1e-12);
+
+  Filtered structured = born(kf, measurement(1, 2, 3)), dense = structured;
+  for (int step = 1; step <= 4; ++step) {
+    kf.predict(structured.x, structured.P, 0.1);
+    kf.predict_dense(dense.x, dense.P, 0.1);
+    const Kf::Measurement z = measurement(1 + step, 2 - step, 3);
+    update_with(kf, structured, z);
+    kf.update_dense(dense.x, dense.P, z - Kf::measured(dense.x));
+    EXPECT_LT((structured.x - dense.x).cwiseAbs().maxCoeff(), 1e-12) << "step " << step;
+    EXPECT_LT((structured.P - dense.P).cwiseAbs().maxCoeff(), 1e-12) << "step " << step;
+  }
+}
+
+}  // namespace
+}  // namespace motbench
