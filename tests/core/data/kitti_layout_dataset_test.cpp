@@ -132,7 +132,12 @@ TEST(KittiLayoutDataset, SmurfDetectionsAndRadarSummariesByHand) {
   EXPECT_EQ(f0[6].category, Category::Cyclist);
   EXPECT_EQ(f0[6].radar->num_points, 5);
   EXPECT_NEAR(f0[6].radar->mean_radial_velocity, -0.011658045090734958, 1e-12);
+  // The same points' velocity_r, as measured by the moving radar (python, by hand).
+  ASSERT_TRUE(ped.radar->mean_relative_radial_velocity.has_value());
+  EXPECT_NEAR(*ped.radar->mean_relative_radial_velocity, -1.0698912824903215, 1e-12);
+  EXPECT_NEAR(*f0[6].radar->mean_relative_radial_velocity, -0.7869540214538574, 1e-12);
   EXPECT_EQ(f0[0].radar->num_points, 0);  // the first car has no radar point inside
+  EXPECT_FALSE(f0[0].radar->mean_relative_radial_velocity.has_value());
   EXPECT_DOUBLE_EQ(f0[0].score, 0.2786);
   // time_stamp_info: microseconds, 0.1 s apart.
   EXPECT_NEAR(s.timestamps[1], 0.1, 1e-6);
