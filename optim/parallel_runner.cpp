@@ -17,7 +17,7 @@ namespace motbench {
 void run_isolated_jobs(std::size_t n, const std::function<void(std::size_t)>& job) {
   // In an MPI job every rank must make its collective calls in the same order: the jobs run one
   // after another (each still spreads its units over every rank and thread).
-  if (Cluster::world().size() > 1) {
+  if (Cluster::current().size() > 1) {
     for (std::size_t i = 0; i < n; ++i) job(i);
     return;
   }

@@ -203,7 +203,7 @@ Placement place(const Batch& b) {
       free_jobs.push_back(i);
       costs.push_back(static_cast<double>(b.frames_of(b.jobs[i].request, b.jobs[i].unit.sequence)));
     }
-  const std::vector<int> rank = assign_ranks(costs, Cluster::world().size());
+  const std::vector<int> rank = assign_ranks(costs, Cluster::current().size());
   Placement out{{rank.begin(), rank.begin() + static_cast<std::ptrdiff_t>(b.shared.size())},
                 std::vector<int>(b.jobs.size())};
   for (std::size_t k = 0; k < free_jobs.size(); ++k)
@@ -289,7 +289,7 @@ std::optional<std::vector<RunResult>> run_requests(std::span<const RunRequest> r
   const Placement placement = place(batch);
   // Only ranks of a job compare fingerprints: a single process does not build one.
   const std::string fingerprint =
-      Cluster::world().size() > 1 ? work_fingerprint(requests) : std::string();
+      Cluster::current().size() > 1 ? work_fingerprint(requests) : std::string();
   RunControl quiet = control;
   quiet.progress = nullptr;
   const auto shared_rows = run_shared(batch, placement, quiet, fingerprint);

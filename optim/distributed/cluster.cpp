@@ -33,10 +33,56 @@ std::string message_of(const std::exception_ptr& error) {
   }
 }
 
+// The group a run_side_by_side task runs on, while it runs; nothing outside tasks. One for the
+// process, not per thread: MPI is called from one thread at a time, and a group of one rank,
+// where TBB may run the task's work on other threads, makes no MPI call.
+const Cluster* task_group = nullptr;
+
+// Makes `group` the current cluster for the scope (nested tasks restore the enclosing one).
+class CurrentGroup {
+ public:
+  explicit CurrentGroup(const Cluster& group) : enclosing_(task_group) { task_group = &group; }
+  ~CurrentGroup() { task_group = enclosing_; }
+  CurrentGroup(const CurrentGroup&) = delete;
+  CurrentGroup& operator=(const CurrentGroup&) = delete;
+
+ private:
+  const Cluster* enclosing_;
+};
+
 }  // namespace
 
+const Cluster& Cluster::current() {
+  return task_group ? *task_group : world();
+}
+
+void run_side_by_side(std::size_t n, const std::function<std::string(std::size_t)>& task,
+                      const std::function<void(std::size_t, std::string)>& take) {
+  const Cluster& cluster = Cluster::current();
+  if (cluster.size() == 1 || n == 0) {
+    for (std::size_t i = 0; i < n; ++i) take(i, task(i));
+    return;
+  }
+  const std::size_t groups = std::min(n, static_cast<std::size_t>(cluster.size()));
+  const Cluster& group = cluster.split(static_cast<int>(groups));
+  const auto mine = static_cast<std::size_t>(cluster.rank()) % groups;
+  for (std::size_t first = 0; first < n; first += groups) {
+    // The group's first rank (rank `mine` of `cluster`) sends its task's bytes; the others
+    // of the group, and groups without a task in the last round, send nothing.
+    std::string result;
+    if (first + mine < n) {
+      const CurrentGroup scope(group);
+      result = task(first + mine);
+    }
+    if (!group.is_root()) result.clear();
+    std::vector<std::string> all = cluster.all_gather(result);
+    for (std::size_t i = first; i < std::min(n, first + groups); ++i)
+      take(i, std::move(all[i - first]));
+  }
+}
+
 void run_agreed(const std::function<void()>& step) {
-  const Cluster& cluster = Cluster::world();
+  const Cluster& cluster = Cluster::current();
   if (cluster.size() == 1) return step();  // alone, the error is already everyone's
   ByteWriter mine;
   try {
@@ -75,7 +121,7 @@ std::vector<int> assign_ranks(std::span<const double> costs, int ranks) {
 SpreadResult run_spread(std::span<const int> owner,
                         const std::function<std::string(std::size_t)>& work,
                         const RunControl& control, const std::string& fingerprint) {
-  const Cluster& cluster = Cluster::world();
+  const Cluster& cluster = Cluster::current();
   std::vector<std::size_t> mine;
   for (std::size_t i = 0; i < owner.size(); ++i)
     if (owner[i] == cluster.rank()) mine.push_back(i);

@@ -22,6 +22,9 @@ class Cluster {
  public:
   // This process's job (a single process until a ClusterSession started an MPI job).
   static const Cluster& world();
+  // The ranks the running code shares its work with: the job, or inside a task of
+  // run_side_by_side the group of ranks that runs the task (often this rank alone).
+  static const Cluster& current();
 
   int rank() const { return rank_; }
   int size() const { return size_; }
@@ -34,10 +37,14 @@ class Cluster {
   std::string broadcast(std::string text) const;
   // Rank 0's value on every rank, bit for bit.
   double broadcast(double value) const;
+  // The ranks split into `groups` groups, rank r in group r mod `groups` (ordered by rank): this
+  // rank's group. Collective; made once per `groups` and kept for the job.
+  const Cluster& split(int groups) const;
 
  private:
   friend class ClusterSession;
   int rank_ = 0, size_ = 1;
+  int communicator_ = 0;  // which of cluster_mpi.cpp's communicators (0: the whole job)
 };
 
 // Starts the MPI job when motbench was started by an MPI launcher (mpirun, srun), else does
@@ -86,5 +93,16 @@ struct SpreadResult {
 SpreadResult run_spread(std::span<const int> owner,
                         const std::function<std::string(std::size_t)>& work,
                         const RunControl& control, const std::string& fingerprint);
+
+// Runs tasks 0..n-1 that do not depend on each other side by side and hands every task's bytes
+// to `take`, on every rank, in task order. Task i runs on group i mod G of G = min(n, size)
+// groups (split), in round i / G; inside it Cluster::current() is that group, so the task's own
+// collective calls stay in it. After each round one all-gather brings the round's results to
+// every rank, and `take` sees them before the next round starts (rank 0 journals as rounds
+// end). On one rank: take(i, task(i)) for each i in turn. An exception from a task is this
+// rank's alone (main's abort_job ends the job): tasks carry the errors the job must go on with
+// in their bytes.
+void run_side_by_side(std::size_t n, const std::function<std::string(std::size_t)>& task,
+                      const std::function<void(std::size_t, std::string)>& take);
 
 }  // namespace motbench

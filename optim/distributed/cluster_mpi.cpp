@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -24,7 +26,13 @@ namespace {
 
 Cluster the_world;
 bool mpi_started = false;
-int saved_stderr = -1;  // ranks other than 0: the real standard error, for abort_job
+// Cluster::communicator_ indexes this: 0 is the whole job, the others are groups made by split.
+std::vector<MPI_Comm> communicators{MPI_COMM_WORLD};
+// split's groups, by (communicator, groups), kept for the job: a batch of tasks asks for the
+// same split every time, and making one is a collective call.
+std::map<std::pair<int, int>, std::deque<Cluster>::size_type> splits;
+std::deque<Cluster> groups;  // a deque: the Clusters handed out keep their addresses
+int saved_stderr = -1;       // ranks other than 0: the real standard error, for abort_job
 
 // MOTBENCH_MPI_STATS=1: rank 0 prints what its collective calls cost when the job ends (the
 // README's scaling numbers come from it).
@@ -88,7 +96,8 @@ std::vector<std::string> Cluster::all_gather(std::string_view mine) const {
   const int count = count_of(mine.size());
   const Timed timed;
   std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(counts.size());
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  const MPI_Comm comm = communicators[static_cast<std::size_t>(communicator_)];
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
   std::size_t total = 0;
   for (std::size_t r = 0; r < counts.size(); ++r) {
     offsets[r] = count_of(total);
@@ -98,7 +107,7 @@ std::vector<std::string> Cluster::all_gather(std::string_view mine) const {
   count_of(total);  // the whole must fit an int count too
   timed.bytes(mine.size(), total);
   MPI_Allgatherv(mine.data(), count, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE,
-                 MPI_COMM_WORLD);
+                 comm);
   std::vector<std::string> out;
   for (std::size_t r = 0; r < counts.size(); ++r)
     out.push_back(
@@ -110,10 +119,11 @@ std::string Cluster::broadcast(std::string text) const {
   if (size_ == 1) return text;
   std::uint64_t size = text.size();
   const Timed timed;
-  MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  const MPI_Comm comm = communicators[static_cast<std::size_t>(communicator_)];
+  MPI_Bcast(&size, 1, MPI_UINT64_T, 0, comm);
   timed.bytes(rank_ == 0 ? size : 0, rank_ == 0 ? 0 : size);
   text.resize(size);
-  MPI_Bcast(text.data(), count_of(size), MPI_BYTE, 0, MPI_COMM_WORLD);
+  MPI_Bcast(text.data(), count_of(size), MPI_BYTE, 0, comm);
   return text;
 }
 
@@ -121,8 +131,26 @@ double Cluster::broadcast(double value) const {
   if (size_ == 1) return value;
   const Timed timed;
   timed.bytes(rank_ == 0 ? sizeof value : 0, rank_ == 0 ? 0 : sizeof value);
-  MPI_Bcast(&value, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  MPI_Bcast(&value, 1, MPI_DOUBLE, 0, communicators[static_cast<std::size_t>(communicator_)]);
   return value;
+}
+
+const Cluster& Cluster::split(int groups_wanted) const {
+  if (groups_wanted <= 1) return *this;
+  const auto key = std::make_pair(communicator_, groups_wanted);
+  if (const auto it = splits.find(key); it != splits.end()) return groups[it->second];
+  const Timed timed;
+  MPI_Comm comm = MPI_COMM_NULL;
+  MPI_Comm_split(communicators[static_cast<std::size_t>(communicator_)], rank_ % groups_wanted,
+                 rank_, &comm);
+  Cluster group;
+  group.communicator_ = static_cast<int>(communicators.size());
+  communicators.push_back(comm);
+  MPI_Comm_rank(comm, &group.rank_);
+  MPI_Comm_size(comm, &group.size_);
+  groups.push_back(group);
+  splits.emplace(key, groups.size() - 1);
+  return groups.back();
 }
 
 ClusterSession::ClusterSession(int& argc, char**& argv) {
@@ -147,6 +175,7 @@ ClusterSession::ClusterSession(int& argc, char**& argv) {
 ClusterSession::~ClusterSession() {
   if (!mpi_started) return;
   print_traffic();
+  for (std::size_t c = 1; c < communicators.size(); ++c) MPI_Comm_free(&communicators[c]);
   MPI_Finalize();
 }
 

@@ -26,6 +26,10 @@ double Cluster::broadcast(double value) const {
   return value;
 }
 
+const Cluster& Cluster::split(int /*groups*/) const {
+  return *this;
+}
+
 ClusterSession::ClusterSession(int& /*argc*/, char**& /*argv*/) {}
 
 ClusterSession::~ClusterSession() = default;
