@@ -17,22 +17,48 @@ EvaluationCache::EvaluationCache(Journal* journal) : journal_(journal) {
 EvaluationCache::Result EvaluationCache::get(const std::string& stage,
                                              const std::optional<std::vector<double>>& point,
                                              const std::function<Scores()>& evaluate) {
-  Key key{stage, point};
-  if (auto it = known_.find(key); it != known_.end()) return it->second;
+  const Key key{stage, point};
+  if (const Result* known = find(key)) return *known;
   const auto start = std::chrono::steady_clock::now();
   const Scores scores = evaluate();
   // Rank 0's time on every rank of a job: a time budget must end a study at the same
   // evaluation on all of them.
-  const double seconds = Cluster::world().broadcast(
+  const double seconds = Cluster::current().broadcast(
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   for (const std::optional<double>& v : scores.values)
     if (v && !std::isfinite(*v))
       throw std::runtime_error("the objective returned a non-finite score");
-  if (journal_) journal_->append({stage, point, scores, seconds});
+  add({stage, point, scores, seconds});
+  return Result{scores, seconds, true};
+}
+
+// Not inlined: GCC 12 inlining it into get() warns, wrongly, that the key's optional vector may
+// be uninitialised (-Werror=maybe-uninitialized).
+[[gnu::noinline]] const EvaluationCache::Result* EvaluationCache::find(const Key& key) const {
+  for (const EvaluationCache* c = this; c; c = c->original_)
+    if (const auto it = c->known_.find(key); it != c->known_.end()) return &it->second;
+  return nullptr;
+}
+
+void EvaluationCache::add(JournalEntry entry) {
+  if (journal_) journal_->append(entry);
   ++fresh_;
-  Result r{scores, seconds, true};
-  known_.emplace(std::move(key), Result{scores, seconds, false});
-  return r;
+  known_.emplace(Key{entry.stage, entry.point}, Result{entry.scores, entry.seconds, false});
+  if (records_) recorded_.push_back(std::move(entry));
+}
+
+EvaluationCache EvaluationCache::detached() const {
+  EvaluationCache copy;
+  copy.original_ = this;
+  copy.records_ = true;
+  return copy;
+}
+
+void EvaluationCache::absorb(const std::vector<JournalEntry>& entries) {
+  for (const JournalEntry& e : entries) {
+    const Key key{e.stage, e.point};
+    if (!find(key)) add(e);
+  }
 }
 
 }  // namespace motbench

@@ -32,11 +32,29 @@ class EvaluationCache {
   std::size_t size() const { return known_.size(); }
   std::size_t fresh_evaluations() const { return fresh_; }
 
+  // A copy knowing the same evaluations (this cache's, read through: it must outlive the copy
+  // and not change meanwhile) that journals nothing and records what it learns: a task run on
+  // another rank of a job works on one and sends back `recorded()`.
+  EvaluationCache detached() const;
+  // What a detached copy evaluated or absorbed, in that order.
+  const std::vector<JournalEntry>& recorded() const { return recorded_; }
+  // Evaluations made elsewhere (a task on another rank), in order: each one not known yet is
+  // taken as if evaluated here — journaled (or recorded), and counted as fresh.
+  void absorb(const std::vector<JournalEntry>& entries);
+
  private:
   using Key = std::pair<std::string, std::optional<std::vector<double>>>;
+  const Result* find(const Key& key) const;
+  void add(JournalEntry entry);
+
   std::map<Key, Result> known_;
+  // A detached copy's original, which it reads through (copying every entry for each task of a
+  // batch would cost more than the task's small evaluations); it must outlive the copy.
+  const EvaluationCache* original_ = nullptr;
   Journal* journal_;
   std::size_t fresh_ = 0;
+  bool records_ = false;
+  std::vector<JournalEntry> recorded_;
 };
 
 }  // namespace motbench

@@ -1,0 +1,78 @@
+#include "optim/side_by_side.hpp"
+
+#include <string>
+#include <vector>
+
+#include "optim/distributed/bytes.hpp"
+#include "optim/distributed/cluster.hpp"
+
+namespace motbench {
+
+namespace {
+
+// A task's evaluations as bytes: scores and times as their bits, so that every rank's cache
+// holds exactly what the evaluating rank computed.
+std::string entries_bytes(const std::vector<JournalEntry>& entries) {
+  ByteWriter out;
+  out.put<std::uint64_t>(entries.size());
+  for (const JournalEntry& e : entries) {
+    out.put_string(e.stage);
+    out.put<char>(e.point ? 1 : 0);
+    if (e.point) out.put_vector(*e.point);
+    out.put<std::uint64_t>(e.scores.values.size());
+    for (const std::optional<double>& v : e.scores.values) {
+      out.put<char>(v ? 1 : 0);
+      out.put(v.value_or(0.0));
+    }
+    out.put_string(e.scores.failure);
+    out.put(e.seconds);
+  }
+  return out.take();
+}
+
+std::vector<JournalEntry> entries_from(std::string_view bytes) {
+  ByteReader in(bytes);
+  std::vector<JournalEntry> entries(in.get<std::uint64_t>());
+  for (JournalEntry& e : entries) {
+    e.stage = in.get_string();
+    if (in.get<char>()) e.point = in.get_vector<double>();
+    e.scores.values.resize(in.get<std::uint64_t>());
+    for (std::optional<double>& v : e.scores.values) {
+      const bool present = in.get<char>() != 0;
+      const auto value = in.get<double>();
+      if (present) v = value;
+    }
+    e.scores.failure = in.get_string();
+    e.seconds = in.get<double>();
+  }
+  return entries;
+}
+
+}  // namespace
+
+void evaluate_side_by_side(std::size_t n,
+                           const std::function<EvaluationCache&(std::size_t)>& cache_of,
+                           const std::function<void(std::size_t, EvaluationCache&)>& task) {
+  if (Cluster::current().size() == 1) return;
+  run_side_by_side(
+      n,
+      [&](std::size_t i) {
+        EvaluationCache copy = cache_of(i).detached();
+        try {
+          task(i, copy);
+        } catch (...) {
+          // What it evaluated before the error still counts; the error itself is met again by
+          // the sequential code, on every rank.
+        }
+        return entries_bytes(copy.recorded());
+      },
+      [&](std::size_t i, const std::string& bytes) { cache_of(i).absorb(entries_from(bytes)); });
+}
+
+void evaluate_side_by_side(std::size_t n, EvaluationCache& cache,
+                           const std::function<void(std::size_t, EvaluationCache&)>& task) {
+  evaluate_side_by_side(
+      n, [&](std::size_t) -> EvaluationCache& { return cache; }, task);
+}
+
+}  // namespace motbench
