@@ -4,6 +4,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "optim/side_by_side.hpp"
+
 namespace motbench {
 
 namespace {
@@ -99,6 +101,11 @@ PipelineSearchResult run_pipeline_search(const std::vector<PipelineCandidate>& c
   for (std::size_t k = 0; k < sizes.size(); ++k) {
     const std::size_t budget = budgets[k];
     out.rungs.push_back({budget, alive.size()});
+    // The rung's candidates are independent studies: on the ranks of a job, side by side.
+    evaluate_side_by_side(alive.size(), cache, [&](std::size_t j, EvaluationCache& copy) {
+      CandidateRecord scratch;
+      advance(candidates[alive[j]], scratch, budget, settings, stage, copy, evaluate);
+    });
     for (std::size_t i : alive) {
       advance(candidates[i], out.records[i], budget, settings, stage, cache, evaluate);
       out.records[i].rung = k;

@@ -5,8 +5,10 @@
 #include <memory>
 
 #include "core/io/input_error.hpp"
+#include "optim/distributed/cluster.hpp"
 #include "optim/journal.hpp"
 #include "optim/parallel_runner.hpp"
+#include "optim/side_by_side.hpp"
 #include "optim/tracking_objective.hpp"
 #include "optim/tuning.hpp"
 
@@ -30,12 +32,16 @@ class PipelineJob {
               EvaluationCache& cache)
       : task_(task), objective_(objective), cache_(cache) {}
 
-  PipelineChoice choose(const std::string& stage, const std::vector<std::string>& train) {
+  PipelineSearchResult search(const std::string& stage, const std::vector<std::string>& train) {
     const auto evaluate = [&](const nlohmann::json& config) {
       return combined(objective_(config, train));
     };
+    return run_pipeline_search(task_.candidates, task_.settings, stage, cache_, evaluate);
+  }
+
+  PipelineChoice choose(const std::string& stage, const std::vector<std::string>& train) {
     PipelineChoice c;
-    c.search = run_pipeline_search(task_.candidates, task_.settings, stage, cache_, evaluate);
+    c.search = search(stage, train);
     const auto& records = c.search.records;
     c.best = c.search.finalists.front();
     c.default_candidate = default_candidate(stage, train);
@@ -123,9 +129,16 @@ nlohmann::json pipeline_tuning_identity(const PipelineTuningTask& task) {
           {"metric", metric_name(s.study.metric)}};
 }
 
-PipelineTuningOutcome run_pipeline_tuning(const PipelineTuningTask& task,
-                                          const SequenceObjective& objective) {
-  const auto started = std::chrono::steady_clock::now();
+namespace {
+
+// A task's checked inputs and its journal-backed cache, opened before any of its work.
+struct OpenedPipelineTuning {
+  std::vector<Fold> folds;
+  std::unique_ptr<Journal> journal;
+  std::unique_ptr<EvaluationCache> cache;
+};
+
+OpenedPipelineTuning open_pipeline_tuning(const PipelineTuningTask& task) {
   if (task.candidates.empty())
     throw InputError("pipeline search", "", "candidates",
                      "no candidate pipeline for class " + task.cls);
@@ -135,8 +148,42 @@ PipelineTuningOutcome run_pipeline_tuning(const PipelineTuningTask& task,
   else if (task.folds < 2)
     throw InputError("holdout", "", "holdout",
                      "a held-out split or k-fold cross-validation is needed");
-  auto journal = open_journal(task.journal_path, pipeline_tuning_identity(task), task.resume);
-  EvaluationCache cache(journal.get());
+  OpenedPipelineTuning o;
+  if (task.folds >= 2) o.folds = k_folds(task.train, task.folds);
+  o.journal = open_journal(task.journal_path, pipeline_tuning_identity(task), task.resume);
+  o.cache = std::make_unique<EvaluationCache>(o.journal.get());
+  return o;
+}
+
+std::string fold_stage(std::size_t f) {
+  return "fold-" + std::to_string(f + 1) + "/train";
+}
+
+// Search `p` of a task — 0 the training split's, f + 1 fold f's — on `cache`.
+void run_search(const PipelineTuningTask& task, const std::vector<Fold>& folds,
+                const SequenceObjective& objective, EvaluationCache& cache, std::size_t p) {
+  PipelineJob job(task, objective, cache);
+  if (p == 0)
+    job.search("train", task.train);
+  else
+    job.search(fold_stage(p - 1), folds[p - 1].train);
+}
+
+// The searches of a task do not depend on each other's scores: on the ranks of a job they are
+// evaluated side by side, ahead of the selections that use them.
+void search_side_by_side(const PipelineTuningTask& task, const std::vector<Fold>& folds,
+                         const SequenceObjective& objective, EvaluationCache& cache) {
+  evaluate_side_by_side(1 + folds.size(), cache, [&](std::size_t p, EvaluationCache& copy) {
+    run_search(task, folds, objective, copy, p);
+  });
+}
+
+PipelineTuningOutcome pipeline_tune(const PipelineTuningTask& task,
+                                    const OpenedPipelineTuning& opened,
+                                    const SequenceObjective& objective,
+                                    std::chrono::steady_clock::time_point started) {
+  EvaluationCache& cache = *opened.cache;
+  search_side_by_side(task, opened.folds, objective, cache);
   PipelineJob job(task, objective, cache);
 
   PipelineTuningOutcome out;
@@ -179,11 +226,11 @@ PipelineTuningOutcome run_pipeline_tuning(const PipelineTuningTask& task,
   if (task.folds >= 2) {
     std::vector<Scores> mean_default, mean_tuned;
     std::vector<ClassMetrics> pooled_default, pooled_tuned;
-    const auto folds = k_folds(task.train, task.folds);
+    const std::vector<Fold>& folds = opened.folds;
     for (std::size_t f = 0; f < folds.size(); ++f) {
       PipelineFold fold;
       fold.fold = folds[f];
-      fold.choice = job.choose("fold-" + std::to_string(f + 1) + "/train", folds[f].train);
+      fold.choice = job.choose(fold_stage(f), folds[f].train);
       auto tuned = job.per_sequence(fold.choice.tuned_config, folds[f].holdout);
       auto untuned =
           job.per_sequence(task.candidates[fold.choice.default_candidate].config, folds[f].holdout);
@@ -206,16 +253,41 @@ PipelineTuningOutcome run_pipeline_tuning(const PipelineTuningTask& task,
   return out;
 }
 
+}  // namespace
+
+PipelineTuningOutcome run_pipeline_tuning(const PipelineTuningTask& task,
+                                          const SequenceObjective& objective) {
+  const auto started = std::chrono::steady_clock::now();
+  return pipeline_tune(task, open_pipeline_tuning(task), objective, started);
+}
+
 std::vector<PipelineTuningOutcome> run_pipeline_tunings(
     const std::vector<PipelineTuningTask>& tasks,
     const std::vector<SequenceObjective>& objectives) {
   if (objectives.size() != tasks.size())
     throw std::invalid_argument("run_pipeline_tunings: one objective per task");
+  std::vector<PipelineTuningOutcome> out;
+  if (Cluster::current().size() > 1) {
+    // The ranks of a job: the classes' searches side by side (each on its own ranks), then each
+    // class's job in turn on every rank, from the scores gathered.
+    const auto started = std::chrono::steady_clock::now();
+    std::vector<OpenedPipelineTuning> opened;
+    for (const PipelineTuningTask& t : tasks) opened.push_back(open_pipeline_tuning(t));
+    evaluate_side_by_side(
+        tasks.size(), [&](std::size_t i) -> EvaluationCache& { return *opened[i].cache; },
+        [&](std::size_t i, EvaluationCache& copy) {
+          search_side_by_side(tasks[i], opened[i].folds, objectives[i], copy);
+          for (std::size_t p = 0; p <= opened[i].folds.size(); ++p)
+            run_search(tasks[i], opened[i].folds, objectives[i], copy, p);
+        });
+    for (std::size_t i = 0; i < tasks.size(); ++i)
+      out.push_back(pipeline_tune(tasks[i], opened[i], objectives[i], started));
+    return out;
+  }
   std::vector<std::optional<PipelineTuningOutcome>> slots(tasks.size());
   run_isolated_jobs(tasks.size(), [&](std::size_t i) {
     slots[i] = run_pipeline_tuning(tasks[i], objectives[i]);
   });
-  std::vector<PipelineTuningOutcome> out;
   for (auto& s : slots) out.push_back(std::move(*s));
   return out;
 }

@@ -5,9 +5,11 @@
 #include <map>
 #include <nlopt.hpp>
 #include <random>
+#include <set>
 
 #include "core/io/input_error.hpp"
 #include "optim/search_algorithm.hpp"
+#include "optim/side_by_side.hpp"
 #include "optim/sobol_sequence.hpp"
 
 namespace motbench {
@@ -50,6 +52,14 @@ class StudyRun {
       result_.best = result_.evaluations.size();
     result_.evaluations.push_back(std::move(e));
     return result_.evaluations.back().objective;
+  }
+
+  // Evaluates `points` (parameter values) ahead of asking for them: side by side on the ranks
+  // of a job.
+  void prefetch(const std::vector<std::vector<double>>& points) {
+    evaluate_side_by_side(points.size(), cache_, [&](std::size_t j, EvaluationCache& copy) {
+      copy.get(stage_, points[j], [&] { return evaluate_(points[j]); });
+    });
   }
 
   bool budget_spent() const {
@@ -175,20 +185,55 @@ void run_nlopt(const SearchAlgorithm& algo, const SearchAlgorithm& local,
   }
 }
 
+// The unit-cube points of a SOBOL or RANDOM study, in the order it asks for them.
+class SamplePoints {
+ public:
+  SamplePoints(const SearchAlgorithm& algo, std::size_t dimensions, std::uint64_t seed)
+      : sobol_(algo.kind == SearchAlgorithm::Kind::Sobol),
+        rng_(seed),
+        sequence_(std::min(dimensions, SobolSequence::kMaxDimensions), seed),
+        x_(dimensions) {}
+
+  const std::vector<double>& next() {
+    if (sobol_)
+      x_ = sequence_.next();
+    else
+      for (double& u : x_) u = uniform01(rng_);
+    return x_;
+  }
+
+ private:
+  bool sobol_;
+  std::mt19937_64 rng_;
+  SobolSequence sequence_;
+  std::vector<double> x_;
+};
+
+// The distinct points (parameter values) a sampling study evaluates, in order: its budget of
+// evaluations or of calls ends it, never a score, so they are known before any evaluation. A
+// time budget ends it at a point only the times decide: then nothing is planned.
+std::vector<std::vector<double>> planned_points(const SearchAlgorithm& algo,
+                                                const ParameterSpace& space,
+                                                const StudySettings& settings,
+                                                std::size_t call_cap) {
+  std::vector<std::vector<double>> out;
+  if (settings.max_seconds > 0) return out;
+  SamplePoints points(algo, space.size(), settings.seed);
+  std::set<std::vector<double>> seen;
+  for (std::size_t call = 1; call <= call_cap && out.size() < settings.max_evaluations; ++call) {
+    std::vector<double> values = space.from_unit(points.next());
+    if (seen.insert(values).second) out.push_back(std::move(values));
+  }
+  return out;
+}
+
 void run_sampling(const SearchAlgorithm& algo, const ParameterSpace& space,
                   const StudySettings& settings, StudyRun& run) {
+  run.prefetch(planned_points(algo, space, settings, run.call_cap()));
   run.begin_run(settings.max_evaluations);
-  std::mt19937_64 rng(settings.seed);
-  SobolSequence sobol(std::min(space.size(), SobolSequence::kMaxDimensions), settings.seed);
-  std::vector<double> x(space.size());
+  SamplePoints points(algo, space.size(), settings.seed);
   try {
-    while (true) {
-      if (algo.kind == SearchAlgorithm::Kind::Sobol)
-        x = sobol.next();
-      else
-        for (double& u : x) u = uniform01(rng);
-      run.ask(x);
-    }
+    while (true) run.ask(points.next());
   } catch (const RunEnds&) {
   }
 }

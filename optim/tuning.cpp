@@ -7,8 +7,10 @@
 #include <memory>
 
 #include "core/io/input_error.hpp"
+#include "optim/distributed/cluster.hpp"
 #include "optim/journal.hpp"
 #include "optim/parallel_runner.hpp"
+#include "optim/side_by_side.hpp"
 #include "trackers/external/external_tracker.hpp"
 
 namespace motbench {
@@ -70,6 +72,41 @@ class Job {
     return out;
   }
 
+  // The study on the training split, with the held-out scores of the defaults and of the tuned
+  // point. Throws ExternalTrackerFailure when the defaults fail (nothing to tune from).
+  struct Main {
+    Scores train_default;
+    StudyResult study;
+    std::optional<std::vector<double>> tuned;  // nothing: the defaults scored best
+    std::optional<Scores> holdout_default, holdout_tuned;
+  };
+  Main main_study() {
+    Main m;
+    m.train_default = score("train", task_.train, std::nullopt);
+    if (m.train_default.failed())
+      throw ExternalTrackerFailure(
+          "the configuration's own values fail on the training sequences, "
+          "so there is nothing to tune from:\n" +
+          m.train_default.failure);
+    m.study = study("train", task_.train, task_.settings);
+    m.tuned = tuned_point(m.study, m.train_default);
+    if (!task_.holdout.empty()) {
+      m.holdout_default = score("holdout", task_.holdout, std::nullopt);
+      m.holdout_tuned = score("holdout", task_.holdout, m.tuned);
+    }
+    return m;
+  }
+
+  // SOBOL with the study's budget on the training split, and its best point's held-out scores.
+  BaselineOutcome baseline() {
+    StudySettings s = task_.settings;
+    s.algorithm = "SOBOL";
+    BaselineOutcome b{s.algorithm, study("train", task_.train, s), std::nullopt};
+    if (!task_.holdout.empty())
+      b.holdout = score("holdout", task_.holdout, b.study.best_evaluation().values);
+    return b;
+  }
+
  private:
   const TuningTask& task_;
   const Objective& objective_;
@@ -105,22 +142,50 @@ ParameterSpace class_space(const ParameterSpace& space, const std::string& cls,
   return s;
 }
 
-TuningOutcome run_tuning(const TuningTask& task, const Objective& objective,
-                         const SequenceObjective& per_sequence) {
-  const auto started = std::chrono::steady_clock::now();
-  const ParameterSpace space =
-      class_space(task.space, task.cls, task.config,
-                  task.preset.empty() ? "configuration" : "preset " + task.preset);
+namespace {
+
+// A task's checked inputs and its journal-backed cache, opened before any of its work.
+struct OpenedTuning {
+  ParameterSpace space;  // the class's parameters
+  std::vector<Fold> folds;
+  std::unique_ptr<Journal> journal;
+  std::unique_ptr<EvaluationCache> cache;
+};
+
+OpenedTuning open_tuning(const TuningTask& task) {
+  OpenedTuning o;
+  o.space = class_space(task.space, task.cls, task.config,
+                        task.preset.empty() ? "configuration" : "preset " + task.preset);
   if (task.train.empty()) throw InputError("", "", "train", "the training split is empty");
   if (!task.holdout.empty())
     check_split(task.train, task.holdout);
   else if (task.folds < 2)
     throw InputError("", "", "holdout",
                      "a held-out split or k-fold cross-validation (folds) is needed");
-  const auto folds = task.folds >= 2 ? k_folds(task.train, task.folds) : std::vector<Fold>{};
+  if (task.folds >= 2) o.folds = k_folds(task.train, task.folds);
+  o.journal = open_journal(task.journal_path, tuning_identity(task), task.resume);
+  o.cache = std::make_unique<EvaluationCache>(o.journal.get());
+  return o;
+}
 
-  auto journal = open_journal(task.journal_path, tuning_identity(task), task.resume);
-  EvaluationCache cache(journal.get());
+// The job of an opened task on `cache` (the task's own, or a detached copy of it).
+TuningOutcome tune(const TuningTask& task, const OpenedTuning& opened, const Objective& objective,
+                   const SequenceObjective& per_sequence, EvaluationCache& cache,
+                   std::chrono::steady_clock::time_point started) {
+  const ParameterSpace& space = opened.space;
+  const std::vector<Fold>& folds = opened.folds;
+  // The training study, each fold and the SOBOL baseline do not depend on each other's scores:
+  // on the ranks of a job they are evaluated side by side first.
+  const std::size_t parts = 1 + folds.size() + (task.baseline ? 1 : 0);
+  evaluate_side_by_side(parts, cache, [&](std::size_t p, EvaluationCache& copy) {
+    Job part(task, objective, space, copy);
+    if (p == 0)
+      part.main_study();
+    else if (p <= folds.size())
+      part.fold(p - 1, folds[p - 1]);
+    else
+      part.baseline();
+  });
   Job job(task, objective, space, cache);
 
   TuningOutcome out;
@@ -132,26 +197,21 @@ TuningOutcome run_tuning(const TuningTask& task, const Objective& objective,
   out.train = task.train;
   out.holdout = task.holdout;
   out.default_values = job.defaults();
-  out.train_default = job.score("train", task.train, std::nullopt);
-  if (out.train_default.failed())
-    throw ExternalTrackerFailure(
-        "the configuration's own values fail on the training sequences, "
-        "so there is nothing to tune from:\n" +
-        out.train_default.failure);
-  out.study = job.study("train", task.train, task.settings);
-  const auto tuned = job.tuned_point(out.study, out.train_default);
+  Job::Main main = job.main_study();
+  out.train_default = main.train_default;
+  out.study = std::move(main.study);
+  const auto& tuned = main.tuned;
   out.tuned_is_default = !tuned;
   out.tuned_values = tuned ? *tuned : out.default_values;
   out.tuned_config = tuned ? space.apply(task.config, *tuned) : task.config;
   out.train_tuned = tuned ? out.study.best_evaluation().scores : out.train_default;
-  if (!task.holdout.empty()) {
-    out.holdout_default = job.score("holdout", task.holdout, std::nullopt);
-    out.holdout_tuned = job.score("holdout", task.holdout, tuned);
-    if (per_sequence && !out.holdout_default->failed() && !out.holdout_tuned->failed())
-      out.holdout_gain = paired_bootstrap(per_sequence(out.tuned_config, task.holdout),
-                                          per_sequence(task.config, task.holdout),
-                                          task.settings.metric, task.bootstrap);
-  }
+  out.holdout_default = main.holdout_default;
+  out.holdout_tuned = main.holdout_tuned;
+  if (per_sequence && out.holdout_default && !out.holdout_default->failed() &&
+      !out.holdout_tuned->failed())
+    out.holdout_gain = paired_bootstrap(per_sequence(out.tuned_config, task.holdout),
+                                        per_sequence(task.config, task.holdout),
+                                        task.settings.metric, task.bootstrap);
   std::vector<Scores> cv_default, cv_tuned;
   for (std::size_t f = 0; f < folds.size(); ++f) {
     out.folds.push_back(job.fold(f, folds[f]));
@@ -162,18 +222,20 @@ TuningOutcome run_tuning(const TuningTask& task, const Objective& objective,
     out.cv_default = mean_scores(cv_default);
     out.cv_tuned = mean_scores(cv_tuned);
   }
-  if (task.baseline) {
-    StudySettings s = task.settings;
-    s.algorithm = "SOBOL";
-    BaselineOutcome b{s.algorithm, job.study("train", task.train, s), std::nullopt};
-    if (!task.holdout.empty())
-      b.holdout = job.score("holdout", task.holdout, b.study.best_evaluation().values);
-    out.baseline = std::move(b);
-  }
+  if (task.baseline) out.baseline = job.baseline();
   out.fresh_evaluations = cache.fresh_evaluations();
   out.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return out;
+}
+
+}  // namespace
+
+TuningOutcome run_tuning(const TuningTask& task, const Objective& objective,
+                         const SequenceObjective& per_sequence) {
+  const auto started = std::chrono::steady_clock::now();
+  const OpenedTuning opened = open_tuning(task);
+  return tune(task, opened, objective, per_sequence, *opened.cache, started);
 }
 
 std::vector<TuningOutcome> run_tunings(const std::vector<TuningTask>& tasks,
@@ -181,12 +243,31 @@ std::vector<TuningOutcome> run_tunings(const std::vector<TuningTask>& tasks,
                                        const std::vector<SequenceObjective>& per_sequence) {
   if (objectives.size() != tasks.size())
     throw std::invalid_argument("run_tunings: one objective per task");
+  const auto sequence_objective = [&](std::size_t i) {
+    return i < per_sequence.size() ? per_sequence[i] : nullptr;
+  };
+  std::vector<TuningOutcome> out;
+  if (Cluster::current().size() > 1) {
+    // The ranks of a job: the classes side by side (each on its own ranks, without the
+    // held-out intervals, whose per-sequence evaluations are not cached), then each class's
+    // job in turn on every rank, from the scores gathered.
+    const auto started = std::chrono::steady_clock::now();
+    std::vector<OpenedTuning> opened;
+    for (const TuningTask& t : tasks) opened.push_back(open_tuning(t));
+    evaluate_side_by_side(
+        tasks.size(), [&](std::size_t i) -> EvaluationCache& { return *opened[i].cache; },
+        [&](std::size_t i, EvaluationCache& copy) {
+          tune(tasks[i], opened[i], objectives[i], nullptr, copy, started);
+        });
+    for (std::size_t i = 0; i < tasks.size(); ++i)
+      out.push_back(tune(tasks[i], opened[i], objectives[i], sequence_objective(i),
+                         *opened[i].cache, started));
+    return out;
+  }
   std::vector<std::optional<TuningOutcome>> slots(tasks.size());
   run_isolated_jobs(tasks.size(), [&](std::size_t i) {
-    slots[i] =
-        run_tuning(tasks[i], objectives[i], i < per_sequence.size() ? per_sequence[i] : nullptr);
+    slots[i] = run_tuning(tasks[i], objectives[i], sequence_objective(i));
   });
-  std::vector<TuningOutcome> out;
   for (auto& s : slots) out.push_back(std::move(*s));
   return out;
 }
