@@ -53,7 +53,9 @@ std::vector<JournalEntry> entries_from(std::string_view bytes) {
 void evaluate_side_by_side(std::size_t n,
                            const std::function<EvaluationCache&(std::size_t)>& cache_of,
                            const std::function<void(std::size_t, EvaluationCache&)>& task) {
-  if (Cluster::current().size() == 1) return;
+  // One task would run on every rank, on a copy whose evaluations reach the journal only when
+  // it ends: the sequential code does it better, journaling each evaluation as it is made.
+  if (Cluster::current().size() == 1 || n <= 1) return;
   run_side_by_side(
       n,
       [&](std::size_t i) {

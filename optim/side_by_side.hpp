@@ -16,7 +16,8 @@ namespace motbench {
 // absorbs every task's evaluations into cache_of(i) in task order as each round of tasks ends
 // (rank 0 journals them then). The caller's sequential code that follows takes the same
 // decisions from the same scores as one process and evaluates nothing again. In one process,
-// or in a group of one rank, it does nothing: the sequential code does the work as before.
+// in a group of one rank, or for a single task, it does nothing: the sequential code does the
+// work as before (a single task spreads each evaluation's units over the ranks).
 // An error in a task is dropped: the sequential code meets it again, on every rank alike.
 void evaluate_side_by_side(std::size_t n,
                            const std::function<EvaluationCache&(std::size_t)>& cache_of,
