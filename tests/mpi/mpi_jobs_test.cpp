@@ -1,7 +1,9 @@
 // MPI jobs end to end (built and registered only when motbench is built with MPI): leaderboards,
-// study.json and journals of `mpirun -n 2` and `-n 3` are byte for byte those of one process
-// (wall times aside); a rank killed mid-study ends the job with an error, and --resume completes
-// it exactly as an uninterrupted run; data missing on a rank stops the job with one message.
+// study.json, summary.md and journals of `mpirun -n 2` and `-n 3` are byte for byte those of one
+// process (wall times aside) — for studies whose classes, SOBOL points and pipeline-search
+// candidates run side by side on the ranks too; a rank killed mid-study ends the job with an
+// error, and --resume completes it exactly as an uninterrupted run; data missing on a rank stops
+// the job with one message.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -13,7 +15,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -65,6 +69,33 @@ std::string timeless(const fs::path& file) {
 
 std::string timeless_json(const fs::path& file) {
   return without_times(ordered_json::parse(read_whole_file(file))).dump(1);
+}
+
+// The number of lines of `file` (0 while it does not exist).
+std::size_t lines_of(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return 0;
+  const std::string text = read_whole_file(file);
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// A summary.md with its tables' "wall s" cells emptied.
+std::string timeless_summary(const fs::path& file) {
+  std::istringstream in(read_whole_file(file));
+  std::string out, line;
+  std::size_t wall_cell = 0;  // 0: not in a table with a wall-time column
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, '|');) cells.push_back(cell);
+    if (line.empty() || line[0] != '|') wall_cell = 0;
+    const auto wall = std::find(cells.begin(), cells.end(), " wall s ");
+    if (wall != cells.end()) wall_cell = static_cast<std::size_t>(wall - cells.begin());
+    if (wall_cell && wall_cell < cells.size()) cells[wall_cell] = "";
+    for (const std::string& cell : cells) out += cell + "|";
+    out += "\n";
+  }
+  return out;
 }
 
 // Presets and an external tracker (the test suite's program) that writes every class in one
@@ -123,6 +154,96 @@ TEST_F(MpiJobs, LeaderboardFilesAreTheSameOnOneTwoAndThreeRanks) {
   }
 }
 
+// The shipped vod-smurf pipeline catalogue cut to 2 predictions x 3 similarities x 2
+// assignments x 2 life cycles: with 2 presets, 26 candidates in rungs of 26, 9 and 3.
+void write_small_pipeline_space(const fs::path& file) {
+  nlohmann::json space = nlohmann::json::parse(
+      read_whole_file(fs::path(MOTBENCH_SOURCE_DIR) / "optim/pipelines/vod-smurf.json"));
+  const std::map<std::string, std::set<std::string>> kept = {
+      {"preprocessing", {"threshold"}},
+      {"prediction", {"cv", "ca"}},
+      {"similarity", {"iou_3d", "giou_3d", "center_distance_bev"}},
+      {"association", {"hungarian", "greedy"}},
+      {"life", {"count", "confidence"}},
+      {"report", {"every_row"}}};
+  for (auto& [stage, components] : space["stages"].items()) {
+    nlohmann::json chosen = nlohmann::json::array();
+    for (auto c : components) {
+      if (!kept.at(stage).contains(c["name"].get<std::string>())) continue;
+      // A requirement names only the components left.
+      if (c.contains("requires"))
+        for (auto& [other, names] : c["requires"].items()) {
+          nlohmann::json left = nlohmann::json::array();
+          for (const auto& n : names)
+            if (kept.at(other).contains(n.get<std::string>())) left.push_back(n);
+          names = left;
+        }
+      chosen.push_back(c);
+    }
+    components = chosen;
+  }
+  std::ofstream(file) << space.dump(1);
+}
+
+std::string pipeline_search(const fs::path& space, const fs::path& out, int threads, int budget) {
+  return "tune --search pipeline --pipeline-space " + space.string() +
+         " --presets ab3dmot,castrack --dataset synthetic --detections radar --class car "
+         "--train 0000,0001 --holdout 0008 --budget " +
+         std::to_string(budget) + " --seed 3 --threads " + std::to_string(threads) + " --out " +
+         out.string();
+}
+
+TEST_F(MpiJobs, APipelineSearchIsTheSameOnOneTwoAndThreeRanks) {
+  const fs::path dir = test::fresh_dir("mpi_pipeline");
+  write_small_pipeline_space(dir / "space.json");
+  const auto single = run_motbench(pipeline_search(dir / "space.json", dir / "single", 2, 150));
+  ASSERT_EQ(single.exit_code, 0) << single.err;
+  // Rungs of 26, 9 and 3 candidates: more candidates than ranks, then as many as 3 ranks.
+  const ordered_json study = ordered_json::parse(read_whole_file(dir / "single" / "study.json"));
+  const ordered_json& rungs = study["classes"]["car"]["rungs"];
+  ASSERT_EQ(rungs.size(), 3u) << rungs.dump(1);
+  EXPECT_EQ(rungs[0]["candidates"], 26);
+  EXPECT_EQ(rungs[1]["candidates"], 9);
+  EXPECT_EQ(rungs[2]["candidates"], 3);
+  for (int ranks : {2, 3}) {
+    const fs::path out = dir / ("ranks" + std::to_string(ranks));
+    const auto r = run_motbench(pipeline_search(dir / "space.json", out, 1, 150), mpirun(ranks));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(timeless_json(dir / "single" / "study.json"), timeless_json(out / "study.json"));
+    EXPECT_EQ(read_whole_file(dir / "single" / "summary.md"), read_whole_file(out / "summary.md"));
+    EXPECT_EQ(read_whole_file(dir / "single" / "tracker.json"),
+              read_whole_file(out / "tracker.json"));
+    EXPECT_EQ(timeless(dir / "single" / "journal-car.jsonl"), timeless(out / "journal-car.jsonl"));
+  }
+}
+
+// One class's SOBOL study: its points, known in advance, are evaluated on different ranks.
+std::string sobol_study(const fs::path& out, int threads) {
+  return "tune --preset ab3dmot --params vod-smurf --dataset synthetic --detections radar "
+         "--class car --train 0000,0001 --holdout 0008 --algo SOBOL --budget 40 --no-baseline "
+         "--seed 3 --threads " +
+         std::to_string(threads) + " --out " + out.string();
+}
+
+TEST_F(MpiJobs, ASobolStudyIsTheSameOnOneTwoAndThreeRanks) {
+  const fs::path dir = test::fresh_dir("mpi_sobol");
+  const auto single = run_motbench(sobol_study(dir / "single", 2));
+  ASSERT_EQ(single.exit_code, 0) << single.err;
+  // The defaults, 40 points, and the defaults and the tuned point held out.
+  EXPECT_EQ(lines_of(dir / "single" / "journal-car.jsonl"), 1u + 43u);
+  for (int ranks : {2, 3}) {
+    const fs::path out = dir / ("ranks" + std::to_string(ranks));
+    const auto r = run_motbench(sobol_study(out, 1), mpirun(ranks));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(timeless_json(dir / "single" / "study.json"), timeless_json(out / "study.json"));
+    EXPECT_EQ(timeless_summary(dir / "single" / "summary.md"),
+              timeless_summary(out / "summary.md"));
+    EXPECT_EQ(timeless(dir / "single" / "journal-car.jsonl"), timeless(out / "journal-car.jsonl"));
+    EXPECT_EQ(read_whole_file(dir / "single" / "params.json"),
+              read_whole_file(out / "params.json"));
+  }
+}
+
 TEST_F(MpiJobs, StudyAndJournalsAreTheSameOnOneTwoAndThreeRanks) {
   const fs::path dir = test::fresh_dir("mpi_study");
   const auto single = run_motbench(study(dir / "single", 2));
@@ -133,14 +254,6 @@ TEST_F(MpiJobs, StudyAndJournalsAreTheSameOnOneTwoAndThreeRanks) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     expect_same_study(dir / "single", out);
   }
-}
-
-// The number of lines of `file` (0 while it does not exist).
-std::size_t lines_of(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::exists(file, ec)) return 0;
-  const std::string text = read_whole_file(file);
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
 // Starts `command` in the background (the shell replaced by it); its pid.
@@ -168,43 +281,77 @@ std::vector<pid_t> children_of(pid_t parent) {
   return out;
 }
 
-TEST_F(MpiJobs, ARankKilledMidStudyEndsTheJobAndResumeCompletesItIdentically) {
-  const fs::path dir = test::fresh_dir("mpi_kill");
-  const auto single = run_motbench(study(dir / "single", 2, 30));
-  ASSERT_EQ(single.exit_code, 0) << single.err;
-
-  const fs::path out = dir / "killed";
-  const pid_t job =
-      launch(mpirun(3) + " '" + test::motbench_exe() + "' " + study(out, 1, 30) + " >" +
-             (dir / "killed.out").string() + " 2>" + (dir / "killed.err").string());
+// Starts `command` on `ranks` ranks and kills rank 1 with SIGKILL once `journal` has `lines`
+// lines: the job must end with an error naming the signal, before writing `out`/study.json.
+void kill_rank_one_mid_study(const fs::path& dir, int ranks, const std::string& command,
+                             const fs::path& journal, std::size_t lines, const fs::path& out) {
+  const pid_t job = launch(mpirun(ranks) + " '" + test::motbench_exe() + "' " + command + " >" +
+                           (dir / "killed.out").string() + " 2>" + (dir / "killed.err").string());
   ASSERT_GT(job, 0);
-  // Classes are studied one after another: kill once the second has begun.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (lines_of(out / "journal-pedestrian.jsonl") < 3 &&
-         std::chrono::steady_clock::now() < deadline)
+  while (lines_of(journal) < lines && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  const std::vector<pid_t> ranks = children_of(job);
-  ASSERT_EQ(ranks.size(), 3u);
-  ::kill(ranks[1], SIGKILL);
+  const std::vector<pid_t> pids = children_of(job);
+  ASSERT_EQ(pids.size(), static_cast<std::size_t>(ranks));
+  ::kill(pids[1], SIGKILL);
   int status = 0;
   ASSERT_EQ(::waitpid(job, &status, 0), job);
   EXPECT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   EXPECT_TRUE(test::contains(read_whole_file(dir / "killed.err"), "signal 9"))
       << read_whole_file(dir / "killed.err");
   EXPECT_FALSE(fs::exists(out / "study.json"));
+}
 
-  const auto resumed = run_motbench(study(out, 1, 30) + " --resume", mpirun(2));
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  ordered_json a = ordered_json::parse(read_whole_file(dir / "single" / "study.json"));
-  ordered_json b = ordered_json::parse(read_whole_file(out / "study.json"));
+// A resumed study's study.json and journals against an uninterrupted run's.
+void expect_same_after_resume(const fs::path& uninterrupted, const fs::path& resumed,
+                              const std::vector<std::string>& classes) {
+  ordered_json a = ordered_json::parse(read_whole_file(uninterrupted / "study.json"));
+  ordered_json b = ordered_json::parse(read_whole_file(resumed / "study.json"));
   // What this session evaluated differs by construction; what the study found may not.
   for (auto* j : {&a, &b})
     for (auto& c : (*j)["classes"]) c.erase("fresh_evaluations");
   EXPECT_EQ(without_times(a).dump(1), without_times(b).dump(1));
-  for (const char* cls : kClasses) {
-    const std::string journal = std::string("journal-") + cls + ".jsonl";
-    EXPECT_EQ(timeless(dir / "single" / journal), timeless(out / journal)) << journal;
+  for (const std::string& cls : classes) {
+    const std::string journal = "journal-" + cls + ".jsonl";
+    EXPECT_EQ(timeless(uninterrupted / journal), timeless(resumed / journal)) << journal;
   }
+}
+
+TEST_F(MpiJobs, ARankKilledMidStudyEndsTheJobAndResumeCompletesItIdentically) {
+  const fs::path dir = test::fresh_dir("mpi_kill");
+  const auto single = run_motbench(study(dir / "single", 2, 100));
+  ASSERT_EQ(single.exit_code, 0) << single.err;
+  // On 2 ranks car and pedestrian are studied side by side, then cyclist: kill during it, once
+  // pedestrian's journal is written.
+  const fs::path out = dir / "killed";
+  kill_rank_one_mid_study(dir, 2, study(out, 1, 100), out / "journal-pedestrian.jsonl", 3, out);
+  if (HasFatalFailure()) return;
+  const auto resumed = run_motbench(study(out, 1, 100) + " --resume", mpirun(3));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  expect_same_after_resume(dir / "single", out, {"car", "pedestrian", "cyclist"});
+}
+
+TEST_F(MpiJobs, ARankKilledMidPipelineSearchEndsTheJobAndResumeCompletesItIdentically) {
+  const fs::path dir = test::fresh_dir("mpi_kill_pipeline");
+  write_small_pipeline_space(dir / "space.json");
+  const auto single = run_motbench(pipeline_search(dir / "space.json", dir / "single", 2, 1500));
+  ASSERT_EQ(single.exit_code, 0) << single.err;
+  // Rung 0 gives each of 26 candidates 20 evaluations, 3 candidates at a time on 3 ranks: kill
+  // in the middle of it, while rank 1 evaluates a candidate.
+  const fs::path out = dir / "killed";
+  kill_rank_one_mid_study(dir, 3, pipeline_search(dir / "space.json", out, 1, 1500),
+                          out / "journal-car.jsonl", 300, out);
+  if (HasFatalFailure()) return;
+  const std::size_t kept = lines_of(out / "journal-car.jsonl");
+  EXPECT_LT(kept, lines_of(dir / "single" / "journal-car.jsonl"));
+  const auto resumed =
+      run_motbench(pipeline_search(dir / "space.json", out, 1, 1500) + " --resume", mpirun(2));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  expect_same_after_resume(dir / "single", out, {"car"});
+  // Nothing the killed job journaled was evaluated again.
+  const ordered_json study = ordered_json::parse(read_whole_file(out / "study.json"));
+  EXPECT_EQ(study["classes"]["car"]["fresh_evaluations"].get<std::size_t>(),
+            lines_of(out / "journal-car.jsonl") - kept);
 }
 
 TEST_F(MpiJobs, AMissingDataFolderStopsTheJobWithOneMessage) {

@@ -1,0 +1,98 @@
+// Side-by-side batches in one process: a detached cache copy reads through its original and
+// records only what it learns; absorbing another rank's evaluations journals the new ones in
+// order and counts them fresh; in one process run_side_by_side hands each task's bytes on in
+// turn and evaluate_side_by_side leaves the work to the sequential code.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "optim/distributed/cluster.hpp"
+#include "optim/evaluation_cache.hpp"
+#include "optim/journal.hpp"
+#include "optim/side_by_side.hpp"
+
+namespace motbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+Scores scores(double hota) {
+  return Scores{{hota, 0.4, 0.6, 0.3, 0.55}, {}};
+}
+
+const std::vector<double> kP{1, 0.25}, kQ{2, 0.5}, kR{3, 0.75};
+
+TEST(SideBySide, ADetachedCopyKnowsTheOriginalAndRecordsOnlyWhatItLearns) {
+  EvaluationCache original;
+  int calls = 0;
+  original.get("train", kP, [&] { return ++calls, scores(0.1); });
+  EvaluationCache copy = original.detached();
+  EXPECT_EQ(copy.get("train", kP, [&] { return ++calls, scores(0.9); }).scores, scores(0.1));
+  EXPECT_EQ(copy.get("train", kQ, [&] { return ++calls, scores(0.2); }).scores, scores(0.2));
+  EXPECT_EQ(calls, 2);
+  ASSERT_EQ(copy.recorded().size(), 1u);
+  EXPECT_EQ(copy.recorded()[0].point, kQ);
+  EXPECT_EQ(copy.recorded()[0].scores, scores(0.2));
+  EXPECT_EQ(original.size(), 1u);  // the original is left alone
+  EXPECT_TRUE(original.recorded().empty());
+}
+
+TEST(SideBySide, AbsorbedEvaluationsAreJournaledInOrderOnceAndCountedFresh) {
+  const fs::path dir = fs::temp_directory_path() / "motbench_side_by_side_absorb";
+  fs::remove_all(dir);
+  const std::string path = (dir / "journal.jsonl").string();
+  const nlohmann::json identity = {{"class", "car"}};
+  {
+    auto journal = Journal::create(path, identity);
+    EvaluationCache cache(&journal);
+    cache.get("train", kP, [] { return scores(0.1); });
+    // Another rank evaluated q, p (already known here) and r.
+    cache.absorb({{"train", kQ, scores(0.2), 0.5},
+                  {"train", kP, scores(0.7), 0.5},
+                  {"train", kR, scores(0.3), 0.25}});
+    EXPECT_EQ(cache.fresh_evaluations(), 3u);
+    EXPECT_EQ(cache.size(), 3u);
+    int calls = 0;
+    const auto r = cache.get("train", kR, [&] { return ++calls, scores(0.9); });
+    EXPECT_EQ(calls, 0);
+    EXPECT_EQ(r.scores, scores(0.3));
+    EXPECT_EQ(r.seconds, 0.25);
+    EXPECT_FALSE(r.fresh);
+    EXPECT_EQ(cache.get("train", kP, [] { return scores(0.9); }).scores, scores(0.1));
+  }
+  const auto resumed = Journal::resume(path, identity);
+  ASSERT_EQ(resumed.entries().size(), 3u);
+  EXPECT_EQ(resumed.entries()[0].point, kP);
+  EXPECT_EQ(resumed.entries()[1].point, kQ);
+  EXPECT_EQ(resumed.entries()[2].point, kR);
+  EXPECT_EQ(resumed.entries()[2].scores, scores(0.3));
+  fs::remove_all(dir);
+}
+
+TEST(SideBySide, OneProcessRunsEachTaskThenTakesItsBytesInTurn) {
+  ASSERT_EQ(Cluster::current().size(), 1);
+  std::string order;
+  run_side_by_side(
+      3,
+      [&](std::size_t i) {
+        order += "run" + std::to_string(i) + " ";
+        return std::string(i + 1, 'x');
+      },
+      [&](std::size_t i, std::string bytes) {
+        order += "take" + std::to_string(i) + ":" + bytes + " ";
+      });
+  EXPECT_EQ(order, "run0 take0:x run1 take1:xx run2 take2:xxx ");
+}
+
+TEST(SideBySide, OneProcessLeavesTheWorkToTheSequentialCode) {
+  EvaluationCache cache;
+  int tasks = 0;
+  evaluate_side_by_side(4, cache, [&](std::size_t, EvaluationCache&) { ++tasks; });
+  EXPECT_EQ(tasks, 0);
+  EXPECT_EQ(cache.size(), 0u);
+}
+
+}  // namespace
+}  // namespace motbench
