@@ -266,28 +266,26 @@ std::vector<PipelineTuningOutcome> run_pipeline_tunings(
     const std::vector<SequenceObjective>& objectives) {
   if (objectives.size() != tasks.size())
     throw std::invalid_argument("run_pipeline_tunings: one objective per task");
-  std::vector<PipelineTuningOutcome> out;
   if (Cluster::current().size() > 1) {
     // The ranks of a job: the classes' searches side by side (each on its own ranks), then each
     // class's job in turn on every rank, from the scores gathered.
     const auto started = std::chrono::steady_clock::now();
-    std::vector<OpenedPipelineTuning> opened;
-    for (const PipelineTuningTask& t : tasks) opened.push_back(open_pipeline_tuning(t));
-    evaluate_side_by_side(
-        tasks.size(), [&](std::size_t i) -> EvaluationCache& { return *opened[i].cache; },
-        [&](std::size_t i, EvaluationCache& copy) {
-          search_side_by_side(tasks[i], opened[i].folds, objectives[i], copy);
-          for (std::size_t p = 0; p <= opened[i].folds.size(); ++p)
-            run_search(tasks[i], opened[i].folds, objectives[i], copy, p);
+    return run_jobs_side_by_side(
+        tasks.size(), [&](std::size_t i) { return open_pipeline_tuning(tasks[i]); },
+        [&](std::size_t i, const OpenedPipelineTuning& opened, EvaluationCache& copy) {
+          search_side_by_side(tasks[i], opened.folds, objectives[i], copy);
+          for (std::size_t p = 0; p <= opened.folds.size(); ++p)
+            run_search(tasks[i], opened.folds, objectives[i], copy, p);
+        },
+        [&](std::size_t i, const OpenedPipelineTuning& opened) {
+          return pipeline_tune(tasks[i], opened, objectives[i], started);
         });
-    for (std::size_t i = 0; i < tasks.size(); ++i)
-      out.push_back(pipeline_tune(tasks[i], opened[i], objectives[i], started));
-    return out;
   }
   std::vector<std::optional<PipelineTuningOutcome>> slots(tasks.size());
   run_isolated_jobs(tasks.size(), [&](std::size_t i) {
     slots[i] = run_pipeline_tuning(tasks[i], objectives[i]);
   });
+  std::vector<PipelineTuningOutcome> out;
   for (auto& s : slots) out.push_back(std::move(*s));
   return out;
 }

@@ -93,7 +93,8 @@ nlohmann::json pipeline_tuning_identity(const PipelineTuningTask& task);
 PipelineTuningOutcome run_pipeline_tuning(const PipelineTuningTask& task,
                                           const SequenceObjective& objective);
 
-// Several classes as parallel jobs (each isolated), outcomes in task order.
+// Several classes as parallel jobs (each isolated), outcomes in task order; in an MPI job their
+// searches run side by side on the ranks (optim/side_by_side.hpp).
 std::vector<PipelineTuningOutcome> run_pipeline_tunings(
     const std::vector<PipelineTuningTask>& tasks, const std::vector<SequenceObjective>& objectives);
 

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <vector>
 
 #include "optim/evaluation_cache.hpp"
 
@@ -26,5 +27,21 @@ void evaluate_side_by_side(std::size_t n,
 // The same, every task on one cache.
 void evaluate_side_by_side(std::size_t n, EvaluationCache& cache,
                            const std::function<void(std::size_t, EvaluationCache&)>& task);
+
+// Jobs that each own a cache — the classes of --all-classes, each with its journal — on the
+// ranks of a job: opened in turn on every rank (`open(i)`, a value whose `cache` points to the
+// job's EvaluationCache), their cached work (`warm(i, opened, copy)`) side by side, then each
+// job's ordinary code in turn (`run(i, opened)`), which finds its scores. Outcomes in job order.
+template <class Open, class Warm, class Run>
+auto run_jobs_side_by_side(std::size_t n, const Open& open, const Warm& warm, const Run& run) {
+  std::vector<decltype(open(std::size_t{0}))> opened;
+  for (std::size_t i = 0; i < n; ++i) opened.push_back(open(i));
+  evaluate_side_by_side(
+      n, [&](std::size_t i) -> EvaluationCache& { return *opened[i].cache; },
+      [&](std::size_t i, EvaluationCache& copy) { warm(i, opened[i], copy); });
+  std::vector<decltype(run(std::size_t{0}, opened.front()))> out;
+  for (std::size_t i = 0; i < n; ++i) out.push_back(run(i, opened[i]));
+  return out;
+}
 
 }  // namespace motbench

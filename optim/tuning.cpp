@@ -246,28 +246,26 @@ std::vector<TuningOutcome> run_tunings(const std::vector<TuningTask>& tasks,
   const auto sequence_objective = [&](std::size_t i) {
     return i < per_sequence.size() ? per_sequence[i] : nullptr;
   };
-  std::vector<TuningOutcome> out;
   if (Cluster::current().size() > 1) {
     // The ranks of a job: the classes side by side (each on its own ranks, without the
     // held-out intervals, whose per-sequence evaluations are not cached), then each class's
     // job in turn on every rank, from the scores gathered.
     const auto started = std::chrono::steady_clock::now();
-    std::vector<OpenedTuning> opened;
-    for (const TuningTask& t : tasks) opened.push_back(open_tuning(t));
-    evaluate_side_by_side(
-        tasks.size(), [&](std::size_t i) -> EvaluationCache& { return *opened[i].cache; },
-        [&](std::size_t i, EvaluationCache& copy) {
-          tune(tasks[i], opened[i], objectives[i], nullptr, copy, started);
+    return run_jobs_side_by_side(
+        tasks.size(), [&](std::size_t i) { return open_tuning(tasks[i]); },
+        [&](std::size_t i, const OpenedTuning& opened, EvaluationCache& copy) {
+          tune(tasks[i], opened, objectives[i], nullptr, copy, started);
+        },
+        [&](std::size_t i, const OpenedTuning& opened) {
+          return tune(tasks[i], opened, objectives[i], sequence_objective(i), *opened.cache,
+                      started);
         });
-    for (std::size_t i = 0; i < tasks.size(); ++i)
-      out.push_back(tune(tasks[i], opened[i], objectives[i], sequence_objective(i),
-                         *opened[i].cache, started));
-    return out;
   }
   std::vector<std::optional<TuningOutcome>> slots(tasks.size());
   run_isolated_jobs(tasks.size(), [&](std::size_t i) {
     slots[i] = run_tuning(tasks[i], objectives[i], sequence_objective(i));
   });
+  std::vector<TuningOutcome> out;
   for (auto& s : slots) out.push_back(std::move(*s));
   return out;
 }

@@ -85,6 +85,7 @@ TuningOutcome run_tuning(const TuningTask& task, const Objective& objective,
 
 // The tasks as parallel studies (oneTBB), each isolated so that its nested parallel work
 // never runs another study's; outcomes in task order, identical to running them one by one.
+// In an MPI job the classes run side by side on the ranks (optim/side_by_side.hpp).
 std::vector<TuningOutcome> run_tunings(const std::vector<TuningTask>& tasks,
                                        const std::vector<Objective>& objectives,
                                        const std::vector<SequenceObjective>& per_sequence = {});

@@ -3,8 +3,9 @@
 // single process — as the runner sees them. Every rank runs the same command on the same data
 // and takes the same decisions; the runner's units are spread over the ranks and their results
 // gathered back in the fixed unit order, so every rank combines exactly what a single process
-// would. Only rank 0 writes files. The MPI code is in cluster_mpi.cpp alone (built with
-// MOTBENCH_MPI); without it a single-process implementation of the same calls is compiled.
+// would, and independent tasks run side by side on groups of ranks. Only rank 0 writes files. The
+// MPI code is in cluster_mpi.cpp alone (built with MOTBENCH_MPI); without it a single-process
+// implementation of the same calls is compiled.
 
 #include <functional>
 #include <optional>
