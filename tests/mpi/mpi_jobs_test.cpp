@@ -125,12 +125,16 @@ std::string study(const fs::path& out, int threads, int budget = 8) {
          out.string();
 }
 
-const char* const kClasses[] = {"car", "pedestrian", "cyclist"};
+const std::vector<std::string> kClasses = {"car", "pedestrian", "cyclist"};
 
-void expect_same_study(const fs::path& reference, const fs::path& other) {
+// study.json, summary.md, params.json and each class's journal, times aside.
+void expect_same_study(const fs::path& reference, const fs::path& other,
+                       const std::vector<std::string>& classes = kClasses) {
   EXPECT_EQ(timeless_json(reference / "study.json"), timeless_json(other / "study.json")) << other;
-  for (const char* cls : kClasses) {
-    const std::string journal = std::string("journal-") + cls + ".jsonl";
+  EXPECT_EQ(timeless_summary(reference / "summary.md"), timeless_summary(other / "summary.md"))
+      << other;
+  for (const std::string& cls : classes) {
+    const std::string journal = "journal-" + cls + ".jsonl";
     EXPECT_EQ(timeless(reference / journal), timeless(other / journal)) << other << " " << journal;
   }
   EXPECT_EQ(read_whole_file(reference / "params.json"), read_whole_file(other / "params.json"));
@@ -235,12 +239,28 @@ TEST_F(MpiJobs, ASobolStudyIsTheSameOnOneTwoAndThreeRanks) {
     const fs::path out = dir / ("ranks" + std::to_string(ranks));
     const auto r = run_motbench(sobol_study(out, 1), mpirun(ranks));
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_EQ(timeless_json(dir / "single" / "study.json"), timeless_json(out / "study.json"));
-    EXPECT_EQ(timeless_summary(dir / "single" / "summary.md"),
-              timeless_summary(out / "summary.md"));
-    EXPECT_EQ(timeless(dir / "single" / "journal-car.jsonl"), timeless(out / "journal-car.jsonl"));
-    EXPECT_EQ(read_whole_file(dir / "single" / "params.json"),
-              read_whole_file(out / "params.json"));
+    expect_same_study(dir / "single", out, {"car"});
+  }
+}
+
+// One class's study beside its SOBOL baseline: on 3 ranks the study runs on a group of two
+// (ranks 0 and 2, each evaluation spread over both) and the baseline on rank 1.
+std::string study_with_baseline(const fs::path& out, int threads) {
+  return "tune --preset ab3dmot --params vod-smurf --dataset synthetic --detections radar "
+         "--class car --train 0000,0001 --holdout 0008 --algo LN_SBPLX --budget 20 --seed 3 "
+         "--threads " +
+         std::to_string(threads) + " --out " + out.string();
+}
+
+TEST_F(MpiJobs, AStudyBesideItsBaselineOnGroupsOfRanksIsTheSameAsOneProcess) {
+  const fs::path dir = test::fresh_dir("mpi_groups");
+  const auto single = run_motbench(study_with_baseline(dir / "single", 2));
+  ASSERT_EQ(single.exit_code, 0) << single.err;
+  for (int ranks : {2, 3}) {
+    const fs::path out = dir / ("ranks" + std::to_string(ranks));
+    const auto r = run_motbench(study_with_baseline(out, 1), mpirun(ranks));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    expect_same_study(dir / "single", out, {"car"});
   }
 }
 
@@ -328,7 +348,7 @@ TEST_F(MpiJobs, ARankKilledMidStudyEndsTheJobAndResumeCompletesItIdentically) {
   if (HasFatalFailure()) return;
   const auto resumed = run_motbench(study(out, 1, 100) + " --resume", mpirun(3));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  expect_same_after_resume(dir / "single", out, {"car", "pedestrian", "cyclist"});
+  expect_same_after_resume(dir / "single", out, kClasses);
 }
 
 TEST_F(MpiJobs, ARankKilledMidPipelineSearchEndsTheJobAndResumeCompletesItIdentically) {
