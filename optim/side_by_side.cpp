@@ -3,8 +3,11 @@
 #include <string>
 #include <vector>
 
+#include "core/io/input_error.hpp"
 #include "optim/distributed/bytes.hpp"
 #include "optim/distributed/cluster.hpp"
+#include "optim/tracking_objective.hpp"
+#include "trackers/external/external_tracker.hpp"
 
 namespace motbench {
 
@@ -60,11 +63,16 @@ void evaluate_side_by_side(std::size_t n,
       n,
       [&](std::size_t i) {
         EvaluationCache copy = cache_of(i).detached();
+        // Errors every rank of the group meets alike (bad input, a failing external tracker,
+        // a stop, an agreed failure) are dropped: what the task evaluated before still counts,
+        // and the sequential code meets the error again on every rank of the job. Any other
+        // error is this rank's alone and ends the job (main's abort_job), as outside batches.
         try {
           task(i, copy);
-        } catch (...) {
-          // What it evaluated before the error still counts; the error itself is met again by
-          // the sequential code, on every rank.
+        } catch (const InputError&) {
+        } catch (const ExternalTrackerFailure&) {
+        } catch (const TrackingStopped&) {
+        } catch (const AgreedFailure&) {
         }
         return entries_bytes(copy.recorded());
       },

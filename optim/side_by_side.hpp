@@ -19,7 +19,8 @@ namespace motbench {
 // decisions from the same scores as one process and evaluates nothing again. In one process,
 // in a group of one rank, or for a single task, it does nothing: the sequential code does the
 // work as before (a single task spreads each evaluation's units over the ranks).
-// An error in a task is dropped: the sequential code meets it again, on every rank alike.
+// An error every rank meets alike (bad input, an external tracker's failure, a stop) is dropped
+// in a task: the sequential code meets it again, on every rank. Any other error ends the job.
 void evaluate_side_by_side(std::size_t n,
                            const std::function<EvaluationCache&(std::size_t)>& cache_of,
                            const std::function<void(std::size_t, EvaluationCache&)>& task);
