@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -140,6 +141,23 @@ void expect_same_study(const fs::path& reference, const fs::path& other,
   EXPECT_EQ(read_whole_file(reference / "params.json"), read_whole_file(other / "params.json"));
 }
 
+// `study(out, threads)` in one process of 2 threads, then on 2 and 3 ranks of 1 thread: the
+// same files (expect_same_study). The test's folder, with the runs in single/, ranks2/, ranks3/.
+fs::path expect_same_study_on_two_and_three_ranks(
+    const std::string& name, const std::function<std::string(const fs::path&, int)>& study,
+    const std::vector<std::string>& classes) {
+  const fs::path dir = test::fresh_dir(name);
+  const auto single = run_motbench(study(dir / "single", 2));
+  EXPECT_EQ(single.exit_code, 0) << single.err;
+  for (int ranks : {2, 3}) {
+    const fs::path out = dir / ("ranks" + std::to_string(ranks));
+    const auto r = run_motbench(study(out, 1), mpirun(ranks));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    expect_same_study(dir / "single", out, classes);
+  }
+  return dir;
+}
+
 TEST_F(MpiJobs, LeaderboardFilesAreTheSameOnOneTwoAndThreeRanks) {
   const fs::path dir = test::fresh_dir("mpi_leaderboard");
   write_external_tracker(dir / "external.json");
@@ -221,59 +239,34 @@ TEST_F(MpiJobs, APipelineSearchIsTheSameOnOneTwoAndThreeRanks) {
   }
 }
 
-// One class's SOBOL study: its points, known in advance, are evaluated on different ranks.
-std::string sobol_study(const fs::path& out, int threads) {
-  return "tune --preset ab3dmot --params vod-smurf --dataset synthetic --detections radar "
-         "--class car --train 0000,0001 --holdout 0008 --algo SOBOL --budget 40 --no-baseline "
-         "--seed 3 --threads " +
-         std::to_string(threads) + " --out " + out.string();
+// A study of class car on synthetic radar with `options`, as a command of its output folder
+// and threads.
+std::function<std::string(const fs::path&, int)> car_study(const std::string& options) {
+  return [options](const fs::path& out, int threads) {
+    return "tune --preset ab3dmot --params vod-smurf --dataset synthetic --detections radar "
+           "--class car --train 0000,0001 --holdout 0008 --seed 3 " +
+           options + " --threads " + std::to_string(threads) + " --out " + out.string();
+  };
 }
 
+// One class's SOBOL study: its points, known in advance, are evaluated on different ranks.
 TEST_F(MpiJobs, ASobolStudyIsTheSameOnOneTwoAndThreeRanks) {
-  const fs::path dir = test::fresh_dir("mpi_sobol");
-  const auto single = run_motbench(sobol_study(dir / "single", 2));
-  ASSERT_EQ(single.exit_code, 0) << single.err;
+  const fs::path dir = expect_same_study_on_two_and_three_ranks(
+      "mpi_sobol", car_study("--algo SOBOL --budget 40 --no-baseline"), {"car"});
   // The defaults, 40 points, and the defaults and the tuned point held out.
   EXPECT_EQ(lines_of(dir / "single" / "journal-car.jsonl"), 1u + 43u);
-  for (int ranks : {2, 3}) {
-    const fs::path out = dir / ("ranks" + std::to_string(ranks));
-    const auto r = run_motbench(sobol_study(out, 1), mpirun(ranks));
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    expect_same_study(dir / "single", out, {"car"});
-  }
 }
 
 // One class's study beside its SOBOL baseline: on 3 ranks the study runs on a group of two
 // (ranks 0 and 2, each evaluation spread over both) and the baseline on rank 1.
-std::string study_with_baseline(const fs::path& out, int threads) {
-  return "tune --preset ab3dmot --params vod-smurf --dataset synthetic --detections radar "
-         "--class car --train 0000,0001 --holdout 0008 --algo LN_SBPLX --budget 20 --seed 3 "
-         "--threads " +
-         std::to_string(threads) + " --out " + out.string();
-}
-
 TEST_F(MpiJobs, AStudyBesideItsBaselineOnGroupsOfRanksIsTheSameAsOneProcess) {
-  const fs::path dir = test::fresh_dir("mpi_groups");
-  const auto single = run_motbench(study_with_baseline(dir / "single", 2));
-  ASSERT_EQ(single.exit_code, 0) << single.err;
-  for (int ranks : {2, 3}) {
-    const fs::path out = dir / ("ranks" + std::to_string(ranks));
-    const auto r = run_motbench(study_with_baseline(out, 1), mpirun(ranks));
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    expect_same_study(dir / "single", out, {"car"});
-  }
+  expect_same_study_on_two_and_three_ranks("mpi_groups", car_study("--algo LN_SBPLX --budget 20"),
+                                           {"car"});
 }
 
 TEST_F(MpiJobs, StudyAndJournalsAreTheSameOnOneTwoAndThreeRanks) {
-  const fs::path dir = test::fresh_dir("mpi_study");
-  const auto single = run_motbench(study(dir / "single", 2));
-  ASSERT_EQ(single.exit_code, 0) << single.err;
-  for (int ranks : {2, 3}) {
-    const fs::path out = dir / ("ranks" + std::to_string(ranks));
-    const auto r = run_motbench(study(out, 1), mpirun(ranks));
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    expect_same_study(dir / "single", out);
-  }
+  expect_same_study_on_two_and_three_ranks(
+      "mpi_study", [](const fs::path& out, int threads) { return study(out, threads); }, kClasses);
 }
 
 // Starts `command` in the background (the shell replaced by it); its pid.
