@@ -12,9 +12,13 @@ namespace motbench {
 
 namespace {
 
+// The pair and single steps are inlined into predict / update (the hot path of every CV track)
+// although the BEV-coupled steps call them too.
+
 // Predicts a coupled (value, rate) pair: F = [1 dt; 0 1].
-void predict_pair(ConstantVelocityKf::StateRef x, ConstantVelocityKf::CovarianceRef P, int a, int b,
-                  double dt, double qa, double qb) {
+[[gnu::always_inline]] inline void predict_pair(ConstantVelocityKf::StateRef x,
+                                                ConstantVelocityKf::CovarianceRef P, int a, int b,
+                                                double dt, double qa, double qb) {
   x(a) += dt * x(b);
   const double paa = P(a, a), pab = P(a, b), pba = P(b, a), pbb = P(b, b);
   // (F P) then (F P) F^T, the order filterpy's dense products sum in.
@@ -26,8 +30,9 @@ void predict_pair(ConstantVelocityKf::StateRef x, ConstantVelocityKf::Covariance
 }
 
 // Updates a coupled pair whose first entry is measured with variance r (Joseph form).
-void update_pair(ConstantVelocityKf::StateRef x, ConstantVelocityKf::CovarianceRef P, int a, int b,
-                 double y, double r) {
+[[gnu::always_inline]] inline void update_pair(ConstantVelocityKf::StateRef x,
+                                               ConstantVelocityKf::CovarianceRef P, int a, int b,
+                                               double y, double r) {
   Eigen::Matrix2d p;
   p << P(a, a), P(a, b), P(b, a), P(b, b);
   const double s = p(0, 0) + r;
@@ -43,8 +48,9 @@ void update_pair(ConstantVelocityKf::StateRef x, ConstantVelocityKf::CovarianceR
   P(b, b) = out(1, 1);
 }
 
-void update_single(ConstantVelocityKf::StateRef x, ConstantVelocityKf::CovarianceRef P, int a,
-                   double y, double r) {
+[[gnu::always_inline]] inline void update_single(ConstantVelocityKf::StateRef x,
+                                                 ConstantVelocityKf::CovarianceRef P, int a,
+                                                 double y, double r) {
   const double p = P(a, a);
   const double k = p / (p + r);
   x(a) += k * y;

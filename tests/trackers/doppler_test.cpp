@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -187,8 +188,12 @@ TEST(DopplerMeasurement, SimilarityResidualIsTheJointEightDimensionalForm) {
   const double direct = y.dot(joint.ldlt().solve(y));
   EXPECT_NEAR(cache.squared_distance(0, 0), direct, 1e-9 * direct);
   EXPECT_TRUE(cache.uses_doppler(0, 0));
-  EXPECT_NEAR(cache.log_det(0) + cache.doppler_log_variance(0), std::log(joint.determinant()),
-              1e-9);
+  // The pair's log-determinant: ln |joint| plus the 8th dimension's ln 2π.
+  double log_det8 = 0, log_det7 = 0;
+  cache.squared_distance(0, 0, log_det8);
+  EXPECT_NEAR(log_det8, std::log(2 * std::numbers::pi * joint.determinant()), 1e-9);
+  cache.squared_distance(0, 1, log_det7);
+  EXPECT_EQ(log_det7, cache.log_det(0));
   // Without radar points the pair keeps the 7-dimensional form.
   EXPECT_FALSE(cache.uses_doppler(0, 1));
   Eigen::Matrix<double, 7, 1> y7 = motion.measurement(detections[1]) - inn.predicted;

@@ -7,8 +7,7 @@
 namespace motbench {
 
 namespace {
-const double kLog2Pi = std::log(2 * std::numbers::pi);
-const double kGaussianConstant = 7 * kLog2Pi;
+const double kGaussianConstant = 7 * std::log(2 * std::numbers::pi);
 }  // namespace
 
 double DetectionProbability::operator()(double score) const {
@@ -30,7 +29,7 @@ void AssociationLogLikelihood::prepare(std::span<const Track* const> tracks,
   gates_.resize(tracks.size());
   for (std::size_t t = 0; t < tracks.size(); ++t) {
     // A pair with Doppler adds ln(2π s) to the cost: the gate allows for it when it is negative.
-    const double doppler_term = std::min(0.0, cache_.doppler_log_variance(t) + kLog2Pi);
+    const double doppler_term = std::min(0.0, cache_.doppler_log_term(t));
     const double d2_max = threshold_ - cache_.log_det(t) - kGaussianConstant - doppler_term;
     gates_[t] = d2_max > 0 ? std::sqrt(d2_max) * cache_.gate_scale(t) : 0.0;
   }
@@ -40,9 +39,9 @@ void AssociationLogLikelihood::prepare(std::span<const Track* const> tracks,
 }
 
 double AssociationLogLikelihood::cost(std::size_t t, std::size_t d) const {
-  const double doppler = cache_.uses_doppler(t, d) ? cache_.doppler_log_variance(t) + kLog2Pi : 0.0;
-  return cache_.squared_distance(t, d) + cache_.log_det(t) + kGaussianConstant + doppler -
-         2 * log_pd_[d];
+  double log_det;
+  const double d2 = cache_.squared_distance(t, d, log_det);
+  return d2 + log_det + kGaussianConstant - 2 * log_pd_[d];
 }
 
 namespace {

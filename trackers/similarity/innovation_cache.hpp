@@ -26,16 +26,25 @@ class InnovationCache {
   // d^2 = y^T S^-1 y with y = z - H x, its heading entry folded into [-pi/2, pi/2]; with
   // Doppler, + (e - c^T S^-1 y)^2 / s with e the radial-velocity residual, c the cross
   // covariance and s = variance - c^T S^-1 c (the joint 8-dimensional form).
-  double squared_distance(std::size_t t, std::size_t d) const;
+  double squared_distance(std::size_t t, std::size_t d) const {
+    return any_doppler_ ? joint_squared_distance(t, d, nullptr) : box_squared_distance(t, d);
+  }
+  // The same, and the log-determinant of the pair's residual covariance: ln |S| (7 dimensions)
+  // or, with Doppler, ln |S| + ln(2π s) (8 dimensions, the 8th 2π factor included).
+  double squared_distance(std::size_t t, std::size_t d, double& log_det) const {
+    if (any_doppler_) return joint_squared_distance(t, d, &log_det);
+    log_det = entries_[t].log_det;
+    return box_squared_distance(t, d);
+  }
   // ln |S|, 7 dimensions.
   double log_det(std::size_t t) const { return entries_[t].log_det; }
   // Whether the pair's residual holds the radial velocity (8 dimensions).
   bool uses_doppler(std::size_t t, std::size_t d) const {
-    return entries_[t].doppler && dopplers_[d].has_value();
+    return any_doppler_ && doppler_entries_[t] && dopplers_[d].has_value();
   }
-  // ln s of the Doppler part (the joint ln |S| is log_det + this); 0 without Doppler.
-  double doppler_log_variance(std::size_t t) const {
-    return entries_[t].doppler ? std::log(entries_[t].doppler->conditional_variance) : 0.0;
+  // ln(2π s) of the track's Doppler part (s its conditional variance), or 0 without one.
+  double doppler_log_term(std::size_t t) const {
+    return any_doppler_ && doppler_entries_[t] ? doppler_entries_[t]->log_term : 0.0;
   }
   // sqrt of the largest eigenvalue of S's (x, y) block: ||dxy|| <= d * gate_scale.
   double gate_scale(std::size_t t) const { return entries_[t].gate_scale; }
@@ -44,19 +53,26 @@ class InnovationCache {
  private:
   struct DopplerEntry {
     double predicted = 0;
-    MeasurementVector s_inverse_cross;  // S^-1 c
-    double conditional_variance = 1;    // variance - c^T S^-1 c
+    MeasurementVector s_inverse_cross = MeasurementVector::Zero();  // S^-1 c
+    double conditional_variance = 1;                                // s = variance - c^T S^-1 c
+    double log_term = 0;                                            // ln(2π s)
   };
   struct Entry {
     MeasurementVector predicted;
     MeasurementCovariance s_inverse;
     double log_det = 0;
     double gate_scale = 0;
-    std::optional<DopplerEntry> doppler;
   };
+  // y^T S^-1 y alone: the whole cost when no track measures Doppler (the hot path).
+  double box_squared_distance(std::size_t t, std::size_t d) const;
+  double joint_squared_distance(std::size_t t, std::size_t d, double* log_det) const;
+
   std::vector<Entry> entries_;
+  // Per track, apart from entries_ so that the box-only path reads what it always read.
+  std::vector<std::optional<DopplerEntry>> doppler_entries_;
   std::vector<MeasurementVector> measurements_;
   std::vector<std::optional<double>> dopplers_;
+  bool any_doppler_ = false;  // some track of this association has a Doppler part
 };
 
 // Folds an angle difference into [-pi/2, pi/2] (a heading and its reverse are one box).
