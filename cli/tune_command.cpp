@@ -22,13 +22,10 @@
 #include "core/io/json_document.hpp"
 #include "core/io/text_file.hpp"
 #include "optim/default_space.hpp"
-#include "optim/pipeline_report.hpp"
 #include "optim/pipeline_tuning.hpp"
-#include "optim/tracking_objective.hpp"
-#include "optim/tuning.hpp"
-#include "optim/tuning_report.hpp"
+#include "optim/tracking_tuning.hpp"
 #include "results/leaderboard_run.hpp"
-#include "results/study_report.hpp"
+#include "results/tuning_folder.hpp"
 #include "trackers/config/preset_catalog.hpp"
 #include "trackers/config/tracker_config.hpp"
 
@@ -45,14 +42,10 @@ struct TuneOptions {
   bool all_classes = false;
   std::string train = "train", holdout = "val";
   std::size_t folds = 0;
-  std::string algorithm = "GN_DIRECT_L", local_algorithm = "LN_SBPLX";
-  std::size_t budget = 300;
-  double time_budget = 0;
-  std::size_t restarts = 1;
+  StudySettings study;  // but its metric, parsed from `metric`
   std::string metric = "HOTA";
   std::string space;
   EvaluationOptions evaluation;
-  std::uint64_t seed = 1;
   int threads = 0;
   bool resume = false, no_baseline = false;
   std::string out, data;
@@ -118,8 +111,8 @@ struct StudyInputs {
             {"zero_distance", evaluation.similarity.zero_distance},
             {"min_height", evaluation.min_height}};
   }
-  nlohmann::json tuned_on() const {
-    return {{"dataset", dataset->name()}, {"detections", source}, {"sequences", train}};
+  StudyOrigin origin(const std::string& train_split, double wall_seconds) const {
+    return {dataset->name(), source, train_split, train, wall_seconds};
   }
 };
 
@@ -159,12 +152,15 @@ std::shared_ptr<const TrackingData> load_inputs(const StudyInputs& in, const Run
   return *loaded;
 }
 
-// Runs the studies; Ctrl-C ends them with a message saying where the journals are.
+// Runs the studies with a progress line counting fresh evaluations against `planned`; Ctrl-C
+// ends them with a message saying where the journals are.
 template <class Run>
-auto run_studies(Run&& run, Progress& progress, const std::atomic<std::size_t>& done,
-                 const std::string& out) {
+auto run_studies(const std::string& label, std::size_t planned, const std::string& out, Run&& run) {
+  Progress progress(label);
+  std::atomic<std::size_t> done{0};
+  const EvaluationDone counted = [&] { progress.update(std::min(++done, planned), planned); };
   try {
-    auto outcomes = run();
+    auto outcomes = run(counted);
     progress.finish();
     return outcomes;
   } catch (const TrackingStopped&) {
@@ -176,21 +172,16 @@ auto run_studies(Run&& run, Progress& progress, const std::atomic<std::size_t>& 
   }
 }
 
-// The offline track filter's threshold as a parameter of `space` for class `cls`, in the score
-// units of the parameter set (absent = below every score: no track dropped).
-ParameterSpace with_offline_filter(const ParameterSpace& space, const std::string& cls,
-                                   const std::string& params) {
-  nlohmann::json j = space.to_json();
-  if (!j.contains("parameters")) j["parameters"] = nlohmann::json::array();
-  const bool logits = params == "kitti-pointrcnn";
-  const double lo = logits ? -2 : 0, hi = logits ? 10 : 1;
-  j["parameters"].push_back({{"name", "offline_min_mean_score"},
-                             {"path", "/classes/" + cls + "/offline_filter/min_mean_score"},
-                             {"type", "real"},
-                             {"bounds", {lo, hi}},
-                             {"absent", lo},
-                             {"classes", {cls}}});
-  return ParameterSpace::parse(j, space.source().empty() ? "--offline" : space.source());
+// --out, or studies/<name>-<class|all>.
+std::string study_folder(const TuneOptions& o, const std::string& name,
+                         const std::vector<Category>& classes) {
+  if (!o.out.empty()) return o.out;
+  return "studies/" + name + "-" +
+         (classes.size() == 1 ? std::string(category_name(classes[0])) : std::string("all"));
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // The library names a study's settings by their field; this command line by its flags.
@@ -205,25 +196,12 @@ ParameterSpace with_offline_filter(const ParameterSpace& space, const std::strin
   throw;
 }
 
-void run(const TuneOptions& o) {
-  install_stop_handler();
-  const auto started = std::chrono::steady_clock::now();
-  const StudyInputs in = open_inputs(o);
-  const Dataset* dataset = in.dataset.get();
-  const std::string& source = in.source;
-  const std::vector<std::string>& train = in.train;
-
-  const std::string params =
-      o.params == "auto" ? params_for(o.preset, in.source_profile) : o.params;
-  const TrackerConfig config = load_tracker_config(o.preset, params);
-  const nlohmann::json base = config.resolved();
-  const std::vector<Category> classes = tuned_classes(o, config.classes(), "preset " + o.preset);
-
-  std::optional<ParameterSpace> space;
-  if (!o.space.empty())
-    space = ParameterSpace::load(o.space);
-  else
-    space = default_space(o.preset, params);
+// The space a preset's study searches: --space or the preset's own, with the offline filter's
+// threshold under --offline; every class checked before any study starts (a study takes minutes).
+ParameterSpace study_space(const TuneOptions& o, const StudyInputs& in, const TrackerConfig& config,
+                           const std::string& params, const std::vector<Category>& classes) {
+  std::optional<ParameterSpace> space =
+      o.space.empty() ? default_space(o.preset, params) : ParameterSpace::load(o.space);
   if (!space)
     throw InputError("--space", "", "space",
                      "preset " + o.preset + " ships no parameter space: give --space FILE");
@@ -234,94 +212,32 @@ void run(const TuneOptions& o) {
   if (o.offline)
     for (Category c : classes)
       space = with_offline_filter(*space, std::string(category_name(c)), in.source_profile.params);
-  // Every class checked before any study starts (a study takes minutes).
   for (Category c : classes)
-    (void)class_space(*space, std::string(category_name(c)), base,
+    (void)class_space(*space, std::string(category_name(c)), config.resolved(),
                       "preset " + o.preset + (params.empty() ? "" : " with params " + params));
+  return *space;
+}
 
-  const nlohmann::json data = in.data(params);
-  const Metric metric = parse_metric(o.metric);
-  const std::string out =
-      o.out.empty()
-          ? "studies/" + std::filesystem::path(o.preset).stem().string() + "-" +
-                (classes.size() == 1 ? std::string(category_name(classes[0])) : std::string("all"))
-          : o.out;
-  std::filesystem::create_directories(out);
+// What the study of every class shares, from the command line.
+TuningTask common_task(const TuneOptions& o, const StudyInputs& in, const TrackerConfig& config,
+                       const std::string& params, const std::vector<Category>& classes) {
+  TuningTask t;
+  t.preset = o.preset;
+  t.config = config.resolved();
+  t.space = study_space(o, in, config, params, classes);
+  t.train = in.train;
+  t.holdout = in.holdout;
+  t.folds = o.folds;
+  t.settings = o.study;
+  t.settings.metric = parse_metric(o.metric);
+  t.baseline = !o.no_baseline;
+  t.data = in.data(params);
+  t.resume = o.resume;
+  t.bootstrap.seed = o.study.seed;
+  return t;
+}
 
-  const RunControl control{o.threads, &stop_flag(), {}};
-  const auto loaded = load_inputs(in, control);
-
-  // Progress counts fresh evaluations (journaled ones cost nothing) against an estimate.
-  const std::size_t per_class =
-      (o.no_baseline ? 1 : 2) * o.budget + 4 + (o.folds >= 2 ? o.folds * (o.budget + 3) : 0);
-  Progress progress(fmt::format("tune {} ({} classes, {})", o.preset, classes.size(), o.algorithm));
-  std::atomic<std::size_t> done{0};
-  const std::size_t total = per_class * classes.size();
-
-  std::vector<TuningTask> tasks;
-  std::vector<Objective> objectives;
-  std::vector<SequenceObjective> per_sequence;
-  for (Category c : classes) {
-    TuningTask t;
-    t.preset = o.preset;
-    t.cls = std::string(category_name(c));
-    t.config = base;
-    t.space = *space;
-    t.train = train;
-    t.holdout = in.holdout;
-    t.folds = o.folds;
-    t.settings.algorithm = o.algorithm;
-    t.settings.local_algorithm = o.local_algorithm;
-    t.settings.max_evaluations = o.budget;
-    t.settings.max_seconds = o.time_budget;
-    t.settings.restarts = o.restarts;
-    t.settings.seed = o.seed;
-    t.settings.metric = metric;
-    t.baseline = !o.no_baseline;
-    t.data = data;
-    t.journal_path = out + "/journal-" + t.cls + ".jsonl";
-    t.resume = o.resume;
-    t.bootstrap.seed = o.seed;
-    tasks.push_back(std::move(t));
-    const TrackingObjective objective(loaded, c, control);
-    objectives.push_back([objective, &progress, &done, total](
-                             const nlohmann::json& cfg, const std::vector<std::string>& seqs) {
-      const Scores s = objective(cfg, seqs);
-      progress.update(std::min(++done, total), total);
-      return s;
-    });
-    per_sequence.push_back(
-        [objective](const nlohmann::json& cfg, const std::vector<std::string>& seqs) {
-          return objective.per_sequence(cfg, seqs);
-        });
-  }
-
-  const std::vector<TuningOutcome> outcomes = run_studies(
-      [&] { return run_tunings(tasks, objectives, per_sequence); }, progress, done, out);
-
-  std::vector<std::string> conflicts;
-  const nlohmann::json tuned = merge_tuned_configs(base, outcomes, &conflicts);
-  std::string class_list;
-  for (const auto& t : outcomes) class_list += (class_list.empty() ? "" : ", ") + t.cls;
-  const std::string description = fmt::format(
-      "Tuned by motbench tune: preset {}{}, {} / {}, classes {}, {} ({} evaluations), {} on {}.",
-      o.preset, params.empty() ? "" : " with params " + params, dataset->name(), source, class_list,
-      o.algorithm, o.budget, metric_name(metric), o.train);
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  nlohmann::ordered_json study = study_json(outcomes, conflicts, wall);
-  study["tuned_on"] = in.tuned_on();
-  study["offline"] = uses_offline_filter(tuned);
-  write_file_atomically(out + "/study.json", study.dump(2) + "\n");
-  write_file_atomically(out + "/params.json", tuned_params_json(tuned, description).dump(2) + "\n");
-  nlohmann::ordered_json tracker = tuned;
-  tracker["name"] = config.name() + "-tuned";
-  tracker["description"] = description;
-  write_file_atomically(out + "/tracker.json", tracker.dump(2) + "\n");
-  write_file_atomically(out + "/summary.md", tuning_summary_markdown(outcomes));
-  write_file_atomically(out + "/convergence.svg", convergence_svg(outcomes));
-  write_file_atomically(out + "/report.html", tuning_report_html(outcomes));
-
+void print_outcomes(const std::vector<TuningOutcome>& outcomes, Metric metric) {
   for (const auto& t : outcomes) {
     fmt::print("{}: train {} {:.4f} -> {:.4f}", t.cls, metric_name(metric),
                t.train_default.get(metric), t.train_tuned.get(metric));
@@ -335,6 +251,35 @@ void run(const TuneOptions& o) {
                t.study.failures() ? fmt::format(", {} failed", t.study.failures()) : "",
                t.fresh_evaluations, t.wall_seconds);
   }
+}
+
+void run(const TuneOptions& o) {
+  install_stop_handler();
+  const auto started = std::chrono::steady_clock::now();
+  const StudyInputs in = open_inputs(o);
+  const std::string params =
+      o.params == "auto" ? params_for(o.preset, in.source_profile) : o.params;
+  const TrackerConfig config = load_tracker_config(o.preset, params);
+  const std::vector<Category> classes = tuned_classes(o, config.classes(), "preset " + o.preset);
+  const TuningTask common = common_task(o, in, config, params, classes);
+  const std::string out = study_folder(o, std::filesystem::path(o.preset).stem().string(), classes);
+  std::filesystem::create_directories(out);
+  const std::vector<TuningTask> tasks = class_tasks(common, classes, out);
+
+  const RunControl control{o.threads, &stop_flag(), {}};
+  const auto loaded = load_inputs(in, control);
+  std::size_t planned = 0;
+  for (const auto& t : tasks) planned += planned_evaluations(t);
+  const auto outcomes = run_studies(
+      fmt::format("tune {} ({} classes, {})", o.preset, classes.size(), o.study.algorithm), planned,
+      out, [&](const EvaluationDone& counted) {
+        return run_tracking_tunings(tasks, loaded, control, counted);
+      });
+
+  const double wall = seconds_since(started);
+  const std::vector<std::string> conflicts =
+      write_tuning_folder(out, outcomes, config, params, in.origin(o.train, wall));
+  print_outcomes(outcomes, common.settings.metric);
   for (const auto& c : conflicts)
     fmt::print(stderr,
                "motbench: {} was tuned by several classes to different values; the last "
@@ -376,89 +321,31 @@ std::vector<PipelineCandidate> pipeline_candidates(const TuneOptions& o,
   return out;
 }
 
-void run_pipeline(const TuneOptions& o) {
-  install_stop_handler();
-  const auto started = std::chrono::steady_clock::now();
-  const StudyInputs in = open_inputs(o);
-  const Dataset* dataset = in.dataset.get();
-  const std::string& source = in.source;
-  const std::string unit_params = in.source_profile.params;
-  const PipelineSpace pipelines =
-      o.pipeline_space.empty()
-          ? PipelineSpace::embedded(unit_params.empty() ? "vod-smurf" : unit_params)
-          : PipelineSpace::parse(
-                parse_json_document(o.pipeline_space, read_text_file(o.pipeline_space)),
-                o.pipeline_space);
-  const std::vector<Category> classes = tuned_classes(
-      o, {Category::Car, Category::Pedestrian, Category::Cyclist}, "the pipeline search");
+// The pipeline search of one class, from the command line.
+PipelineTuningTask pipeline_task(const TuneOptions& o, const StudyInputs& in,
+                                 const PipelineSpace& pipelines, Category c,
+                                 const std::string& out) {
+  PipelineTuningTask t;
+  t.cls = std::string(category_name(c));
+  t.candidates = pipeline_candidates(o, in.source_profile, pipelines, c, &t.rejected);
+  t.train = in.train;
+  t.holdout = in.holdout;
+  t.folds = o.folds;
+  t.settings.max_evaluations = o.study.max_evaluations;
+  t.settings.eta = o.eta;
+  t.settings.finalists = o.finalists;
+  t.settings.study = o.study;
+  t.settings.study.max_seconds = 0;  // --time-budget limits a preset's study only
+  t.settings.study.metric = parse_metric(o.metric);
+  t.selection = parse_selection_rule(o.selection, "--selection");
+  t.bootstrap.seed = o.study.seed;
+  t.data = in.data(in.source_profile.params);
+  t.journal_path = out + "/journal-" + t.cls + ".jsonl";
+  t.resume = o.resume;
+  return t;
+}
 
-  const nlohmann::json data = in.data(unit_params);
-  const std::string out =
-      o.out.empty()
-          ? "studies/pipeline-" +
-                (classes.size() == 1 ? std::string(category_name(classes[0])) : std::string("all"))
-          : o.out;
-  std::filesystem::create_directories(out);
-
-  std::vector<PipelineTuningTask> tasks;
-  for (Category c : classes) {
-    PipelineTuningTask t;
-    t.cls = std::string(category_name(c));
-    t.candidates = pipeline_candidates(o, in.source_profile, pipelines, c, &t.rejected);
-    t.train = in.train;
-    t.holdout = in.holdout;
-    t.folds = o.folds;
-    t.settings.max_evaluations = o.budget;
-    t.settings.eta = o.eta;
-    t.settings.finalists = o.finalists;
-    t.settings.study.algorithm = o.algorithm;
-    t.settings.study.local_algorithm = o.local_algorithm;
-    t.settings.study.seed = o.seed;
-    t.settings.study.metric = parse_metric(o.metric);
-    t.settings.study.restarts = o.restarts;
-    t.selection = parse_selection_rule(o.selection, "--selection");
-    t.bootstrap.seed = o.seed;
-    t.data = data;
-    t.journal_path = out + "/journal-" + t.cls + ".jsonl";
-    t.resume = o.resume;
-    tasks.push_back(std::move(t));
-  }
-
-  const RunControl control{o.threads, &stop_flag(), {}};
-  const auto loaded = load_inputs(in, control);
-  std::size_t candidates = 0;
-  for (const auto& t : tasks) candidates += t.candidates.size();
-  const std::size_t searches = 1 + (o.folds >= 2 ? o.folds : 0);
-  std::size_t total = 0;
-  for (const auto& t : tasks)
-    total += searches * planned_evaluations(t.candidates.size(), t.settings);
-  Progress progress(
-      fmt::format("pipeline search ({} classes, {} candidates)", tasks.size(), candidates));
-  std::atomic<std::size_t> done{0};
-  std::vector<SequenceObjective> objectives;
-  for (Category c : classes) {
-    const TrackingObjective objective(loaded, c, control);
-    objectives.push_back([objective, &progress, &done, total](
-                             const nlohmann::json& cfg, const std::vector<std::string>& seqs) {
-      auto s = objective.per_sequence(cfg, seqs);
-      progress.update(std::min(++done, total), total);
-      return s;
-    });
-  }
-  const std::vector<PipelineTuningOutcome> outcomes =
-      run_studies([&] { return run_pipeline_tunings(tasks, objectives); }, progress, done, out);
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  const std::string description = fmt::format(
-      "Tuned by motbench tune --search pipeline on {} / {} ({} sequences of {}), {} per class.",
-      dataset->name(), source, in.train.size(), o.train, metric_name(parse_metric(o.metric)));
-  const nlohmann::ordered_json study = pipeline_study_json(outcomes, in.tuned_on(), wall);
-  write_file_atomically(out + "/study.json", study.dump(2) + "\n");
-  write_file_atomically(out + "/report.html", pipeline_report_html(study));
-  write_file_atomically(out + "/tracker.json",
-                        pipeline_tracker_json(outcomes, description).dump(2) + "\n");
-  write_file_atomically(out + "/summary.md", pipeline_summary_markdown(outcomes));
-  const Metric metric = parse_metric(o.metric);
+void print_outcomes(const std::vector<PipelineTuningOutcome>& outcomes, Metric metric) {
   for (const auto& t : outcomes) {
     fmt::print("{}: {} (default {}): train {} {:.4f} -> {:.4f}", t.cls,
                t.candidates[t.choice.chosen].name, t.candidates[t.choice.default_candidate].name,
@@ -474,6 +361,42 @@ void run_pipeline(const TuneOptions& o) {
     fmt::print(" ({} candidates, {} evaluations, {} new, {:.1f} s)\n", t.candidates.size(),
                t.choice.search.evaluations, t.fresh_evaluations, t.wall_seconds);
   }
+}
+
+void run_pipeline(const TuneOptions& o) {
+  install_stop_handler();
+  const auto started = std::chrono::steady_clock::now();
+  const StudyInputs in = open_inputs(o);
+  const std::string& unit_params = in.source_profile.params;
+  const PipelineSpace pipelines =
+      o.pipeline_space.empty()
+          ? PipelineSpace::embedded(unit_params.empty() ? "vod-smurf" : unit_params)
+          : PipelineSpace::parse(
+                parse_json_document(o.pipeline_space, read_text_file(o.pipeline_space)),
+                o.pipeline_space);
+  const std::vector<Category> classes = tuned_classes(
+      o, {Category::Car, Category::Pedestrian, Category::Cyclist}, "the pipeline search");
+  const std::string out = study_folder(o, "pipeline", classes);
+  std::filesystem::create_directories(out);
+  std::vector<PipelineTuningTask> tasks;
+  for (Category c : classes) tasks.push_back(pipeline_task(o, in, pipelines, c, out));
+
+  const RunControl control{o.threads, &stop_flag(), {}};
+  const auto loaded = load_inputs(in, control);
+  std::size_t candidates = 0, planned = 0;
+  for (const auto& t : tasks) {
+    candidates += t.candidates.size();
+    planned += planned_evaluations(t);
+  }
+  const auto outcomes = run_studies(
+      fmt::format("pipeline search ({} classes, {} candidates)", tasks.size(), candidates), planned,
+      out, [&](const EvaluationDone& counted) {
+        return run_tracking_pipeline_tunings(tasks, loaded, control, counted);
+      });
+
+  const double wall = seconds_since(started);
+  write_pipeline_tuning_folder(out, outcomes, in.origin(o.train, wall));
+  print_outcomes(outcomes, parse_metric(o.metric));
   fmt::print("wrote {0}/study.json, tracker.json, summary.md, report.html ({1:.1f} s)\n", out,
              wall);
 }
@@ -528,20 +451,21 @@ void add_tune_command(CLI::App& app) {
                   "--holdout")
       ->check(CLI::Range(2, 100))
       ->excludes(holdout);
-  cmd->add_option("--algo", o->algorithm,
+  cmd->add_option("--algo", o->study.algorithm,
                   "LN_COBYLA, LN_BOBYQA, LN_NELDERMEAD, LN_SBPLX, GN_DIRECT_L, GN_CRS2_LM, "
                   "GN_ISRES, GN_ESCH, GN_MLSL_LDS, SOBOL or RANDOM")
       ->capture_default_str();
-  cmd->add_option("--local-algo", o->local_algorithm, "local optimiser of GN_MLSL_LDS")
+  cmd->add_option("--local-algo", o->study.local_algorithm, "local optimiser of GN_MLSL_LDS")
       ->capture_default_str();
-  cmd->add_option("--budget", o->budget,
+  cmd->add_option("--budget", o->study.max_evaluations,
                   "distinct points evaluated per study (pipeline search: about this many per "
                   "class over all candidates, at least one each)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--time-budget", o->time_budget, "seconds of evaluation per study (0 = no limit)")
+  cmd->add_option("--time-budget", o->study.max_seconds,
+                  "seconds of evaluation per study (0 = no limit)")
       ->capture_default_str();
-  cmd->add_option("--restarts", o->restarts, "optimiser runs sharing the budget")
+  cmd->add_option("--restarts", o->study.restarts, "optimiser runs sharing the budget")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--metric", o->metric,
@@ -551,7 +475,7 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--space", o->space,
                   "parameter space JSON file (default: the preset's, optim/spaces/)");
   add_evaluation_options(*cmd, o->evaluation);
-  cmd->add_option("--seed", o->seed, "seed of restarts and stochastic algorithms")
+  cmd->add_option("--seed", o->study.seed, "seed of restarts and stochastic algorithms")
       ->capture_default_str();
   cmd->add_option("--threads", o->threads, "worker threads (0 = all cores)")->capture_default_str();
   cmd->add_flag("--resume", o->resume,

@@ -36,4 +36,19 @@ std::optional<ParameterSpace> default_space(const std::string& preset, const std
   return std::nullopt;
 }
 
+ParameterSpace with_offline_filter(const ParameterSpace& space, const std::string& cls,
+                                   const std::string& params) {
+  nlohmann::json j = space.to_json();
+  if (!j.contains("parameters")) j["parameters"] = nlohmann::json::array();
+  const bool logits = params == "kitti-pointrcnn";
+  const double lo = logits ? -2 : 0, hi = logits ? 10 : 1;
+  j["parameters"].push_back({{"name", "offline_min_mean_score"},
+                             {"path", "/classes/" + cls + "/offline_filter/min_mean_score"},
+                             {"type", "real"},
+                             {"bounds", {lo, hi}},
+                             {"absent", lo},
+                             {"classes", {cls}}});
+  return ParameterSpace::parse(j, space.source().empty() ? "offline filter" : space.source());
+}
+
 }  // namespace motbench

@@ -25,6 +25,12 @@ std::span<const EmbeddedFile> embedded_space_files();
 std::optional<ParameterSpace> default_space(const std::string& preset,
                                             const std::string& params = "");
 
+// `space` with the threshold of AB3DMOT's offline track filter (drop a track whose mean score is
+// low) as a parameter of class `cls`, in the score units of parameter set `params`
+// (kitti-pointrcnn: logits, else probabilities); absent = below every score: no track dropped.
+ParameterSpace with_offline_filter(const ParameterSpace& space, const std::string& cls,
+                                   const std::string& params);
+
 // The embedded space at `path` (as in embedded_space_files); InputError when absent.
 ParameterSpace embedded_space(const std::string& path);
 

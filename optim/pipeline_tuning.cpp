@@ -129,6 +129,11 @@ nlohmann::json pipeline_tuning_identity(const PipelineTuningTask& task) {
           {"metric", metric_name(s.study.metric)}};
 }
 
+std::size_t planned_evaluations(const PipelineTuningTask& task) {
+  const std::size_t searches = 1 + (task.folds >= 2 ? task.folds : 0);
+  return searches * planned_evaluations(task.candidates.size(), task.settings);
+}
+
 namespace {
 
 // A task's checked inputs and its journal-backed cache, opened before any of its work.

@@ -90,6 +90,10 @@ struct PipelineTuningOutcome {
 // What the scores of a task depend on; its journal is resumed only by a task with the same.
 nlohmann::json pipeline_tuning_identity(const PipelineTuningTask& task);
 
+// The evaluations `task` plans, for a progress estimate: its search, and each fold's
+// (planned_evaluations of the candidates, an upper bound).
+std::size_t planned_evaluations(const PipelineTuningTask& task);
+
 PipelineTuningOutcome run_pipeline_tuning(const PipelineTuningTask& task,
                                           const SequenceObjective& objective);
 

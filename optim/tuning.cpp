@@ -132,6 +132,25 @@ nlohmann::json tuning_identity(const TuningTask& task) {
           {"folds", task.folds}};
 }
 
+std::vector<TuningTask> class_tasks(const TuningTask& common, const std::vector<Category>& classes,
+                                    const std::string& folder) {
+  std::vector<TuningTask> tasks;
+  for (Category c : classes) {
+    TuningTask t = common;
+    t.cls = std::string(category_name(c));
+    t.journal_path = folder + "/journal-" + t.cls + ".jsonl";
+    tasks.push_back(std::move(t));
+  }
+  return tasks;
+}
+
+std::size_t planned_evaluations(const TuningTask& task) {
+  const std::size_t budget = task.settings.max_evaluations;
+  // 4: the defaults and the tuned point on the training and held-out sequences; a fold adds
+  // its study and the defaults and tuned point on its two halves (3).
+  return (task.baseline ? 2 : 1) * budget + 4 + (task.folds >= 2 ? task.folds * (budget + 3) : 0);
+}
+
 ParameterSpace class_space(const ParameterSpace& space, const std::string& cls,
                            const nlohmann::json& config, const std::string& origin) {
   ParameterSpace s = space.for_class(cls);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/data/category.hpp"
 #include "optim/objective.hpp"
 #include "optim/paired_bootstrap.hpp"
 #include "optim/space.hpp"
@@ -71,6 +72,15 @@ struct TuningOutcome {
 
 // What the scores of a task depend on; a journal is only resumed by a task with the same.
 nlohmann::json tuning_identity(const TuningTask& task);
+
+// One task per class of `classes`: `common` with the class set and its journal at
+// <folder>/journal-<class>.jsonl, so that the classes of one study share its folder.
+std::vector<TuningTask> class_tasks(const TuningTask& common, const std::vector<Category>& classes,
+                                    const std::string& folder);
+
+// About how many fresh evaluations `task` makes, for a progress estimate: its study and
+// baseline at the budget, the defaults and the tuned point on both splits, each fold's study.
+std::size_t planned_evaluations(const TuningTask& task);
 
 // The space's parameters for class `cls`, checked against `config` (every path present, of the
 // right type); InputError naming `origin` when none applies to the class or one does not fit.

@@ -320,3 +320,30 @@ TEST(DefaultSpace, AbsentValuesTrackAsTheMissingPathsOnVodSmurf) {
 
 }  // namespace
 }  // namespace motbench
+
+namespace motbench {
+namespace {
+
+// The offline filter's threshold joins the space for one class, in the parameter set's units,
+// absent at its lower bound (below every score: no track dropped).
+TEST(OfflineFilter, AddsOneThresholdPerClassInTheScoreUnits) {
+  const ParameterSpace base = *default_space("ab3dmot", "kitti-pointrcnn");
+  const ParameterSpace logits = with_offline_filter(base, "car", "kitti-pointrcnn");
+  ASSERT_EQ(logits.size(), base.size() + 1);
+  const Parameter& added = logits.parameters().back();
+  EXPECT_EQ(added.name, "offline_min_mean_score");
+  EXPECT_EQ(added.path, "/classes/car/offline_filter/min_mean_score");
+  EXPECT_EQ(added.lower, -2);
+  EXPECT_EQ(added.upper, 10);
+  EXPECT_EQ(added.absent, -2);
+  EXPECT_EQ(added.classes, std::vector<std::string>{"car"});
+  EXPECT_EQ(logits.source(), base.source());
+  const Parameter& probability =
+      with_offline_filter(base, "cyclist", "vod-smurf").parameters().back();
+  EXPECT_EQ(probability.lower, 0);
+  EXPECT_EQ(probability.upper, 1);
+  EXPECT_EQ(probability.absent, 0);
+}
+
+}  // namespace
+}  // namespace motbench
