@@ -2,9 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-
 #include "core/data/frame_order.hpp"
+#include "core/data/track_id_check.hpp"
 #include "core/io/input_error.hpp"
 
 namespace motbench {
@@ -14,21 +13,6 @@ namespace {
 [[noreturn]] void fail(const std::string& path, const KittiTrackingRow& r, const char* field,
                        const std::string& what) {
   throw InputError(path, std::to_string(r.line), field, what);
-}
-
-// Track ids of one frame (rows begin ... end) must be unique; names the second occurrence.
-void check_unique_ids(const std::string& path, const std::vector<KittiTrackingRow>& rows,
-                      std::size_t begin, std::size_t end) {
-  std::vector<std::pair<int, std::size_t>> ids;  // (id, row index)
-  for (std::size_t i = begin; i < end; ++i)
-    if (rows[i].track_id >= 0) ids.emplace_back(rows[i].track_id, i);
-  std::sort(ids.begin(), ids.end());
-  for (std::size_t k = 1; k < ids.size(); ++k)
-    if (ids[k].first == ids[k - 1].first) {
-      const KittiTrackingRow& r = rows[ids[k].second];
-      fail(path, r, "id",
-           fmt::format("track id {} appears twice in frame {}", r.track_id, r.frame));
-    }
 }
 
 }  // namespace
@@ -47,16 +31,11 @@ PerFrame<GroundTruthObject> ground_truth_from_rows(const std::string& path,
                                                    std::size_t num_frames,
                                                    FileConvention convention) {
   PerFrame<GroundTruthObject> frames(num_frames);
+  TrackIdCheck ids(path);
   long previous = -1;
-  std::size_t frame_begin = 0;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const KittiTrackingRow& r = rows[i];
+  for (const KittiTrackingRow& r : rows) {
     if (auto problem = frame_order_problem(r.frame, previous, num_frames))
       fail(path, r, "frame", *problem);
-    if (r.frame != previous) {
-      check_unique_ids(path, rows, frame_begin, i);
-      frame_begin = i;
-    }
     previous = r.frame;
     const auto category = parse_type(r.type, convention);
     if (!category)
@@ -66,6 +45,7 @@ PerFrame<GroundTruthObject> ground_truth_from_rows(const std::string& path,
     if (r.track_id < 0 && *category != Category::DontCare)
       fail(path, r, "id",
            fmt::format("track id {} is negative on a '{}' object", r.track_id, r.type));
+    ids.add(r, *category);
     GroundTruthObject o;
     o.track_id = r.track_id;
     o.category = *category;
@@ -78,7 +58,7 @@ PerFrame<GroundTruthObject> ground_truth_from_rows(const std::string& path,
     o.score = r.score.value_or(1.0);
     frames[static_cast<std::size_t>(r.frame)].push_back(std::move(o));
   }
-  check_unique_ids(path, rows, frame_begin, rows.size());
+  ids.finish();
   return frames;
 }
 

@@ -13,7 +13,8 @@ namespace motbench {
 
 // Reads `path` for a sequence of `num_frames` frames. Beyond the row checks of
 // read_kitti_tracking_file: frames in order and inside the sequence, a known type for the
-// convention, a track id >= 0 on every object but DontCare, no track id twice in a frame.
+// convention, a track id >= 0 on every object but DontCare, and the one track-id rule of
+// core/data/track_id_check.hpp (at most once per frame and class).
 // An image box of four -1 means "unknown".
 PerFrame<GroundTruthObject> read_ground_truth_file(const std::string& path, std::size_t num_frames,
                                                    FileConvention convention);

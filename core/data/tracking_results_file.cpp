@@ -2,11 +2,9 @@
 
 #include <fmt/format.h>
 
-#include <set>
-#include <tuple>
-
 #include "core/data/frame_order.hpp"
 #include "core/data/ground_truth_file.hpp"
+#include "core/data/track_id_check.hpp"
 #include "core/io/input_error.hpp"
 #include "core/io/text_file.hpp"
 
@@ -91,20 +89,18 @@ PerFrame<Detection> parse_tracking_results_as_detections(const std::string& path
 PerFrame<TrackedObject> read_tracking_results(const std::string& path, std::size_t num_frames,
                                               FileConvention convention) {
   PerFrame<TrackedObject> frames(num_frames);
-  std::set<std::tuple<int, Category, int>> seen;  // frame, class, id
+  TrackIdCheck ids(path);
   visit_results_rows(path, read_text_file(path), num_frames, convention,
                      [&](const KittiTrackingRow& r, Category category, const Box& box) {
-                       const std::string line = std::to_string(r.line);
                        if (r.track_id < 0)
-                         throw InputError(path, line, "id", "a track id must be 0 or more");
-                       if (!seen.emplace(r.frame, category, r.track_id).second)
-                         throw InputError(path, line, "id",
-                                          fmt::format("track id {} occurs twice in frame {}",
-                                                      r.track_id, r.frame));
+                         throw InputError(path, std::to_string(r.line), "id",
+                                          "a track id must be 0 or more");
+                       ids.add(r, category);
                        TrackedObject o = object_of<TrackedObject>(r, category, box);
                        o.track_id = r.track_id;
                        frames[static_cast<std::size_t>(r.frame)].push_back(o);
                      });
+  ids.finish();
   return frames;
 }
 

@@ -26,7 +26,7 @@ void write_tracking_results_file(const std::string& path, const PerFrame<Tracked
 // field: not 18 columns, bad numbers, size <= 0, unknown class, frames out of order or beyond
 // `num_frames`.
 // A tracker's results file read back as tracked objects, with the same checks, and also: a
-// track id below 0, or one id twice in a frame for one class, is an error.
+// track id below 0 is an error, and ids follow core/data/track_id_check.hpp's rule.
 PerFrame<TrackedObject> read_tracking_results(const std::string& path, std::size_t num_frames,
                                               FileConvention convention);
 

@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "core/data/kitti_tracking_file.hpp"
+#include "core/data/track_id_check.hpp"
 #include "core/io/input_error.hpp"
 #include "core/io/text_table.hpp"
 
@@ -40,66 +41,6 @@ void check_frame(const KittiTrackingRow& r, std::optional<std::size_t> num_frame
                      fmt::format("frame {} is outside the sequence (frames 0 … {} in the seqmap)",
                                  r.frame, *num_frames - 1));
 }
-
-// Duplicate (frame, class, id) among evaluated rows: an error naming both lines. Files list a
-// frame's rows together, so each run of rows of one frame is checked when it ends (a sort of a
-// few keys, no table of every key); a file whose frames go back is checked as a whole at its end.
-class DuplicateIdCheck {
- public:
-  explicit DuplicateIdCheck(std::string path) : path_(std::move(path)) {}
-  void add(const KittiTrackingRow& r, Category c) {
-    if (r.track_id < 0 || c == Category::DontCare || c == Category::Other) return;
-    if (r.frame != run_frame_) end_run(r.frame);
-    keys_.push_back(Key{r.frame, c, r.track_id, r.line});
-  }
-  // After the last row.
-  void finish() {
-    end_run(run_frame_);
-    if (frames_went_back_) check(0);
-  }
-
- private:
-  struct Key {
-    int frame = 0;
-    Category category = Category::Other;
-    int id = 0;
-    std::size_t line = 0;
-    auto rank() const { return std::tie(frame, category, id, line); }
-    bool same_object(const Key& k) const {
-      return frame == k.frame && category == k.category && id == k.id;
-    }
-  };
-
-  void end_run(int next_frame) {
-    check(run_begin_);
-    run_begin_ = keys_.size();
-    frames_went_back_ = frames_went_back_ || next_frame < max_frame_;
-    max_frame_ = std::max(max_frame_, next_frame);
-    run_frame_ = next_frame;
-  }
-  // Sorts keys_[begin …] and throws for the duplicate whose second row comes first in the file.
-  void check(std::size_t begin) {
-    const auto first = keys_.begin() + static_cast<std::ptrdiff_t>(begin);
-    std::sort(first, keys_.end(), [](const Key& a, const Key& b) { return a.rank() < b.rank(); });
-    const Key* earlier = nullptr;
-    const Key* later = nullptr;
-    // Indices, not `k + 1 < end`: with no keys that would offset a null pointer (UB).
-    for (std::size_t i = begin; i + 1 < keys_.size(); ++i)
-      if (keys_[i].same_object(keys_[i + 1]) && (!later || keys_[i + 1].line < later->line))
-        earlier = &keys_[i], later = &keys_[i + 1];
-    if (later)
-      throw InputError(
-          path_, std::to_string(later->line), "id",
-          fmt::format("id {} occurs twice in frame {} for class {} (first on line {})", later->id,
-                      later->frame, category_name(later->category), earlier->line));
-  }
-
-  std::string path_;
-  std::vector<Key> keys_;
-  std::size_t run_begin_ = 0;
-  int run_frame_ = -1, max_frame_ = -1;
-  bool frames_went_back_ = false;
-};
 
 // Sorts objects into frames. A file's rows of one frame usually come together, so they are
 // gathered in one scratch vector and moved into their frame at its exact size: growing each
@@ -159,13 +100,13 @@ std::vector<SeqmapEntry> read_seqmap(const std::string& path) {
 
 namespace {
 
-// The checks both sides share (frame range, class name, one id per class and frame), then
+// The checks both sides share (frame range, class name, the track-id rule), then
 // make(row, category) builds the side's object.
 template <class Object, class Make>
 PerFrame<Object> read_objects(const std::string& path, const Protocol& protocol,
                               std::optional<std::size_t> num_frames, Make make) {
   FrameCollector<Object> frames(num_frames);
-  DuplicateIdCheck duplicates(path);
+  TrackIdCheck duplicates(path);
   read_each_kitti_tracking_row(path, read_options(), [&](const KittiTrackingRow& r) {
     check_frame(r, num_frames, path);
     const Category category = category_of(r, protocol, path);

@@ -26,7 +26,8 @@ struct LoadedSequence {
 
 // Reads the rows of a ground-truth or tracker file into frames. Types map through the protocol
 // (an unknown type is an error); with `num_frames`, a frame outside 0 … num_frames-1 is an error;
-// an id occurring twice in one frame for one class is an error. Errors name file, line and field.
+// ids follow the one rule of core/data/track_id_check.hpp (at most once per frame and class).
+// Errors name file, line and field.
 // Boxes are those the protocol's evaluation reads: with Protocol::camera_frame_decimals, the
 // camera-frame copies made from the rows as written (which a Box no longer knows: the file's
 // unwrapped angle), so evaluate them with read_as_copies(settings), not rounded again.

@@ -9,15 +9,15 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/data/sequence.hpp"
+#include "core/data/tracking_results_file.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/geometry/frames.hpp"
-#include "core/io/text_file.hpp"
-#include "core/io/text_table.hpp"
 #include "support/paths.hpp"
 #include "trackers/tracker_factory.hpp"
 
@@ -36,35 +36,36 @@ struct ReferenceRow {
   double v[7] = {};
 };
 
-inline std::vector<std::vector<ReferenceRow>> read_reference_rows(const std::string& path,
-                                                                  std::size_t num_frames) {
-  std::vector<std::vector<ReferenceRow>> frames(num_frames);
-  const std::string content = read_text_file(path);
-  TextTable t(path, content, ' ');
-  while (t.next()) {
-    const auto frame = static_cast<std::size_t>(t.integer(0, "frame"));
-    if (frame >= num_frames) t.fail("frame", "beyond the sequence");
-    ReferenceRow r;
-    r.id = static_cast<int>(t.integer(1, "id"));
-    for (int k = 0; k < 7; ++k) r.v[k] = t.number(10 + k, "box");
-    frames[frame].push_back(r);
-  }
-  return frames;
-}
-
 inline ReferenceRow row_of(const TrackedObject& o) {
   const KittiCameraBox k = to_kitti_camera(o.box);
   return ReferenceRow{o.track_id, {k.h, k.w, k.l, k.x, k.y, k.z, k.rotation_y}};
 }
 
-// Our rows of one class, frame by frame.
+// Whether `o` is of `category` (nothing: every class).
+inline bool of_class(const TrackedObject& o, std::optional<Category> category) {
+  return !category || o.category == *category;
+}
+
+// The rows of one class (nothing: every class), frame by frame.
 inline std::vector<std::vector<ReferenceRow>> rows_of_class(const PerFrame<TrackedObject>& frames,
-                                                            Category category) {
+                                                            std::optional<Category> category) {
   std::vector<std::vector<ReferenceRow>> rows(frames.size());
   for (std::size_t f = 0; f < frames.size(); ++f)
     for (const TrackedObject& o : frames[f])
-      if (o.category == category) rows[f].push_back(row_of(o));
+      if (of_class(o, category)) rows[f].push_back(row_of(o));
   return rows;
+}
+
+// A tracker's output file (a reference run's or ours, KITTI camera frame, score last), read by
+// the library's reader of results files with its row checks and its track-id rule.
+inline PerFrame<TrackedObject> read_tracker_output(const std::string& path,
+                                                   std::size_t num_frames) {
+  return read_tracking_results(path, num_frames, FileConvention::KittiCamera);
+}
+
+inline std::vector<std::vector<ReferenceRow>> read_reference_rows(const std::string& path,
+                                                                  std::size_t num_frames) {
+  return rows_of_class(read_tracker_output(path, num_frames), std::nullopt);
 }
 
 inline bool same_box(const ReferenceRow& a, const ReferenceRow& b, double tol) {
@@ -125,30 +126,20 @@ struct ReferenceRowWithImage {
   ImageBox image;  // x1 y1 x2 y2, columns 7-10 of a KITTI tracking row
 };
 
-inline std::vector<std::vector<ReferenceRowWithImage>> read_reference_rows_with_image_boxes(
-    const std::string& path, std::size_t num_frames) {
-  const auto rows = read_reference_rows(path, num_frames);
-  std::vector<std::vector<ReferenceRowWithImage>> frames(num_frames);
-  const std::string content = read_text_file(path);
-  TextTable t(path, content, ' ');
-  std::vector<std::size_t> next(num_frames, 0);
-  while (t.next()) {
-    const auto frame = static_cast<std::size_t>(t.integer(0, "frame"));
-    const ImageBox image{t.number(6, "x1"), t.number(7, "y1"), t.number(8, "x2"),
-                         t.number(9, "y2")};
-    frames[frame].push_back({rows[frame][next[frame]++], image});
-  }
-  return frames;
-}
-
-// Our rows of one class with their image boxes (absent ones read as all zero).
+// The rows of one class (nothing: every class) with their image boxes (absent ones read as all
+// zero).
 inline std::vector<std::vector<ReferenceRowWithImage>> rows_with_image_boxes(
-    const PerFrame<TrackedObject>& frames, Category category) {
+    const PerFrame<TrackedObject>& frames, std::optional<Category> category) {
   std::vector<std::vector<ReferenceRowWithImage>> rows(frames.size());
   for (std::size_t f = 0; f < frames.size(); ++f)
     for (const TrackedObject& o : frames[f])
-      if (o.category == category) rows[f].push_back({row_of(o), o.image_box.value_or(ImageBox{})});
+      if (of_class(o, category)) rows[f].push_back({row_of(o), o.image_box.value_or(ImageBox{})});
   return rows;
+}
+
+inline std::vector<std::vector<ReferenceRowWithImage>> read_reference_rows_with_image_boxes(
+    const std::string& path, std::size_t num_frames) {
+  return rows_with_image_boxes(read_tracker_output(path, num_frames), std::nullopt);
 }
 
 inline std::vector<std::vector<ReferenceRow>> without_image_boxes(
@@ -204,26 +195,13 @@ inline ImageBoxComparison compare_image_boxes(
 // --- Scores, for trackers whose reported score is not simply the matched detection's
 // (SimpleTrack decays the score of a tentative track reported on its prediction).
 
-// Column 17 of every row, per frame in file order (parallel to read_reference_rows).
-inline std::vector<std::vector<double>> read_reference_scores(const std::string& path,
-                                                              std::size_t num_frames) {
-  std::vector<std::vector<double>> frames(num_frames);
-  const std::string content = read_text_file(path);
-  TextTable t(path, content, ' ');
-  while (t.next()) {
-    const auto frame = static_cast<std::size_t>(t.integer(0, "frame"));
-    if (frame >= num_frames) t.fail("frame", "beyond the sequence");
-    frames[frame].push_back(t.number(17, "score"));
-  }
-  return frames;
-}
-
+// The scores of one class (nothing: every class), parallel to rows_of_class.
 inline std::vector<std::vector<double>> scores_of_class(const PerFrame<TrackedObject>& frames,
-                                                        Category category) {
+                                                        std::optional<Category> category) {
   std::vector<std::vector<double>> scores(frames.size());
   for (std::size_t f = 0; f < frames.size(); ++f)
     for (const TrackedObject& o : frames[f])
-      if (o.category == category) scores[f].push_back(o.score);
+      if (of_class(o, category)) scores[f].push_back(o.score);
   return scores;
 }
 
@@ -289,17 +267,17 @@ inline ReferenceRunCounts check_reference_run(const std::string& preset,
     const Sequence sequence = dataset->load(seq, {"pointrcnn"});
     const PerFrame<TrackedObject> out = tracker.run(sequence, "pointrcnn");
     const std::string path = class_dir + "/" + seq + ".txt";
-    const auto expected = read_reference_rows(path, sequence.num_frames());
+    const PerFrame<TrackedObject> reference_run = read_tracker_output(path, sequence.num_frames());
+    const auto expected = rows_of_class(reference_run, std::nullopt);
     const auto ours = rows_of_class(out, category);
     for (const auto& f : expected) counts.reference_rows += f.size();
     EXPECT_EQ(compare_with_reference(expected, ours, tol), "") << "sequence " << seq;
-    const auto scored = compare_scores(expected, read_reference_scores(path, sequence.num_frames()),
-                                       ours, scores_of_class(out, category), tol, tol);
+    const auto scored = compare_scores(expected, scores_of_class(reference_run, std::nullopt), ours,
+                                       scores_of_class(out, category), tol, tol);
     EXPECT_EQ(scored.differences, "") << "sequence " << seq;
     counts.matching_rows += scored.matching_rows;
-    const auto images =
-        compare_image_boxes(read_reference_rows_with_image_boxes(path, sequence.num_frames()),
-                            rows_with_image_boxes(out, category), tol, tol);
+    const auto images = compare_image_boxes(rows_with_image_boxes(reference_run, std::nullopt),
+                                            rows_with_image_boxes(out, category), tol, tol);
     EXPECT_EQ(images.differences, "") << "sequence " << seq;
     counts.matching_image_rows += images.matching_rows;
   }

@@ -162,7 +162,7 @@ TEST(GroundTruthFile, BadInputNamesLineAndField) {
   test::expect_input_error([&] { parse("0 3 Bus 0 0 -1 1 2 3 4 1 1 1 1 1 1 0\n"); }, "1", "type",
                            "unknown class 'Bus'");
   test::expect_input_error([&] { parse(kRow + "\n" + kRow + "\n"); }, "2", "id",
-                           "track id 3 appears twice in frame 0");
+                           "id 3 occurs twice in frame 0 for class car (first on line 1)");
   test::expect_input_error([&] { parse("0 -1 Car 0 0 -1 1 2 3 4 1 1 1 1 1 1 0\n"); }, "1", "id",
                            "negative");
   try {
