@@ -8,7 +8,10 @@ motbench_library(core_data DIR data motbench::core_geometry motbench::core_io Ei
 motbench_library(core_filters DIR filters motbench::core_geometry Eigen3::Eigen)
 motbench_library(core_assign DIR assign Eigen3::Eigen)
 motbench_library(core_eval DIR eval motbench::core_data motbench::core_assign TBB::tbb)
-motbench_library(core_sim DIR sim motbench::core_data)
+motbench_library(core_sim DIR sim motbench::core_data INTERNAL_HEADERS embedded_sensor_files.hpp)
+# The sensor presets are compiled in (core/sim/embedded_sensor_files.hpp).
+motbench_embed_json_files(motbench_core_sim ROOT ${CMAKE_CURRENT_SOURCE_DIR}/sim/sensors
+  GLOBS *.json HEADER core/sim/embedded_sensor_files.hpp FUNCTION embedded_sensor_files)
 # The catalogue of datasets by name (kitti, vod, synthetic, a folder) and their profiles: above
 # data, sim and eval (a profile names its evaluations).
 motbench_library(core_datasets DIR datasets motbench::core_data motbench::core_sim

@@ -4,7 +4,7 @@
 
 #include <span>
 
-#include "trackers/config/embedded_files.hpp"
+#include "core/io/embedded_file.hpp"
 
 namespace motbench {
 

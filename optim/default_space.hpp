@@ -4,15 +4,15 @@
 // units (PointRCNN logits) or that switches similarities may ship its own,
 // optim/spaces/<params>/<preset>.json, used instead. Paths only name values that the resolved
 // configuration of that preset (and parameter set) holds. Compiled in by
-// optim/spaces/embed_spaces.cmake, so the command works without the source tree.
+// cmake/EmbedJsonFiles.cmake, so the command works without the source tree.
 
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "core/io/embedded_file.hpp"
 #include "optim/space.hpp"
-#include "trackers/config/embedded_files.hpp"
 
 namespace motbench {
 

@@ -1,6 +1,7 @@
 #include "core/sim/sensor_model.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "core/io/input_error.hpp"
 #include "core/io/json_document.hpp"
 #include "core/io/text_file.hpp"
+#include "core/sim/embedded_sensor_files.hpp"
 
 namespace motbench::sim {
 
@@ -44,118 +46,6 @@ ClassSensorModel* SensorModel::for_category(Category c) {
 }
 
 namespace {
-
-// ---- presets ------------------------------------------------------------------------------
-
-// Imaging radar. Detection probability follows the seed paper's PointPillars radar figures on
-// View-of-Delft (Table 2, BEV mAP read as the detected share, as the paper itself does): car
-// 0.45, pedestrian 0.22, cyclist 0.54 averaged over range, falling with range. Everything else
-// is measured on the SMURF detections of clips 0008 + 0018 against their labels (2 m BEV
-// centre gate): centre error sigma car 0.36 / 0.56 m, pedestrian 0.19 / 0.22 m, cyclist
-// 0.50 / 0.24 m; heading flipped in 17-33 % of matches, sigma ~0.4 rad; false positives
-// 1.9-3.7 (car), 0.4-2.2 (pedestrian), 1.0-1.3 (cyclist) per frame, half of them gone the next
-// frame, pedestrian and cyclist ones mostly beside real objects; scores of false detections
-// ~0.17 +- 0.08 against ~0.5 +- 0.22 for true ones, cut at 0.1. Misses come in bursts (SMURF:
-// transition estimate 12-25 frames, which the sensor fit reproduces; the preset keeps 5-6 so
-// that trackers with long coasting can bridge some gaps and presets still differ).
-SensorModel radar_preset() {
-  SensorModel m;
-  m.name = "radar";
-  m.description =
-      "4D imaging radar: recall from the seed paper's PointPillars radar (car 0.45, pedestrian "
-      "0.22, cyclist 0.54), noise, clutter and scores from SMURF on View-of-Delft";
-  auto common = [](ClassSensorModel& c) {
-    c.yaw_sigma = 0.4;
-    c.yaw_flip_probability = 0.25;
-    c.false_score = {0.17, 0.08, 0.1, 1.0};
-    c.false_positives.mean_lifetime = 1.5;
-    c.false_positives.near_object_distance = {1.0, 5.0};
-  };
-  common(m.car);
-  m.car.detection_probability = {{0, 0.55}, {25, 0.47}, {50, 0.3}};
-  m.car.mean_miss_burst = 5;
-  m.car.position_sigma = {0.36, 0.5, 0.3};
-  m.car.size_sigma = {0.6, 0.25, 0.3};
-  m.car.true_score = {0.42, 0.2, 0.1, 1.0};
-  m.car.false_positives.rate = 2.0;
-  m.car.false_positives.near_object_fraction = 0.2;
-  m.car.false_positives.box_size = {4.2, 1.8, 1.6};
-  m.car.doppler = DopplerModel{0.2, 8, 5, 5};
-
-  common(m.pedestrian);
-  m.pedestrian.detection_probability = {{0, 0.32}, {20, 0.24}, {50, 0.1}};
-  m.pedestrian.mean_miss_burst = 6;
-  m.pedestrian.position_sigma = {0.19, 0.22, 0.25};
-  m.pedestrian.size_sigma = {0.17, 0.09, 0.12};
-  m.pedestrian.true_score = {0.5, 0.22, 0.1, 1.0};
-  m.pedestrian.false_positives.rate = 1.5;
-  m.pedestrian.false_positives.near_object_fraction = 0.65;
-  m.pedestrian.false_positives.box_size = {0.7, 0.6, 1.7};
-  m.pedestrian.doppler = DopplerModel{0.2, 3, -5, 4};
-
-  common(m.cyclist);
-  m.cyclist.detection_probability = {{0, 0.65}, {25, 0.56}, {50, 0.35}};
-  m.cyclist.mean_miss_burst = 5;
-  m.cyclist.position_sigma = {0.45, 0.25, 0.3};
-  m.cyclist.size_sigma = {0.22, 0.06, 0.1};
-  m.cyclist.true_score = {0.52, 0.21, 0.1, 1.0};
-  m.cyclist.false_positives.rate = 1.0;
-  m.cyclist.false_positives.near_object_fraction = 0.85;
-  m.cyclist.false_positives.box_size = {1.8, 0.7, 1.6};
-  m.cyclist.doppler = DopplerModel{0.2, 5, 0, 4};
-  return m;
-}
-
-// Lidar: the seed paper's PointPillars lidar figures on View-of-Delft (Table 2, BEV: car 0.53,
-// pedestrian 0.57, cyclist 0.68), short gaps, centimetre noise, few false positives that
-// persist (a wall or a pole seen as an object for many frames), scores well separated.
-SensorModel lidar_preset() {
-  SensorModel m;
-  m.name = "lidar";
-  m.description =
-      "lidar: recall from the seed paper's PointPillars lidar (car 0.53, pedestrian 0.57, "
-      "cyclist 0.68), small noise, few persistent false positives";
-  auto common = [](ClassSensorModel& c) {
-    c.mean_miss_burst = 1.5;
-    c.yaw_sigma = 0.05;
-    c.yaw_flip_probability = 0.03;
-    c.true_score = {0.75, 0.15, 0.0, 1.0};
-    c.false_score = {0.35, 0.15, 0.0, 1.0};
-    c.false_positives.mean_lifetime = 8;
-    c.false_positives.near_object_fraction = 0.2;
-    c.false_positives.near_object_distance = {2.0, 6.0};
-  };
-  common(m.car);
-  m.car.detection_probability = {{0, 0.62}, {25, 0.55}, {50, 0.38}};
-  m.car.position_sigma = {0.12, 0.08, 0.06};
-  m.car.size_sigma = {0.15, 0.06, 0.06};
-  m.car.false_positives.rate = 0.4;
-  m.car.false_positives.box_size = {4.2, 1.8, 1.6};
-
-  common(m.pedestrian);
-  m.pedestrian.detection_probability = {{0, 0.68}, {25, 0.58}, {50, 0.35}};
-  m.pedestrian.position_sigma = {0.06, 0.06, 0.05};
-  m.pedestrian.size_sigma = {0.05, 0.05, 0.05};
-  m.pedestrian.yaw_sigma = 0.25;
-  m.pedestrian.yaw_flip_probability = 0.15;
-  m.pedestrian.false_positives.rate = 0.4;
-  m.pedestrian.false_positives.box_size = {0.7, 0.6, 1.7};
-
-  common(m.cyclist);
-  m.cyclist.detection_probability = {{0, 0.78}, {25, 0.7}, {50, 0.5}};
-  m.cyclist.position_sigma = {0.1, 0.06, 0.05};
-  m.cyclist.size_sigma = {0.08, 0.04, 0.05};
-  m.cyclist.false_positives.rate = 0.2;
-  m.cyclist.false_positives.box_size = {1.8, 0.7, 1.6};
-  return m;
-}
-
-SensorModel perfect_preset() {
-  SensorModel m;
-  m.name = "perfect";
-  m.description = "every object in every frame, exact boxes, score 1, no false positives";
-  return m;
-}
 
 // ---- JSON reading -------------------------------------------------------------------------
 
@@ -336,7 +226,10 @@ nlohmann::json class_json(const ClassSensorModel& c) {
 }  // namespace
 
 std::vector<std::string> sensor_model_preset_names() {
-  return {"radar", "lidar", "perfect"};
+  std::vector<std::string> names;
+  for (const EmbeddedFile& f : embedded_sensor_files())
+    names.push_back(std::filesystem::path(f.path).stem().string());
+  return names;
 }
 
 ScoreUnits score_units_of(const SensorModel& model) {
@@ -348,11 +241,14 @@ ScoreUnits score_units_of(const SensorModel& model) {
 }
 
 SensorModel sensor_model_preset(const std::string& name) {
-  if (name == "radar") return radar_preset();
-  if (name == "lidar") return lidar_preset();
-  if (name == "perfect") return perfect_preset();
+  for (const EmbeddedFile& f : embedded_sensor_files())
+    if (f.path == name + ".json") {
+      const std::string origin = "core/sim/sensors/" + name + ".json";
+      return sensor_model_from_json(parse_json_document(origin, f.content), origin);
+    }
   throw InputError("", "", "sensor",
-                   fmt::format("unknown sensor preset '{}' (radar, lidar, perfect)", name));
+                   fmt::format("unknown sensor preset '{}' ({})", name,
+                               fmt::join(sensor_model_preset_names(), ", ")));
 }
 
 SensorModel sensor_model_from_json(const nlohmann::json& j, const std::string& file) {

@@ -75,9 +75,10 @@ struct SensorModel {
 // lies in [0, 1] (the presets, a fit of SMURF), else Unknown.
 ScoreUnits score_units_of(const SensorModel& model);
 
-// "radar", "lidar" or "perfect"; throws InputError for another name. See sensor_model.cpp for
-// what each preset is calibrated to.
+// "radar", "lidar" or "perfect": core/sim/sensors/<name>.json, compiled in (its README says what
+// each preset is calibrated to); throws InputError for another name.
 SensorModel sensor_model_preset(const std::string& name);
+// In name order: lidar, perfect, radar.
 std::vector<std::string> sensor_model_preset_names();
 
 // JSON I/O. Every field is optional (defaults = the perfect sensor); unknown keys and values out

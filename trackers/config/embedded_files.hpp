@@ -1,17 +1,14 @@
 #pragma once
 // The JSON files of trackers/presets and trackers/params, embedded at build time by
-// trackers/embed_catalog.cmake (generated source).
+// cmake/EmbedJsonFiles.cmake (generated source).
 
 #include <span>
-#include <string_view>
+
+#include "core/io/embedded_file.hpp"
 
 namespace motbench {
 
-struct EmbeddedFile {
-  std::string_view path;  // relative to trackers/, e.g. "presets/ab3dmot.json"
-  std::string_view content;
-};
-
+// Paths relative to trackers/, e.g. "presets/ab3dmot.json".
 std::span<const EmbeddedFile> embedded_catalog_files();
 
 }  // namespace motbench
