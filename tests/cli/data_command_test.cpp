@@ -101,7 +101,7 @@ TEST(DataCommand, ErrorsExitTwoNamingFileLineAndField) {
   EXPECT_TRUE(contains(source.err, "unknown detection source 'sonar'")) << source.err;
 
   // A KITTI-layout folder whose label file has a zero width on line 2.
-  const fs::path dir = test::fresh_dir("data_info_bad");
+  const test::TempFolder dir("data_info_bad");
   write_file_atomically((dir / "evaluate_tracking.seqmap").string(), "0000 empty 000000 000005\n");
   write_file_atomically((dir / "label_02/0000.txt").string(),
                         "0 0 Car 0 0 -1 1 2 3 4 1.5 1.6 4 1 1 10 0\n"

@@ -18,7 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using test::fresh_dir;
 using test::read_whole_file;
 using test::run_motbench;
 
@@ -26,7 +25,7 @@ using test::run_motbench;
 void expect_reference(const std::string& name, const std::string& args, const std::string& file) {
   const std::string c = test::reference_dir() + "/eval/" + name;
   MOTBENCH_REQUIRE_DIR(c);
-  const fs::path dir = fresh_dir("eval_" + name);
+  const test::TempFolder dir("eval_" + name);
   const fs::path out = dir / "result.json";
   const test::CommandResult r =
       run_motbench("eval --gt " + c + "/gt --tracker " + c + "/tracker --seqmap " + c + "/seqmap " +
@@ -64,7 +63,7 @@ TEST(EvalCommand, DatasetSplitWithMissingTrackerFilesWarnsAndCountsThemEmpty) {
   const std::string c = test::reference_dir() + "/eval/vod-s1";
   MOTBENCH_REQUIRE_DIR(c);
   MOTBENCH_REQUIRE_DIR(test::data_dir() + "/vod");
-  const fs::path dir = fresh_dir("eval_dataset");
+  const test::TempFolder dir("eval_dataset");
   const fs::path out = dir / "result.json";
   const test::CommandResult r =
       run_motbench("eval --dataset vod --data " + test::data_dir() + " --split val --tracker " + c +
@@ -86,7 +85,7 @@ TEST(EvalCommand, DatasetSplitWithMissingTrackerFilesWarnsAndCountsThemEmpty) {
 TEST(EvalCommand, MalformedTrackerLineExitsTwoNamingFileAndLine) {
   const std::string c = test::reference_dir() + "/eval/kitti-s2";
   MOTBENCH_REQUIRE_DIR(c);
-  const fs::path dir = fresh_dir("eval_bad");
+  const test::TempFolder dir("eval_bad");
   fs::create_directories(dir / "tracker");
   fs::copy_file(c + "/tracker/0005.txt", dir / "tracker" / "0005.txt");
   {
@@ -102,7 +101,7 @@ TEST(EvalCommand, MalformedTrackerLineExitsTwoNamingFileAndLine) {
 }
 
 TEST(EvalCommand, UnknownSimilarityExitsTwo) {
-  const fs::path dir = fresh_dir("eval_usage");
+  const test::TempFolder dir("eval_usage");
   const test::CommandResult r =
       run_motbench("eval --gt " + dir.string() + " --tracker " + dir.string() + " --sim 4d-iou");
   EXPECT_EQ(r.exit_code, 2);
@@ -111,7 +110,7 @@ TEST(EvalCommand, UnknownSimilarityExitsTwo) {
 
 // Bad sAMOTA options and metric names: one line naming the option, exit 2, before any file is read.
 TEST(EvalCommand, BadSamotaOptionsAndMetricNamesExitTwo) {
-  const fs::path dir = fresh_dir("eval_samota_usage");
+  const test::TempFolder dir("eval_samota_usage");
   const std::string base = "eval --gt " + dir.string() + " --tracker " + dir.string();
   const std::pair<const char*, const char*> cases[] = {
       {" --metrics hota,clear,samota --samota-iou 0", "--samota-iou: 0 is outside (0, 1]"},
@@ -134,7 +133,8 @@ TEST(EvalCommand, BadSamotaOptionsAndMetricNamesExitTwo) {
 TEST(EvalCommand, SamotaIsReportedWhenAskedFor) {
   const std::string c = test::reference_dir() + "/eval/kitti-s1";
   MOTBENCH_REQUIRE_DIR(c);
-  const fs::path out = fresh_dir("eval_samota") / "result.json";
+  const test::TempFolder dir("eval_samota");
+  const fs::path out = dir / "result.json";
   const test::CommandResult r =
       run_motbench("eval --gt " + c + "/gt --tracker " + c + "/tracker --seqmap " + c +
                    "/seqmap --metrics samota --samota-dim 2d --out " + out.string());

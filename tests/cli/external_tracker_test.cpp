@@ -45,7 +45,7 @@ fs::path write_json(const fs::path& path, const json& j) {
 const std::string kData = "--dataset synthetic --detections radar ";
 
 TEST(ExternalTracker, TrackWritesExactlyWhatThePresetItWrapsWrites) {
-  const fs::path dir = test::fresh_dir("external_track");
+  const test::TempFolder dir("external_track");
   const fs::path ext = write_json(dir / "fixture.json", definition(ab3dmot_config()));
   const auto a = run_motbench("track --preset " + ext.string() + " " + kData +
                               "--sequences 0000,0001 --out " + (dir / "external").string());
@@ -61,7 +61,7 @@ TEST(ExternalTracker, TrackWritesExactlyWhatThePresetItWrapsWrites) {
 }
 
 TEST(ExternalTracker, AStudyScoresWhatTheSameStudyOfThePresetScores) {
-  const fs::path dir = test::fresh_dir("external_tune");
+  const test::TempFolder dir("external_tune");
   const fs::path ext = write_json(dir / "fixture.json", definition(ab3dmot_config()));
   // The same two parameters, once in the preset's configuration, once in the fixture's.
   const auto space = [](const std::string& prefix) {
@@ -126,7 +126,7 @@ std::map<std::string, json> board_rows(const json& leaderboard, const std::strin
 }
 
 TEST(ExternalTracker, LeaderboardRowsOfAnExternalTrackerAndOfAResultsFolder) {
-  const fs::path dir = test::fresh_dir("external_leaderboard");
+  const test::TempFolder dir("external_leaderboard");
   const fs::path ext = write_json(dir / "fixture.json", definition(ab3dmot_config()));
   const auto t = run_motbench("track --preset ab3dmot --params vod-smurf " + kData +
                               "--split val --out " + (dir / "files").string());
@@ -158,7 +158,7 @@ TEST(ExternalTracker, LeaderboardRowsOfAnExternalTrackerAndOfAResultsFolder) {
 }
 
 TEST(ExternalTracker, EvalRunsATrackerFileAsTheLeaderboardDoes) {
-  const fs::path dir = test::fresh_dir("external_eval");
+  const test::TempFolder dir("external_eval");
   const fs::path ext = write_json(dir / "fixture.json", definition(ab3dmot_config()));
   const auto e = run_motbench("eval --tracker " + ext.string() + " " + kData +
                               "--split val --sim 3d-iou --out " + (dir / "eval.json").string());
@@ -180,7 +180,7 @@ TEST(ExternalTracker, EvalRunsATrackerFileAsTheLeaderboardDoes) {
 }
 
 TEST(ExternalTracker, FailedEvaluationsAreJournaledAndTheStudyGoesOn) {
-  const fs::path dir = test::fresh_dir("external_fail_study");
+  const test::TempFolder dir("external_fail_study");
   json config = ab3dmot_config();
   config["layer"] = {{"classes", {{"pedestrian", {{"life", {{"max_age", 2}}}}}}}};
   // Every point with max_age above 3 fails: 3 of the 6 integers of the bounds.
@@ -215,7 +215,7 @@ TEST(ExternalTracker, FailedEvaluationsAreJournaledAndTheStudyGoesOn) {
 
 // `motbench track` with a fixture that fails in one way: exit 1 and the message.
 std::string track_failure(const std::string& name, const json& config, double timeout_s = 60) {
-  const fs::path dir = test::fresh_dir("external_" + name);
+  const test::TempFolder dir("external_" + name);
   const fs::path ext = write_json(dir / "fixture.json", definition(config, timeout_s));
   const auto r = run_motbench("track --preset " + ext.string() + " " + kData +
                               "--sequences 0000 --out " + (dir / "out").string());
@@ -258,7 +258,7 @@ TEST(ExternalTracker, MissingAndMalformedOutputAreReported) {
 }
 
 TEST(ExternalTracker, StandardOutputIsTheResultsWhenTheCommandHasNoOutputPlaceholder) {
-  const fs::path dir = test::fresh_dir("external_stdout");
+  const test::TempFolder dir("external_stdout");
   json def = definition(ab3dmot_config());
   def["command"] = {test::external_tracker_exe(),
                     "--config",
@@ -281,7 +281,7 @@ TEST(ExternalTracker, StandardOutputIsTheResultsWhenTheCommandHasNoOutputPlaceho
 }
 
 TEST(ExternalTracker, BadDefinitionsExitTwoNamingTheJsonPath) {
-  const fs::path dir = test::fresh_dir("external_bad");
+  const test::TempFolder dir("external_bad");
   json def = definition(ab3dmot_config());
   def["command"][2] = "{configuration}";
   const fs::path ext = write_json(dir / "bad.json", def);

@@ -39,14 +39,12 @@ constexpr const char* kSmurfLikeSensor = R"({
 class FolderProfileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = test::fresh_dir("folder_profile");
     std::ofstream(dir_ / "smurf-like.json") << kSmurfLikeSensor;
     const auto sim =
         run_motbench("simulate --sensor " + (dir_ / "smurf-like.json").string() +
                      " --sequences 3 --frames 60 --objects 40 --out " + (dir_ / "sim").string());
     ASSERT_EQ(sim.exit_code, 0) << sim.err;
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // Runs castrack on the folder; returns run.json and leaderboard.json.
   std::pair<nlohmann::json, nlohmann::json> leaderboard(test::CommandResult* result = nullptr) {
@@ -70,7 +68,7 @@ class FolderProfileTest : public ::testing::Test {
     return out;
   }
 
-  fs::path dir_;
+  const test::TempFolder dir_{"folder_profile"};
 };
 
 TEST_F(FolderProfileTest, SimulateDeclaresTheUnitsAndTheLeaderboardUsesTheirParameterSet) {

@@ -122,7 +122,7 @@ TEST(Version, NamesTheVersionAndTheCommit) {
 
 // The commit script itself: outside a git checkout (a release tarball) the commit is "unknown".
 TEST(Version, CommitOfSourcesWithoutGitIsUnknown) {
-  const fs::path dir = test::fresh_dir("version_without_git");
+  const test::TempFolder dir("version_without_git");
   fs::create_directories(dir / "sources");
   const fs::path out = dir / "build_commit.cpp";
   const std::string command = "cmake -DSOURCE_DIR='" + (dir / "sources").string() + "' -DOUT='" +

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "support/paths.hpp"
+#include "support/temp_folder.hpp"
 
 namespace motbench::test {
 
@@ -30,34 +31,20 @@ inline std::string read_whole_file(const std::filesystem::path& path) {
 // `arguments` is appended to the executable's path as written (quote where needed); `launcher`
 // (e.g. "mpirun -n 2") is put before it.
 inline CommandResult run_motbench(const std::string& arguments, const std::string& launcher = "") {
-  namespace fs = std::filesystem;
-  static int calls = 0;
-  const fs::path base = fs::temp_directory_path() / ("motbench_cli_" + std::to_string(::getpid()) +
-                                                     "_" + std::to_string(calls++));
+  const TempFolder capture("cli_output");
   const std::string command = launcher + " '" + motbench_exe() + "' " + arguments + " >" +
-                              base.string() + ".out 2>" + base.string() + ".err";
+                              capture.file("out") + " 2>" + capture.file("err");
   const int status = std::system(command.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_whole_file(base.string() + ".out");
-  r.err = read_whole_file(base.string() + ".err");
-  fs::remove(base.string() + ".out");
-  fs::remove(base.string() + ".err");
+  r.out = read_whole_file(capture.file("out"));
+  r.err = read_whole_file(capture.file("err"));
   return r;
 }
 
 // Whether `text` (a command's output) holds `part`.
 inline bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
-}
-
-// A fresh, empty temporary folder for one test.
-inline std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("motbench_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
 }
 
 }  // namespace motbench::test

@@ -14,7 +14,7 @@ using test::run_motbench;
 const std::string kSynthetic = "show --dataset synthetic --detections radar --sequence 0008 ";
 
 TEST(ShowCommand, WritesOnePageTheSameEachTime) {
-  const fs::path dir = test::fresh_dir("show_twice");
+  const test::TempFolder dir("show_twice");
   const std::string args = kSynthetic + "--preset ab3dmot --params vod-smurf --compare-preset " +
                            "castrack --compare-params vod-smurf --class car,pedestrian --out ";
   const auto a = run_motbench(args + (dir / "a.html").string());
@@ -30,7 +30,7 @@ TEST(ShowCommand, WritesOnePageTheSameEachTime) {
 }
 
 TEST(ShowCommand, ShowsAFolderOfResults) {
-  const fs::path dir = test::fresh_dir("show_folder");
+  const test::TempFolder dir("show_folder");
   const auto track = run_motbench(
       "track --dataset synthetic --detections radar --sequences 0008 --preset centerpoint "
       "--params vod-smurf --out " +
@@ -43,7 +43,7 @@ TEST(ShowCommand, ShowsAFolderOfResults) {
 }
 
 TEST(ShowCommand, BadInputIsOneLineAndExitTwo) {
-  const fs::path dir = test::fresh_dir("show_bad");
+  const test::TempFolder dir("show_bad");
   const std::string out = " --out " + (dir / "v.html").string();
   for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
            {kSynthetic + out, "give one of --tracker DIR or --preset NAME"},

@@ -44,7 +44,7 @@ std::map<std::string, std::string> folder_bytes(const fs::path& dir) {
 }
 
 TEST(SimulateCommand, WritesKittiLayoutThatReadsBack) {
-  const fs::path dir = test::fresh_dir("simulate_layout");
+  const test::TempFolder dir("simulate_layout");
   const auto r = run_motbench(
       "simulate --sensor radar,lidar --sequences 3 --frames 50 --seed 7 "
       "--out " +
@@ -91,7 +91,7 @@ TEST(SimulateCommand, WritesKittiLayoutThatReadsBack) {
 }
 
 TEST(SimulateCommand, SameSeedSameBytesOtherSeedOtherBytes) {
-  const fs::path dir = test::fresh_dir("simulate_seed");
+  const test::TempFolder dir("simulate_seed");
   const std::string common = "simulate --sensor radar --sequences 2 --frames 40 --objects 20 ";
   for (const auto& [name, seed] : {std::pair{"a", 5}, {"b", 5}, {"c", 6}})
     ASSERT_EQ(
@@ -112,7 +112,7 @@ TEST(SimulateCommand, SameSeedSameBytesOtherSeedOtherBytes) {
 }
 
 TEST(SimulateCommand, DefaultsWriteTheBuiltInBenchmark) {
-  const fs::path dir = test::fresh_dir("simulate_builtin");
+  const test::TempFolder dir("simulate_builtin");
   ASSERT_EQ(run_motbench("simulate --sensor radar,lidar --out " + dir.string()).exit_code, 0);
   const auto builtin = make_synthetic_dataset();
   for (const std::string seq : {"0003", "0010"}) {
@@ -129,7 +129,7 @@ TEST(SimulateCommand, DefaultsWriteTheBuiltInBenchmark) {
 }
 
 TEST(SimulateCommand, CustomSensorFileAndBadSensorFile) {
-  const fs::path dir = test::fresh_dir("simulate_custom");
+  const test::TempFolder dir("simulate_custom");
   // Cars always, exactly; pedestrians never; cyclists at the default (the perfect sensor).
   write_file_atomically((dir / "blind.json").string(),
                         R"({"name": "blind", "classes": {"pedestrian": )"
@@ -164,7 +164,7 @@ TEST(SimulateCommand, CustomSensorFileAndBadSensorFile) {
 
 TEST(SimulateCommand, DegradesRealViewOfDelftLabels) {
   MOTBENCH_REQUIRE_DIR(test::data_dir() + "/vod");
-  const fs::path dir = test::fresh_dir("simulate_vod");
+  const test::TempFolder dir("simulate_vod");
   const auto r = run_motbench("simulate --from vod --split val --sensor perfect,radar --data " +
                               test::data_dir() + " --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -191,7 +191,7 @@ TEST(SimulateCommand, DegradesRealViewOfDelftLabels) {
 
 TEST(SensorFitCommand, FitsSmurfAndTheModelDrivesSimulate) {
   MOTBENCH_REQUIRE_DIR(test::data_dir() + "/vod/detections/smurf");
-  const fs::path dir = test::fresh_dir("sensor_fit");
+  const test::TempFolder dir("sensor_fit");
   const auto r = run_motbench("sensor-fit --dataset vod --detections smurf --data " +
                               test::data_dir() + " --out " + (dir / "smurf.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -250,7 +250,7 @@ void expect_files_evaluate_as_in_memory(const fs::path& dir) {
 }
 
 TEST(SimulateCommand, AnExportEvaluatesFromItsFilesAsInMemory) {
-  const fs::path dir = test::fresh_dir("simulate_eval");
+  const test::TempFolder dir("simulate_eval");
   ASSERT_EQ(run_motbench("simulate --sensor radar --sequences 3 --frames 60 --objects 40 --out " +
                          dir.string())
                 .exit_code,
@@ -261,7 +261,7 @@ TEST(SimulateCommand, AnExportEvaluatesFromItsFilesAsInMemory) {
 
 TEST(SimulateCommand, AViewOfDelftExportEvaluatesFromItsFiles) {
   MOTBENCH_REQUIRE_DIR(test::data_dir() + "/vod");
-  const fs::path dir = test::fresh_dir("simulate_vod_eval");
+  const test::TempFolder dir("simulate_vod_eval");
   const auto r = run_motbench("simulate --from vod --split val --sensor radar --data " +
                               test::data_dir() + " --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;

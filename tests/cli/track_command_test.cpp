@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 using test::run_motbench;
 
 TEST(TrackCommand, WritesTheLibrarysResultsForEverySequence) {
-  const fs::path dir = test::fresh_dir("track_synthetic");
+  const test::TempFolder dir("track_synthetic");
   const auto r = run_motbench("track --dataset synthetic --preset ab3dmot --threads 2 --out " +
                               (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -64,7 +64,7 @@ TEST(TrackCommand, WritesTheLibrarysResultsForEverySequence) {
 }
 
 TEST(TrackCommand, OutputDoesNotDependOnTheThreadCount) {
-  const fs::path dir = test::fresh_dir("track_threads");
+  const test::TempFolder dir("track_threads");
   for (const char* threads : {"1", "2"}) {
     const auto r = run_motbench(std::string("track --preset ab3dmot-mh --threads ") + threads +
                                 " --out " + (dir / threads).string());
@@ -82,7 +82,7 @@ TEST(TrackCommand, OutputDoesNotDependOnTheThreadCount) {
 TEST(TrackCommand, SequencesOptionTracksOnlyThose) {
   const auto dataset = open_dataset("synthetic", find_data_root());
   const std::string first = dataset->sequences("all").front();
-  const fs::path dir = test::fresh_dir("track_sequences");
+  const test::TempFolder dir("track_sequences");
   const auto r = run_motbench("track --preset ab3dmot-all --sequences " + first + " --out " +
                               (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -95,7 +95,7 @@ TEST(TrackCommand, SequencesOptionTracksOnlyThose) {
 }
 
 TEST(TrackCommand, PrintConfigShowsTheLayeredPipelinePerClass) {
-  const fs::path dir = test::fresh_dir("track_print");
+  const test::TempFolder dir("track_print");
   std::ofstream(dir / "mine.json") << R"({"classes": {"car": {"life": {"max_age": 5}}}})";
   const auto r = run_motbench("track --preset ab3dmot --params kitti-pointrcnn --config " +
                               (dir / "mine.json").string() + " --print-config");
@@ -125,7 +125,7 @@ TEST(TrackCommand, ReproducesTheOriginalAb3dmotOnKitti) {
   const std::string reference = test::reference_dir() + "/trackers/ab3dmot-kitti-pointrcnn";
   MOTBENCH_REQUIRE_DIR(reference);
   MOTBENCH_REQUIRE_DIR(test::data_dir() + "/kitti");
-  const fs::path dir = test::fresh_dir("track_kitti");
+  const test::TempFolder dir("track_kitti");
   const auto r = run_motbench("track --dataset " + test::data_dir() +
                               "/kitti --detections pointrcnn --preset ab3dmot --params "
                               "kitti-pointrcnn --sequences 0000,0011 --out " +
@@ -169,7 +169,7 @@ TEST(TrackCommand, ConfigurationErrorsExitTwoNamingTheJsonPath) {
       {R"({"classes": {"car": {"life": {"min_hits": "three"}}}})", "/classes/car/life/min_hits"},
       {R"({"pipeline": {"similarity": {"treshold": 3}}})", "/classes/car/similarity/treshold"},
   };
-  const fs::path dir = test::fresh_dir("track_errors");
+  const test::TempFolder dir("track_errors");
   for (const BadConfig& c : cases) {
     std::ofstream(dir / "bad.json") << c.json;
     const auto r = run_motbench("track --preset ab3dmot --config " + (dir / "bad.json").string() +
@@ -183,7 +183,7 @@ TEST(TrackCommand, ConfigurationErrorsExitTwoNamingTheJsonPath) {
 }
 
 TEST(TrackCommand, UnknownPresetExitsTwo) {
-  const fs::path dir = test::fresh_dir("track_unknown");
+  const test::TempFolder dir("track_unknown");
   const auto r = run_motbench("track --preset nosuch --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("nosuch"), std::string::npos) << r.err;

@@ -46,7 +46,7 @@ void expect_scores(const nlohmann::json& s, const std::string& what) {
 }
 
 TEST(TuneCommand, ASmallStudyWritesConsistentOutputs) {
-  const fs::path dir = test::fresh_dir("tune_small");
+  const test::TempFolder dir("tune_small");
   const auto r = run_motbench(small_study(dir / "study"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const fs::path out = dir / "study";
@@ -117,7 +117,7 @@ nlohmann::json without_timings(nlohmann::json j) {
 }
 
 TEST(TuneCommand, AllClassesWithFoldsGiveTheSameStudyForAnyThreadCount) {
-  const fs::path dir = test::fresh_dir("tune_folds");
+  const test::TempFolder dir("tune_folds");
   const auto study_with = [&](int threads) {
     const fs::path out = dir / ("threads" + std::to_string(threads));
     const auto r = run_motbench(
@@ -150,7 +150,7 @@ TEST(TuneCommand, AllClassesWithFoldsGiveTheSameStudyForAnyThreadCount) {
 // `motbench track --params params.json` and `motbench eval` of the held-out split give exactly
 // the held-out scores of the tuned point in study.json.
 TEST(TuneCommand, ParamsJsonThroughTrackAndEvalGivesTheTunedHoldoutScores) {
-  const fs::path dir = test::fresh_dir("tune_track_eval");
+  const test::TempFolder dir("tune_track_eval");
   const std::string data = (dir / "sim").string(), study = (dir / "study").string();
   ASSERT_EQ(
       run_motbench("simulate --sequences 3 --val-sequences 1 --frames 100 --out " + data).exit_code,
@@ -179,7 +179,7 @@ TEST(TuneCommand, ParamsJsonThroughTrackAndEvalGivesTheTunedHoldoutScores) {
 }
 
 TEST(TuneCommand, BadSpaceFilesExit2NamingTheJsonPath) {
-  const fs::path dir = test::fresh_dir("tune_bad_space");
+  const test::TempFolder dir("tune_bad_space");
   const auto run_with = [&](const std::string& space_json) {
     std::ofstream(dir / "space.json") << space_json;
     return run_motbench(small_study(dir / "study") + " --space " + (dir / "space.json").string());
@@ -208,7 +208,7 @@ TEST(TuneCommand, BadSpaceFilesExit2NamingTheJsonPath) {
 
 // The library names the setting (field 'algorithm'); the command names its flag.
 TEST(TuneCommand, AnUnknownAlgorithmNamesTheFlag) {
-  const fs::path dir = test::fresh_dir("tune_bad_algo");
+  const test::TempFolder dir("tune_bad_algo");
   std::string command = small_study(dir / "study");
   command.replace(command.find("LN_SBPLX"), 8, "NO_SUCH");
   const auto r = run_motbench(command);
@@ -219,7 +219,7 @@ TEST(TuneCommand, AnUnknownAlgorithmNamesTheFlag) {
 }
 
 TEST(TuneCommand, NoClassIsAUsageError) {
-  const fs::path dir = test::fresh_dir("tune_no_class");
+  const test::TempFolder dir("tune_no_class");
   const auto r =
       run_motbench("tune --preset ab3dmot --dataset synthetic --out " + (dir / "study").string());
   EXPECT_EQ(r.exit_code, 2);

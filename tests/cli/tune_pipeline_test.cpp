@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -22,8 +23,9 @@ using test::run_motbench;
 
 // 3 sequences of 60 frames: 0000 and 0001 train, 0002 val.
 struct Fixture {
-  fs::path dir, data, study;  // study: --threads 2
-  std::string error;          // non-empty when the setup failed
+  std::unique_ptr<test::TempFolder> dir;  // removed at exit
+  fs::path data, study;                   // study: --threads 2
+  std::string error;                      // non-empty when the setup failed
 };
 
 // The KITTI protocol with the centre distance and no height rule: `motbench eval` reads a
@@ -40,9 +42,9 @@ std::string study_command(const Fixture& f, int threads, const fs::path& out) {
 const Fixture& fixture() {
   static const Fixture f = [] {
     Fixture out;
-    out.dir = test::fresh_dir("tune_pipeline");
-    out.data = out.dir / "sim";
-    out.study = out.dir / "threads2";
+    out.dir = std::make_unique<test::TempFolder>("tune_pipeline");
+    out.data = *out.dir / "sim";
+    out.study = *out.dir / "threads2";
     const auto sim = run_motbench("simulate --sequences 3 --val-sequences 1 --frames 60 --out " +
                                   out.data.string());
     if (sim.exit_code != 0) {
@@ -94,7 +96,7 @@ TEST(TunePipeline, TrackerJsonThroughTrackAndEvalGivesTheHeldOutScore) {
   EXPECT_EQ(lines(read_whole_file(f.study / "journal-pedestrian.jsonl")),
             1 + cls["fresh_evaluations"].get<std::size_t>());
 
-  const fs::path tracks = f.dir / "tracks", eval = f.dir / "eval.json";
+  const fs::path tracks = *f.dir / "tracks", eval = *f.dir / "eval.json";
   const auto tracked = run_motbench(
       "track --dataset " + f.data.string() + " --detections radar --preset " +
       (f.study / "tracker.json").string() + " --sequences 0002 --out " + tracks.string());
@@ -118,7 +120,7 @@ TEST(TunePipeline, TrackerJsonThroughTrackAndEvalGivesTheHeldOutScore) {
 TEST(TunePipeline, TheStudyDoesNotDependOnTheThreadCount) {
   const Fixture& f = fixture();
   ASSERT_TRUE(f.error.empty()) << f.error;
-  const fs::path one = f.dir / "threads1";
+  const fs::path one = *f.dir / "threads1";
   const auto r = run_motbench(study_command(f, 1, one));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(without(read_json(one / "study.json"), false).dump(2),
@@ -130,7 +132,7 @@ TEST(TunePipeline, TheStudyDoesNotDependOnTheThreadCount) {
 TEST(TunePipeline, ResumingAFinishedStudyEvaluatesNothing) {
   const Fixture& f = fixture();
   ASSERT_TRUE(f.error.empty()) << f.error;
-  const fs::path resumed = f.dir / "resumed";
+  const fs::path resumed = *f.dir / "resumed";
   fs::remove_all(resumed);
   fs::copy(f.study, resumed, fs::copy_options::recursive);
   const std::string journal = read_whole_file(resumed / "journal-pedestrian.jsonl");
@@ -149,7 +151,7 @@ TEST(TunePipeline, WithoutPresetsTheDefaultIsTheFirstCombination) {
   // optionals (garbage in study.json); they are the first combination's own configuration.
   const Fixture& f = fixture();
   ASSERT_TRUE(f.error.empty()) << f.error;
-  const fs::path out = f.dir / "no_presets";
+  const fs::path out = *f.dir / "no_presets";
   const auto r = run_motbench(study_command(f, 2, out) + " --presets ''");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const ordered_json cls = read_json(out / "study.json")["classes"]["pedestrian"];
@@ -171,7 +173,7 @@ TEST(TunePipeline, WithoutPresetsTheDefaultIsTheFirstCombination) {
 TEST(TunePipeline, AnUnknownSelectionRuleExits2WithOneLine) {
   const Fixture& f = fixture();
   ASSERT_TRUE(f.error.empty()) << f.error;
-  const fs::path out = f.dir / "bad_selection";
+  const fs::path out = *f.dir / "bad_selection";
   const auto r = run_motbench(study_command(f, 2, out) + " --selection worst");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(lines(r.err), 1u) << r.err;

@@ -142,11 +142,10 @@ void expect_same_study(const fs::path& reference, const fs::path& other,
 }
 
 // `study(out, threads)` in one process of 2 threads, then on 2 and 3 ranks of 1 thread: the
-// same files (expect_same_study). The test's folder, with the runs in single/, ranks2/, ranks3/.
-fs::path expect_same_study_on_two_and_three_ranks(
-    const std::string& name, const std::function<std::string(const fs::path&, int)>& study,
+// same files (expect_same_study). The runs go to dir/single, dir/ranks2 and dir/ranks3.
+void expect_same_study_on_two_and_three_ranks(
+    const fs::path& dir, const std::function<std::string(const fs::path&, int)>& study,
     const std::vector<std::string>& classes) {
-  const fs::path dir = test::fresh_dir(name);
   const auto single = run_motbench(study(dir / "single", 2));
   EXPECT_EQ(single.exit_code, 0) << single.err;
   for (int ranks : {2, 3}) {
@@ -155,11 +154,10 @@ fs::path expect_same_study_on_two_and_three_ranks(
     EXPECT_EQ(r.exit_code, 0) << r.err;
     expect_same_study(dir / "single", out, classes);
   }
-  return dir;
 }
 
 TEST_F(MpiJobs, LeaderboardFilesAreTheSameOnOneTwoAndThreeRanks) {
-  const fs::path dir = test::fresh_dir("mpi_leaderboard");
+  const test::TempFolder dir("mpi_leaderboard");
   write_external_tracker(dir / "external.json");
   const auto single = run_motbench(leaderboard(dir, dir / "single", 2));
   ASSERT_EQ(single.exit_code, 0) << single.err;
@@ -216,7 +214,7 @@ std::string pipeline_search(const fs::path& space, const fs::path& out, int thre
 }
 
 TEST_F(MpiJobs, APipelineSearchIsTheSameOnOneTwoAndThreeRanks) {
-  const fs::path dir = test::fresh_dir("mpi_pipeline");
+  const test::TempFolder dir("mpi_pipeline");
   write_small_pipeline_space(dir / "space.json");
   const auto single = run_motbench(pipeline_search(dir / "space.json", dir / "single", 2, 150));
   ASSERT_EQ(single.exit_code, 0) << single.err;
@@ -251,8 +249,9 @@ std::function<std::string(const fs::path&, int)> car_study(const std::string& op
 
 // One class's SOBOL study: its points, known in advance, are evaluated on different ranks.
 TEST_F(MpiJobs, ASobolStudyIsTheSameOnOneTwoAndThreeRanks) {
-  const fs::path dir = expect_same_study_on_two_and_three_ranks(
-      "mpi_sobol", car_study("--algo SOBOL --budget 40 --no-baseline"), {"car"});
+  const test::TempFolder dir("mpi_sobol");
+  expect_same_study_on_two_and_three_ranks(
+      dir, car_study("--algo SOBOL --budget 40 --no-baseline"), {"car"});
   // The defaults, 40 points, and the defaults and the tuned point held out.
   EXPECT_EQ(lines_of(dir / "single" / "journal-car.jsonl"), 1u + 43u);
 }
@@ -260,13 +259,15 @@ TEST_F(MpiJobs, ASobolStudyIsTheSameOnOneTwoAndThreeRanks) {
 // One class's study beside its SOBOL baseline: on 3 ranks the study runs on a group of two
 // (ranks 0 and 2, each evaluation spread over both) and the baseline on rank 1.
 TEST_F(MpiJobs, AStudyBesideItsBaselineOnGroupsOfRanksIsTheSameAsOneProcess) {
-  expect_same_study_on_two_and_three_ranks("mpi_groups", car_study("--algo LN_SBPLX --budget 20"),
+  const test::TempFolder dir("mpi_groups");
+  expect_same_study_on_two_and_three_ranks(dir, car_study("--algo LN_SBPLX --budget 20"),
                                            {"car"});
 }
 
 TEST_F(MpiJobs, StudyAndJournalsAreTheSameOnOneTwoAndThreeRanks) {
+  const test::TempFolder dir("mpi_study");
   expect_same_study_on_two_and_three_ranks(
-      "mpi_study", [](const fs::path& out, int threads) { return study(out, threads); }, kClasses);
+      dir, [](const fs::path& out, int threads) { return study(out, threads); }, kClasses);
 }
 
 // Starts `command` in the background (the shell replaced by it); its pid.
@@ -331,7 +332,7 @@ void expect_same_after_resume(const fs::path& uninterrupted, const fs::path& res
 }
 
 TEST_F(MpiJobs, ARankKilledMidStudyEndsTheJobAndResumeCompletesItIdentically) {
-  const fs::path dir = test::fresh_dir("mpi_kill");
+  const test::TempFolder dir("mpi_kill");
   const auto single = run_motbench(study(dir / "single", 2, 100));
   ASSERT_EQ(single.exit_code, 0) << single.err;
   // On 2 ranks car and pedestrian are studied side by side, then cyclist: kill during it, once
@@ -345,7 +346,7 @@ TEST_F(MpiJobs, ARankKilledMidStudyEndsTheJobAndResumeCompletesItIdentically) {
 }
 
 TEST_F(MpiJobs, ARankKilledMidPipelineSearchEndsTheJobAndResumeCompletesItIdentically) {
-  const fs::path dir = test::fresh_dir("mpi_kill_pipeline");
+  const test::TempFolder dir("mpi_kill_pipeline");
   write_small_pipeline_space(dir / "space.json");
   const auto single = run_motbench(pipeline_search(dir / "space.json", dir / "single", 2, 1500));
   ASSERT_EQ(single.exit_code, 0) << single.err;
@@ -368,7 +369,7 @@ TEST_F(MpiJobs, ARankKilledMidPipelineSearchEndsTheJobAndResumeCompletesItIdenti
 }
 
 TEST_F(MpiJobs, AMissingDataFolderStopsTheJobWithOneMessage) {
-  const fs::path dir = test::fresh_dir("mpi_missing");
+  const test::TempFolder dir("mpi_missing");
   const fs::path missing = dir / "no-such-data";
   const auto r =
       run_motbench("tune --preset ab3dmot --dataset " + missing.string() +
@@ -382,7 +383,7 @@ TEST_F(MpiJobs, AMissingDataFolderStopsTheJobWithOneMessage) {
 }
 
 TEST_F(MpiJobs, DataUnreadableOnOneRankStopsEveryRankWithItsMessage) {
-  const fs::path dir = test::fresh_dir("mpi_one_rank");
+  const test::TempFolder dir("mpi_one_rank");
   const auto sim = run_motbench("simulate --sequences 2 --val-sequences 1 --frames 30 --out " +
                                 (dir / "good").string());
   ASSERT_EQ(sim.exit_code, 0) << sim.err;

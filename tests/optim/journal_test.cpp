@@ -8,6 +8,7 @@
 #include "core/io/input_error.hpp"
 #include "core/io/text_file.hpp"
 #include "optim/journal.hpp"
+#include "support/temp_folder.hpp"
 
 namespace motbench {
 namespace {
@@ -16,21 +17,13 @@ namespace fs = std::filesystem;
 
 class JournalTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("motbench_journal_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    path_ = (dir_ / "journal.jsonl").string();
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   const nlohmann::json identity_ = {{"class", "car"}, {"train", {"0000", "0002"}}};
   const JournalEntry first_{"train", std::nullopt, {{0.5, 0.4, 0.6, 0.3, 0.55}, {}}, 0.01};
   const JournalEntry second_{
       "train", std::vector<double>{2, 0.1 + 0.2}, {{0.51, 0.41, 0.61, 0.31, 0.56}, {}}, 0.02};
-  fs::path dir_;
-  std::string path_;
+  const test::TempFolder dir_{"journal"};
+  // In a folder that does not exist yet: the journal makes it.
+  const std::string path_ = (dir_ / "study/journal.jsonl").string();
 };
 
 TEST_F(JournalTest, EntriesSurviveReopeningExactly) {

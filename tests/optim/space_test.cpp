@@ -8,6 +8,7 @@
 
 #include "core/io/input_error.hpp"
 #include "optim/space.hpp"
+#include "support/temp_folder.hpp"
 
 namespace motbench {
 namespace {
@@ -168,12 +169,11 @@ TEST(ParameterSpace, MalformedEntriesAreRejectedWithTheirPath) {
 }
 
 TEST(ParameterSpace, LoadReportsBadJsonWithTheFileName) {
-  const auto path = std::filesystem::temp_directory_path() / "motbench_bad_space.json";
-  std::ofstream(path) << "{\"parameters\": [";
-  const std::string msg = error_of([&] { ParameterSpace::load(path.string()); });
-  EXPECT_NE(msg.find(path.string()), std::string::npos) << msg;
+  const test::TempFolder dir("bad_space");
+  const std::string path = dir.write("space.json", "{\"parameters\": [");
+  const std::string msg = error_of([&] { ParameterSpace::load(path); });
+  EXPECT_NE(msg.find(path), std::string::npos) << msg;
   EXPECT_NE(msg.find("not valid JSON"), std::string::npos) << msg;
-  std::filesystem::remove(path);
 }
 
 }  // namespace

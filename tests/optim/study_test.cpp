@@ -11,6 +11,7 @@
 #include "core/io/text_table.hpp"
 #include "optim/search_algorithm.hpp"
 #include "optim/study.hpp"
+#include "support/temp_folder.hpp"
 #include "synthetic_objective.hpp"
 
 namespace motbench {
@@ -173,13 +174,6 @@ struct Killed {};
 
 class ResumeEveryAlgorithm : public ::testing::TestWithParam<std::string> {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("motbench_resume_" + GetParam());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // Runs the study with a journal at `path`; throws Killed after `limit` fresh evaluations.
   StudyResult run(const std::string& path, bool resume, int limit, int* fresh) {
     const nlohmann::json identity = {{"test", "resume"}};
@@ -194,7 +188,7 @@ class ResumeEveryAlgorithm : public ::testing::TestWithParam<std::string> {
   }
 
   const ParameterSpace space_ = test::synthetic_space().for_class("car");
-  fs::path dir_;
+  const test::TempFolder dir_{"resume"};
 };
 
 void expect_same(const StudyResult& a, const StudyResult& b) {

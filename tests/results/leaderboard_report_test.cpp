@@ -9,6 +9,7 @@
 #include "core/io/child_process.hpp"
 #include "results/leaderboard_run.hpp"
 #include "support/paths.hpp"
+#include "support/temp_folder.hpp"
 
 namespace motbench {
 namespace {
@@ -88,7 +89,8 @@ TEST(LeaderboardReport, TheWeakestSequenceCommandRuns) {
   std::stringstream words(command);
   for (std::string w; words >> w;) argv.push_back(w);
   argv[0] = test::motbench_exe();
-  const std::string dir = testing::TempDir();
+  const test::TempFolder folder("show_command");
+  const std::string dir = folder.string();
   const ProcessOutcome r =
       run_child_process({argv, dir, dir + "/show.out", dir + "/show.err", 120});
   EXPECT_TRUE(r.succeeded()) << command << "\n" << first_lines(dir + "/show.err", 5);

@@ -19,6 +19,7 @@
 #include "core/io/input_error.hpp"
 #include "core/io/text_file.hpp"
 #include "results/leaderboard_run.hpp"
+#include "support/temp_folder.hpp"
 #include "trackers/config/tracker_config.hpp"
 #include "trackers/multi_class_tracker.hpp"
 #include "trackers/tracker_factory.hpp"
@@ -86,8 +87,7 @@ TEST(Leaderboard, NumbersEqualAnEvaluationOfTheWrittenTrackerFiles) {
   // Track the val split with one preset, write ground truth and results as KITTI files, evaluate
   // the files as `motbench eval` does, and compare with the leaderboard's cell.
   const auto dataset = open_dataset("synthetic", "");
-  const fs::path dir = fs::path(testing::TempDir()) / "leaderboard_files";
-  fs::remove_all(dir);
+  const test::TempFolder dir("leaderboard_files");
   fs::create_directories(dir / "gt");
   fs::create_directories(dir / "tracks");
   std::string seqmap;
@@ -166,9 +166,7 @@ TEST(Leaderboard, MarkdownCsvAndJsonAgree) {
 
 TEST(Leaderboard, WrittenFilesAndWellFormedHtmlWithEveryTable) {
   const BoardRun& run = shared_run();
-  const fs::path dir = fs::path(testing::TempDir()) / "leaderboard_out";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const test::TempFolder dir("leaderboard_out");
   write_leaderboard(dir.string(), run.board, run.info);
   for (const char* f :
        {"leaderboard.md", "leaderboard.csv", "leaderboard.json", "report.html", "run.json"})

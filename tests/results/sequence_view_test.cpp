@@ -11,6 +11,7 @@
 #include "core/eval/evaluation.hpp"
 #include "core/io/input_error.hpp"
 #include "support/paths.hpp"
+#include "support/temp_folder.hpp"
 #include "tests/results/sequence_view_case.hpp"
 
 namespace motbench {
@@ -152,9 +153,10 @@ TEST(SequenceView, ReadsViewOfDelftRadarPoints) {
 }
 
 TEST(SequenceView, BadRadarFileNamesFileAndField) {
-  const fs::path path = fs::temp_directory_path() / "motbench_bad_radar.json";
-  std::ofstream(path) << R"({"ordered_frame_info": ["1"], "radar_point_cloud_info":
-      {"1": {"position": [[1, 2]], "velocity_r_compensated": [0.5]}}})";
+  const test::TempFolder dir("bad_radar");
+  const fs::path path =
+      dir.write("radar.json", R"({"ordered_frame_info": ["1"], "radar_point_cloud_info":
+      {"1": {"position": [[1, 2]], "velocity_r_compensated": [0.5]}}})");
   try {
     read_radar_points(path.string(), 1);
     ADD_FAILURE() << "no error";

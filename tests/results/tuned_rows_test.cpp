@@ -17,6 +17,7 @@
 #include "results/leaderboard_gain.hpp"
 #include "results/leaderboard_run.hpp"
 #include "results/leaderboard_study.hpp"
+#include "support/temp_folder.hpp"
 #include "trackers/config/tracker_config.hpp"
 #include "trackers/sequence_tracking.hpp"
 
@@ -32,7 +33,8 @@ const std::vector<std::string> kTrain{"0000", "0001", "0002", "0003",
 // A study folder as `motbench tune` writes it: tracker.json and study.json (only the fields
 // the leaderboard reads, plus one it ignores).
 fs::path write_study(const std::string& name, const json& tracker, const json& study) {
-  const fs::path dir = fs::path(testing::TempDir()) / "tuned_rows" / name;
+  static const test::TempFolder studies("tuned_rows");  // removed at exit
+  const fs::path dir = studies / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "tracker.json") << tracker.dump(2);

@@ -105,7 +105,7 @@ inline std::vector<BadInput> tracking_format_cases(const std::string& name, cons
 
 // Writes the case's file and checks the reader's error.
 inline void check_bad_input(const Reader& r, const BadInput& b) {
-  ScratchDir dir("bad_input");
+  TempFolder dir("bad_input");
   const std::string path = dir.write(r.file_name, b.content);
   expect_named_error([&] { r.read(path); }, path, b.where, b.field, b.text);
 }

@@ -15,64 +15,64 @@ void expect_one_line_error(const test::CommandResult& r, const std::vector<std::
 }
 
 // A KITTI-layout folder with one sequence of 5 frames and a valid label file.
-void write_dataset(const test::ScratchDir& dir) {
-  std::filesystem::create_directories(dir.path("data/label_02"));
+void write_dataset(const test::TempFolder& dir) {
+  std::filesystem::create_directories(dir.file("data/label_02"));
   dir.write("data/label_02/0000.txt", test::kLabelRow + "\n");
   dir.write("data/evaluate_tracking.seqmap", "0000 empty 000000 5\n");
 }
 
 TEST(CliErrors, EvalOfATrackerFileWithNaN) {
-  test::ScratchDir dir("cli");
+  test::TempFolder dir("cli");
   write_dataset(dir);
-  std::filesystem::create_directories(dir.path("tracks"));
+  std::filesystem::create_directories(dir.file("tracks"));
   const std::string tracks =
       dir.write("tracks/0000.txt", test::with_column(test::kLabelRow + " 0.9", 10, "nan") + "\n");
   const test::CommandResult r = test::run_motbench(
-      "eval --gt " + dir.path("data/label_02") + " --seqmap " +
-      dir.path("data/evaluate_tracking.seqmap") + " --tracker " + dir.path("tracks"));
+      "eval --gt " + dir.file("data/label_02") + " --seqmap " +
+      dir.file("data/evaluate_tracking.seqmap") + " --tracker " + dir.file("tracks"));
   expect_one_line_error(r, {tracks + ":1", "field 'h'", "not finite"});
 }
 
 TEST(CliErrors, EvalOfADuplicateTrackId) {
-  test::ScratchDir dir("cli");
+  test::TempFolder dir("cli");
   write_dataset(dir);
-  std::filesystem::create_directories(dir.path("tracks"));
+  std::filesystem::create_directories(dir.file("tracks"));
   const std::string row = test::kLabelRow + " 0.9\n";
   const std::string tracks = dir.write("tracks/0000.txt", row + row);
   const test::CommandResult r = test::run_motbench(
-      "eval --gt " + dir.path("data/label_02") + " --seqmap " +
-      dir.path("data/evaluate_tracking.seqmap") + " --tracker " + dir.path("tracks"));
+      "eval --gt " + dir.file("data/label_02") + " --seqmap " +
+      dir.file("data/evaluate_tracking.seqmap") + " --tracker " + dir.file("tracks"));
   expect_one_line_error(r, {tracks + ":2", "field 'id'"});
 }
 
 TEST(CliErrors, EvalOfAGroundTruthFolderThatIsAFile) {
-  test::ScratchDir dir("cli");
+  test::TempFolder dir("cli");
   const std::string file = dir.write("not_a_folder", "");
   const test::CommandResult r = test::run_motbench("eval --gt " + file + " --tracker " + file);
   expect_one_line_error(r, {file});
 }
 
 TEST(CliErrors, TrackWithAConfigOfTheWrongType) {
-  test::ScratchDir dir("cli");
+  test::TempFolder dir("cli");
   write_dataset(dir);
   const std::string config =
       dir.write("config.json", R"({"classes": {"car": {"life": {"min_hits": "three"}}}})");
   const test::CommandResult r =
-      test::run_motbench("track --dataset " + dir.path("data") +
+      test::run_motbench("track --dataset " + dir.file("data") +
                          " --detections labels --split all --preset ab3dmot "
                          "--config " +
-                         config + " --out " + dir.path("out"));
+                         config + " --out " + dir.file("out"));
   expect_one_line_error(r, {config + " at /classes/car/life/min_hits", "field 'min_hits'"});
 }
 
 TEST(CliErrors, TrackOfABadLabelFile) {
-  test::ScratchDir dir("cli");
+  test::TempFolder dir("cli");
   write_dataset(dir);
   const std::string labels =
       dir.write("data/label_02/0000.txt", test::with_column(test::kLabelRow, 11, "-1.6") + "\n");
   const test::CommandResult r = test::run_motbench(
-      "track --dataset " + dir.path("data") +
-      " --detections labels --split all --preset ab3dmot --out " + dir.path("out"));
+      "track --dataset " + dir.file("data") +
+      " --detections labels --split all --preset ab3dmot --out " + dir.file("out"));
   expect_one_line_error(r, {labels + ":1", "field 'w'", "not positive"});
 }
 

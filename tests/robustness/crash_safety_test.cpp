@@ -129,14 +129,14 @@ pid_t start_child(const std::string& journal, const std::string& result, const s
 }
 
 TEST(CrashSafety, KilledAndResumedTuningEndsAsUninterrupted) {
-  test::ScratchDir dir("crash");
+  test::TempFolder dir("crash");
   const TuningOutcome reference = run_tuning(synthetic_task(""), synthetic_objective(""));
   const nlohmann::json expected = summary(reference);
   const std::size_t evaluations = reference.fresh_evaluations;
   ASSERT_GT(evaluations, 60u);
 
-  const std::string journal = dir.path("journal.jsonl"), result = dir.path("result.json"),
-                    calls = dir.path("calls.log");
+  const std::string journal = dir.file("journal.jsonl"), result = dir.file("result.json"),
+                    calls = dir.file("calls.log");
   std::mt19937_64 rng(20261212);
   int kills = 0;
   for (int round = 0; round < 6; ++round) {

@@ -30,7 +30,7 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return info.param.reader + "_" + info.param.kind; });
 
 TEST(EvalResultsReader, ReadsItsValidSample) {
-  test::ScratchDir dir("valid");
+  test::TempFolder dir("valid");
   const std::string path = dir.write("tracks.txt", eval_results_reader().valid);
   EXPECT_NO_THROW(eval_results_reader().read(path));
 }
@@ -43,7 +43,7 @@ std::string tracker_row(int frame, int id, const std::string& type = "Car") {
 
 void expect_duplicate(const std::string& content, const std::string& line,
                       const std::string& text) {
-  test::ScratchDir dir("duplicates");
+  test::TempFolder dir("duplicates");
   const std::string path = dir.write("tracks.txt", content);
   test::expect_named_error([&] { eval_results_reader().read(path); }, path, line, "id", text);
 }
@@ -65,7 +65,7 @@ TEST(EvalResultsReader, FindsADuplicateInAFrameListedTwice) {
 }
 
 TEST(EvalResultsReader, SameIdInOtherFramesOrClassesIsNoDuplicate) {
-  test::ScratchDir dir("duplicates");
+  test::TempFolder dir("duplicates");
   const std::string path = dir.write(
       "tracks.txt", tracker_row(0, 1) + tracker_row(0, 1, "Pedestrian") + tracker_row(1, 1) +
                         tracker_row(0, 2) + tracker_row(1, 2) + tracker_row(0, 1, "Cyclist"));
@@ -79,7 +79,7 @@ TEST(EvalResultsReader, SameIdInOtherFramesOrClassesIsNoDuplicate) {
 }
 
 TEST(EvalSeqmap, WithoutSequenceIsAnError) {
-  test::ScratchDir dir("empty");
+  test::TempFolder dir("empty");
   const std::string path = dir.write("evaluate_tracking.seqmap", "\n");
   test::expect_named_error([&] { (void)read_seqmap(path); }, path, "", "", "lists no sequence");
 }

@@ -30,7 +30,7 @@ using test::byte_at;
 using test::kLabelRow;
 using test::Reader;
 using test::replaced;
-using test::ScratchDir;
+using test::TempFolder;
 using test::tracking_format_cases;
 using test::with_column;
 
@@ -357,21 +357,21 @@ INSTANTIATE_TEST_SUITE_P(Readers, BadInputTest, ::testing::ValuesIn(all_cases())
 class EveryReader : public ::testing::TestWithParam<Reader> {};
 
 TEST_P(EveryReader, ReadsItsValidSample) {
-  ScratchDir dir("valid");
+  TempFolder dir("valid");
   const std::string path = dir.write(GetParam().file_name, GetParam().valid);
   EXPECT_NO_THROW(GetParam().read(path));
 }
 
 TEST_P(EveryReader, FolderInsteadOfFile) {
-  ScratchDir dir("folder");
-  const std::string path = dir.path(GetParam().file_name);
+  TempFolder dir("folder");
+  const std::string path = dir.file(GetParam().file_name);
   std::filesystem::create_directories(path);
   test::expect_named_error([&] { GetParam().read(path); }, path, "", "", "is a directory");
 }
 
 TEST_P(EveryReader, MissingFile) {
-  ScratchDir dir("missing");
-  const std::string path = dir.path(GetParam().file_name);
+  TempFolder dir("missing");
+  const std::string path = dir.file(GetParam().file_name);
   if (GetParam().name == "Journal") {  // --resume without a journal starts the study
     GetParam().read(path);
     EXPECT_EQ(nlohmann::json::parse(read_text_file(path)), nlohmann::json::parse(kJournalHeader));
@@ -382,7 +382,7 @@ TEST_P(EveryReader, MissingFile) {
 
 TEST_P(EveryReader, UnreadableFile) {
   if (::geteuid() == 0) GTEST_SKIP() << "skipped: running as root, chmod 000 does not stop reads";
-  ScratchDir dir("unreadable");
+  TempFolder dir("unreadable");
   const std::string path = dir.write(GetParam().file_name, GetParam().valid);
   std::filesystem::permissions(path, std::filesystem::perms::none);
   test::expect_named_error([&] { GetParam().read(path); }, path, "", "", "cannot be opened");
@@ -393,7 +393,7 @@ INSTANTIATE_TEST_SUITE_P(Readers, EveryReader, ::testing::ValuesIn(readers()),
 
 // Empty text files are valid where "nothing" is meaningful: no object, no detection.
 TEST(EmptyFile, MeansNoObjectsForPerFrameFiles) {
-  ScratchDir dir("empty");
+  TempFolder dir("empty");
   const std::string path = dir.write("empty.txt", "");
   const auto labels = read_ground_truth_file(path, 3, FileConvention::KittiCamera);
   ASSERT_EQ(labels.size(), 3u);
@@ -409,13 +409,13 @@ TEST(EmptyFile, MeansNoObjectsForPerFrameFiles) {
 // An empty seqmap is an empty split (KittiLayoutDataset leaves it out); the evaluator, which
 // needs sequences to score, refuses it.
 TEST(EmptyFile, SeqmapListsNothing) {
-  ScratchDir dir("empty");
+  TempFolder dir("empty");
   const std::string path = dir.write("evaluate_tracking.seqmap", "\n");
   EXPECT_TRUE(read_seqmap_file(path).empty());
 }
 
 TEST(EmptyFile, SmurfJsonIsAnError) {
-  ScratchDir dir("empty");
+  TempFolder dir("empty");
   const std::string path = dir.write("smurf.json", "");
   test::expect_named_error([&] { (void)read_smurf_detection_file(path, 2); }, path, byte_at(0), "",
                            "not valid JSON");

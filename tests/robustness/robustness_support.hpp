@@ -1,48 +1,17 @@
 #pragma once
-// Helpers of the robustness tests: a scratch folder per test, and the check that a reader
-// refused bad input with one InputError naming the file, the line (or JSON path) and the field.
+// Helpers of the robustness tests: a temporary folder per test (support/temp_folder.hpp), and
+// the check that a reader refused bad input with one InputError naming the file, the line (or
+// JSON path) and the field.
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <string>
 
 #include "core/io/input_error.hpp"
+#include "support/temp_folder.hpp"
 
 namespace motbench::test {
-
-// A fresh folder under the system temp folder, removed at the end of the test.
-class ScratchDir {
- public:
-  explicit ScratchDir(const std::string& tag) {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name)
-      if (c == '/') c = '_';
-    dir_ = std::filesystem::temp_directory_path() / ("motbench_" + tag + "_" + name);
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::permissions(dir_, std::filesystem::perms::owner_all, ec);
-    std::filesystem::remove_all(dir_, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& content) const {
-    const std::string p = path(name);
-    std::ofstream(p, std::ios::binary) << content;
-    return p;
-  }
-
- private:
-  std::filesystem::path dir_;
-};
 
 // `read` must throw InputError naming `file`, `where` (a line number or a JSON path; empty
 // for problems of the whole file) and `field` (empty: none), with `text` in the message.

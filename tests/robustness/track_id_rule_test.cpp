@@ -45,14 +45,14 @@ std::vector<NamedReader> readers() {
 }
 
 TEST(TrackIdRule, OneIdInOneFrameForTwoClassesIsAccepted) {
-  test::ScratchDir dir("track_id_rule");
+  test::TempFolder dir("track_id_rule");
   const std::string path =
       dir.write("seq.txt", row(0, 7, "Car") + row(0, 7, "Pedestrian") + row(1, 7, "Car"));
   for (const auto& r : readers()) EXPECT_NO_THROW(r.read(path)) << r.name;
 }
 
 TEST(TrackIdRule, OneIdTwiceInOneFrameForOneClassIsAnError) {
-  test::ScratchDir dir("track_id_rule");
+  test::TempFolder dir("track_id_rule");
   const std::string path = dir.write(
       "seq.txt", row(0, 7, "Car") + row(0, 7, "Pedestrian") + row(0, 3, "Car") + row(0, 7, "Car"));
   for (const auto& r : readers()) {

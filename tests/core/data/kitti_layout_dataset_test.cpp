@@ -17,6 +17,7 @@
 #include "core/data/tracking_results_file.hpp"
 #include "core/io/text_file.hpp"
 #include "data_test_support.hpp"
+#include "support/temp_folder.hpp"
 
 namespace motbench {
 namespace {
@@ -291,8 +292,7 @@ TEST(KittiLayoutDataset, ResultsOfAnyTrackerAreADetectionSource) {
       tracks[f].push_back(
           TrackedObject{static_cast<int>(n++), d.category, d.box, 0.5, d.image_box, d.alpha});
     }
-  const fs::path dir = fs::temp_directory_path() / "motbench_results_source_test";
-  fs::remove_all(dir);
+  const test::TempFolder dir("results_source");
   write_tracking_results_file((dir / "0000.txt").string(), tracks, FileConvention::KittiCamera);
   const std::string source = "results:" + dir.string();
   EXPECT_TRUE(ds.has_detections("0000", source));
@@ -305,13 +305,11 @@ TEST(KittiLayoutDataset, ResultsOfAnyTrackerAreADetectionSource) {
       EXPECT_EQ(back[f][i].score, 0.5);
     }
   }
-  fs::remove_all(dir);
 }
 
 TEST(KittiLayoutDataset, LoadsLazilyOneSequenceAtATime) {
   // Sequence 0001's label file is broken: listing and loading 0000 never read it.
-  const fs::path dir = fs::temp_directory_path() / "motbench_lazy_dataset_test";
-  fs::remove_all(dir);
+  const test::TempFolder dir("lazy_dataset");
   write_file_atomically((dir / "evaluate_tracking.seqmap").string(),
                         "0000 empty 000000 000003\n0001 empty 000000 000004\n");
   write_file_atomically((dir / "label_02/0000.txt").string(),
@@ -335,7 +333,6 @@ TEST(KittiLayoutDataset, LoadsLazilyOneSequenceAtATime) {
     EXPECT_EQ(e.file(), (dir / "label_02/0001.txt").string());
     EXPECT_EQ(e.where(), "1");
   }
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/io/input_error.hpp"
 #include "core/sim/sensor_model.hpp"
+#include "support/temp_folder.hpp"
 
 namespace motbench {
 namespace {
@@ -126,17 +127,12 @@ TEST(FolderProfile, ADatasetJsonDecidesAndOnlyLabelsAreKnownBesides) {
 
 class DatasetJsonTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("motbench_dataset_json_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string write(const std::string& text) {
     const std::string path = (dir_ / "dataset.json").string();
     std::ofstream(path) << text;
     return path;
   }
-  fs::path dir_;
+  const test::TempFolder dir_{"dataset_json"};
 };
 
 TEST_F(DatasetJsonTest, RoundTrips) {

@@ -47,7 +47,7 @@ std::string awkward_content() {
 }
 
 TEST(TextTable, FromFileReadsTheRowsOfTheWholeContentForEveryChunkSize) {
-  test::ScratchDir dir("text_table");
+  test::TempFolder dir("text_table");
   const std::string content = awkward_content();
   const std::string path = dir.write("rows.txt", content);
   TextTable whole(path, content, ' ');
@@ -91,7 +91,7 @@ TEST(TextTable, SplitsLikeAPlainScanOnRandomLines) {
     if (!plain_split(text).empty()) expected.push_back(plain_split(text));
   }
   for (const bool from_file : {false, true}) {
-    test::ScratchDir dir("text_table");
+    test::TempFolder dir("text_table");
     const std::string path = dir.write("random.txt", content);
     TextTable t = from_file ? TextTable::from_file(path, ' ', 100) : TextTable(path, content, ' ');
     std::size_t k = 0;
@@ -107,17 +107,17 @@ TEST(TextTable, SplitsLikeAPlainScanOnRandomLines) {
 }
 
 TEST(TextTable, FromFileOfAnEmptyFileHasNoRows) {
-  test::ScratchDir dir("text_table");
+  test::TempFolder dir("text_table");
   TextTable t = TextTable::from_file(dir.write("empty.txt", ""), ' ');
   EXPECT_FALSE(t.next());
   EXPECT_FALSE(t.next());
 }
 
 TEST(TextTable, FromFileNamesAMissingFileAndAFolder) {
-  test::ScratchDir dir("text_table");
-  test::expect_named_error([&] { (void)TextTable::from_file(dir.path("absent.txt"), ' '); },
-                           dir.path("absent.txt"), "", "", "cannot be opened");
-  test::expect_named_error([&] { (void)TextTable::from_file(dir.path(""), ' '); }, dir.path(""), "",
+  test::TempFolder dir("text_table");
+  test::expect_named_error([&] { (void)TextTable::from_file(dir.file("absent.txt"), ' '); },
+                           dir.file("absent.txt"), "", "", "cannot be opened");
+  test::expect_named_error([&] { (void)TextTable::from_file(dir.file(""), ' '); }, dir.file(""), "",
                            "", "is a directory");
 }
 

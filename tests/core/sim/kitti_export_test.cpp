@@ -12,6 +12,7 @@
 #include "core/sim/kitti_export.hpp"
 #include "core/sim/scenario.hpp"
 #include "core/sim/sensor_simulation.hpp"
+#include "support/temp_folder.hpp"
 
 namespace motbench::sim {
 namespace {
@@ -41,8 +42,7 @@ void expect_same_box(const Box& a, const Box& b) {
 }
 
 TEST(KittiExport, ReadsBackWithTheKittiReaders) {
-  const fs::path dir = fs::temp_directory_path() / "motbench_sim_export_test";
-  fs::remove_all(dir);
+  const test::TempFolder dir("sim_export");
   const std::vector<Sequence> seqs = make(3);
   write_kitti_simulation(dir.string(), seqs, "radar", sensor_model_preset("radar"));
   const auto seqmap = read_seqmap_file((dir / "evaluate_tracking.seqmap").string());
@@ -71,7 +71,6 @@ TEST(KittiExport, ReadsBackWithTheKittiReaders) {
     }
   }
   EXPECT_TRUE(fs::exists(dir / "sensor.json"));
-  fs::remove_all(dir);
 }
 
 TEST(KittiExport, SameSeedSameBytes) {
