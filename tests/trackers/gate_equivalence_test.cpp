@@ -7,13 +7,13 @@
 
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "core/datasets/dataset_catalogue.hpp"
+#include "support/dense_scene.hpp"
 #include "support/paths.hpp"
 #include "trackers/kitti_reference_run.hpp"
 #include "trackers/scene_stepper.hpp"
@@ -113,65 +113,19 @@ TEST(GateEquivalence, SameResultsWithAndWithoutTheGateOnKittiPointRcnn) {
   }
 }
 
-// A dense scene: `n` objects on a 120 m x 120 m square moving at constant velocity, detected
-// with noise and 10 % misses, plus clutter. A fixed 64-bit generator and our own conversion to
-// [0, 1) keep it the same on every platform.
-PerFrame<Detection> dense_scene(int n, int frames, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  const auto uniform = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
-  struct Object {
-    Category c;
-    Box box;
-    double vx, vy;
-  };
-  std::vector<Object> objects;
-  for (int i = 0; i < n; ++i) {
-    const bool car = i % 3 != 0;
-    Object o;
-    o.c = car ? Category::Car : Category::Pedestrian;
-    const double yaw = (uniform() * 2 - 1) * 3.14159;
-    o.box = car ? Box{0, 0, 0.8, 4.2, 1.8, 1.6, yaw} : Box{0, 0, 0.9, 0.8, 0.7, 1.8, yaw};
-    o.box.x = uniform() * 120 - 60;
-    o.box.y = uniform() * 120 - 60;
-    const double speed = car ? uniform() * 1.2 : uniform() * 0.15;  // metres per frame
-    o.vx = speed * std::cos(yaw);
-    o.vy = speed * std::sin(yaw);
-    objects.push_back(o);
-  }
-  PerFrame<Detection> out(frames);
-  for (int k = 0; k < frames; ++k) {
-    for (Object& o : objects) {
-      o.box.x += o.vx;
-      o.box.y += o.vy;
-      if (uniform() < 0.1) continue;
-      Detection d;
-      d.category = o.c;
-      d.box = o.box;
-      d.box.x += (uniform() - 0.5) * 0.4;
-      d.box.y += (uniform() - 0.5) * 0.4;
-      d.box.yaw += (uniform() - 0.5) * 0.2;
-      d.score = 2 + uniform() * 8;
-      out[k].push_back(d);
-    }
-    for (int i = 0; i < 40; ++i) {  // clutter
-      Detection d;
-      d.category = i % 2 ? Category::Car : Category::Pedestrian;
-      d.box = Box{uniform() * 120 - 60, uniform() * 120 - 60,  0.8,
-                  1 + uniform() * 4,    0.6 + uniform() * 1.5, 1.6,
-                  uniform() * 6 - 3};
-      d.score = uniform();
-      out[k].push_back(d);
-    }
-  }
-  return out;
-}
-
 TEST(GateEquivalence, SameResultsWithAndWithoutTheGateOnADenseScene) {
-  constexpr int kFrames = 15;
-  const PerFrame<Detection> detections = dense_scene(400, kFrames, 20261212);
-  Sequence seq;
-  seq.name = "dense";
-  for (int k = 0; k < kFrames; ++k) seq.timestamps.push_back(0.1 * k);
+  // 400 objects on a 120 m square, scores in PointRCNN's logit range, 40 clutter boxes a frame.
+  test::DenseScene scene;
+  scene.objects = 400;
+  scene.frames = 15;
+  scene.side = 120;
+  scene.max_car_speed = 12;
+  scene.max_pedestrian_speed = 1.5;
+  scene.score = {2, 10};
+  scene.clutter = 40;
+  scene.clutter_score = {0, 1};
+  const PerFrame<Detection> detections = test::dense_scene(scene);
+  const Sequence seq = test::dense_sequence(scene);
   for (const GateCase& c : gate_cases()) {
     MultiClassTracker gated = tracker_of(c, true), ungated = tracker_of(c, false);
     const auto a = gated.run(seq, detections);

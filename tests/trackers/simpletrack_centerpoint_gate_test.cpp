@@ -8,13 +8,13 @@
 
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "core/datasets/dataset_catalogue.hpp"
+#include "support/dense_scene.hpp"
 #include "support/paths.hpp"
 #include "trackers/kitti_reference_run.hpp"
 #include "trackers/scene_stepper.hpp"
@@ -63,59 +63,13 @@ TEST_P(PresetGate, SameResultsWithAndWithoutTheGateOnKittiPointRcnn) {
   EXPECT_GT(rows, 10000);
 }
 
-// `n` objects on a 100 m x 100 m square at constant velocity (up to 15 m/s), detected with
-// noise, their velocity (also noisy), probability scores and 10 % misses, plus clutter.
-PerFrame<Detection> moving_scene(int n, int frames, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  const auto uniform = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
-  std::vector<Detection> objects;
-  for (int i = 0; i < n; ++i) {
-    Detection o;
-    const bool car = i % 3 != 0;
-    o.category = car ? Category::Car : Category::Pedestrian;
-    const double yaw = (uniform() * 2 - 1) * 3.14159, speed = car ? uniform() * 15 : uniform() * 2;
-    o.box = car ? Box{0, 0, 0.8, 4.2, 1.8, 1.6, yaw} : Box{0, 0, 0.9, 0.8, 0.7, 1.8, yaw};
-    o.box.x = uniform() * 100 - 50;
-    o.box.y = uniform() * 100 - 50;
-    o.velocity = std::array<double, 2>{speed * std::cos(yaw), speed * std::sin(yaw)};
-    objects.push_back(o);
-  }
-  PerFrame<Detection> out(frames);
-  for (int k = 0; k < frames; ++k) {
-    for (Detection& o : objects) {
-      o.box.x += 0.1 * (*o.velocity)[0];
-      o.box.y += 0.1 * (*o.velocity)[1];
-      if (uniform() < 0.1) continue;
-      Detection d = o;
-      d.box.x += (uniform() - 0.5) * 0.4;
-      d.box.y += (uniform() - 0.5) * 0.4;
-      d.box.yaw += (uniform() - 0.5) * 0.2;
-      d.velocity = std::array<double, 2>{(*o.velocity)[0] + uniform() - 0.5,
-                                         (*o.velocity)[1] + uniform() - 0.5};
-      d.score = uniform();
-      out[k].push_back(d);
-    }
-    for (int i = 0; i < 30; ++i) {  // clutter
-      Detection d;
-      d.category = i % 2 ? Category::Car : Category::Pedestrian;
-      d.box = Box{uniform() * 100 - 50, uniform() * 100 - 50,  0.8,
-                  1 + uniform() * 4,    0.6 + uniform() * 1.5, 1.6,
-                  uniform() * 6 - 3};
-      d.velocity = std::array<double, 2>{uniform() * 20 - 10, uniform() * 20 - 10};
-      d.score = uniform() * 0.5;
-      out[k].push_back(d);
-    }
-  }
-  return out;
-}
-
 TEST_P(PresetGate, SameResultsWithAndWithoutTheGateOnADenseMovingScene) {
   const auto [preset, params] = GetParam();
-  constexpr int kFrames = 30;
-  const PerFrame<Detection> detections = moving_scene(300, kFrames, 20261212);
-  Sequence seq;
-  seq.name = "dense";
-  for (int k = 0; k < kFrames; ++k) seq.timestamps.push_back(0.1 * k);
+  // 300 objects on a 100 m square up to 15 m/s, with noisy velocities and probability scores.
+  test::DenseScene scene;
+  scene.velocities = true;
+  const PerFrame<Detection> detections = test::dense_scene(scene);
+  const Sequence seq = test::dense_sequence(scene);
   MultiClassTracker gated = tracker(preset, params, true), ungated = tracker(preset, params, false);
   EXPECT_GT(rows_if_identical(gated.run(seq, detections), ungated.run(seq, detections)), 1000);
 }
