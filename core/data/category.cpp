@@ -109,6 +109,10 @@ std::optional<Category> parse_category(std::string_view name) {
   return look_up(kCategoryNames, name);
 }
 
+std::optional<Category> map_type(std::span<const TypeMapping> mapping, std::string_view type) {
+  return look_up(mapping, type);
+}
+
 std::optional<Category> parse_kitti_type(std::string_view type) {
   return look_up(kKittiTypes, type);
 }

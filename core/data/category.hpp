@@ -45,6 +45,8 @@ struct TypeMapping {
 // The mappings parse_kitti_type and parse_vod_type apply, row by row.
 std::span<const TypeMapping> kitti_type_mapping();
 std::span<const TypeMapping> vod_type_mapping();
+// The category of `type` (any case) in `mapping`; nothing when it lists no such type.
+std::optional<Category> map_type(std::span<const TypeMapping> mapping, std::string_view type);
 
 // A View-of-Delft type: car, pedestrian, cyclist and dontcare map to themselves; rider (the
 // person on a bicycle, already inside its `cyclist` box), bicycle (without rider, mostly

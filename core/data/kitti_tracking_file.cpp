@@ -30,8 +30,12 @@ int to_int(const TextTable& t, std::size_t col, std::string_view name) {
 
 }  // namespace
 
+std::span<const TypeMapping> type_mapping(FileConvention convention) {
+  return convention == FileConvention::KittiCamera ? kitti_type_mapping() : vod_type_mapping();
+}
+
 std::optional<Category> parse_type(std::string_view type, FileConvention convention) {
-  return convention == FileConvention::KittiCamera ? parse_kitti_type(type) : parse_vod_type(type);
+  return map_type(type_mapping(convention), type);
 }
 
 std::string_view type_name(Category category, FileConvention convention) {

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ enum class FileConvention {
 // The category of a type name as files of this convention spell it (KITTI types, or the
 // View-of-Delft names); nothing when unknown. And the name a writer uses for a category
 // ("Car" / "car").
+// The class mapping of a convention's files (kitti_type_mapping or vod_type_mapping): what
+// parse_type applies, and what a dataset's profile states as its class mapping.
+std::span<const TypeMapping> type_mapping(FileConvention convention);
 std::optional<Category> parse_type(std::string_view type, FileConvention convention);
 std::string_view type_name(Category category, FileConvention convention);
 // "kitti-camera" or "vod-radar", for messages and run records.

@@ -137,7 +137,7 @@ DatasetProfile kitti_profile() {
   return DatasetProfile{
       "kitti",
       FileConvention::KittiCamera,
-      kitti_type_mapping(),
+      type_mapping(FileConvention::KittiCamera),
       {labels_source(), source_of("pointrcnn", SensorKind::Lidar, ScoreUnits::Logits)},
       {evaluation(SimilarityKind::ImageIou), evaluation(SimilarityKind::Iou3d, -1, {"samota"})},
       {}};
@@ -147,7 +147,7 @@ DatasetProfile vod_profile() {
   return DatasetProfile{
       "vod",
       FileConvention::VodRadar,
-      vod_type_mapping(),
+      type_mapping(FileConvention::VodRadar),
       {labels_source(), source_of("smurf", SensorKind::Radar, ScoreUnits::Probabilities)},
       {evaluation(SimilarityKind::CenterDistance)},
       {}};
@@ -158,7 +158,7 @@ DatasetProfile synthetic_profile() {
   return DatasetProfile{
       "vod",
       FileConvention::KittiCamera,
-      kitti_type_mapping(),
+      type_mapping(FileConvention::KittiCamera),
       {labels_source(), source_of("lidar", SensorKind::Lidar, ScoreUnits::Probabilities),
        source_of("radar", SensorKind::Radar, ScoreUnits::Probabilities)},
       {evaluation(SimilarityKind::Iou3d), evaluation(SimilarityKind::CenterDistance)},
@@ -201,13 +201,7 @@ SourceProfile simulated_source(const std::string& name, const sim::SensorModel& 
 DatasetProfile folder_profile(const std::string& folder, const std::string& protocol,
                               FileConvention convention, const std::vector<std::string>& available,
                               const std::optional<std::vector<SourceProfile>>& declared) {
-  DatasetProfile p{
-      protocol,
-      convention,
-      convention == FileConvention::VodRadar ? vod_type_mapping() : kitti_type_mapping(),
-      {},
-      {},
-      {}};
+  DatasetProfile p{protocol, convention, type_mapping(convention), {}, {}, {}};
   // The protocol's own similarity, zero distance and height rule.
   const std::optional<Protocol> rules = find_protocol(protocol);
   if (!rules) throw InputError(folder, "", "protocol", "unknown protocol '" + protocol + "'");

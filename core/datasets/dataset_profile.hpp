@@ -54,7 +54,8 @@ struct EvaluationProfile {
 struct DatasetProfile {
   std::string protocol;  // "kitti", "vod" (core/eval/protocol.hpp)
   FileConvention convention = FileConvention::KittiCamera;
-  // How the type names of its label files map to categories (category.hpp).
+  // How the type names of its label and results files map to categories: its convention's
+  // type_mapping, which the readers apply (parse_type, Protocol::category_of_type).
   std::span<const TypeMapping> class_mapping;
   std::vector<SourceProfile> sources;  // the leaderboard's, in board order
   std::vector<EvaluationProfile> evaluations;

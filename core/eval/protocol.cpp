@@ -18,8 +18,8 @@ std::vector<Category> Protocol::distractors(Category cls) const {
 }
 
 std::optional<Category> Protocol::category_of_type(std::string_view type) const {
-  // The file convention's own type names (core/data/category.hpp).
-  return convention == FileConvention::VodRadar ? parse_vod_type(type) : parse_kitti_type(type);
+  // The file convention's own type names (core/data/kitti_tracking_file.hpp).
+  return parse_type(type, convention);
 }
 
 Protocol kitti_protocol() {

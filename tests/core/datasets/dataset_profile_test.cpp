@@ -5,10 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 
 #include "core/datasets/dataset_catalogue.hpp"
+#include "core/eval/protocol.hpp"
 #include "core/io/input_error.hpp"
 #include "core/sim/sensor_model.hpp"
 #include "support/temp_folder.hpp"
@@ -63,6 +65,30 @@ TEST(DatasetProfile, ClassMappingIsTheDatasetsTypeTable) {
   for (const TypeMapping& m : kitti_profile().class_mapping)
     if (m.type == "van") van = m.category == Category::Van;
   EXPECT_TRUE(van);
+}
+
+// The readers apply exactly the profile's class mapping: every row, in its label files' own
+// spelling and in upper case, reads as the row's category through the dataset's file
+// convention (parse_type) and its protocol (Protocol::category_of_type).
+TEST(DatasetProfile, TheReadersApplyTheClassMappingOfTheProfile) {
+  const std::vector<DatasetProfile> profiles = {
+      kitti_profile(), vod_profile(), synthetic_profile(),
+      folder_profile("out/v", "vod", FileConvention::VodRadar, {"labels"}, std::nullopt)};
+  for (const DatasetProfile& p : profiles) {
+    const Protocol protocol = *find_protocol(p.protocol);
+    ASSERT_FALSE(p.class_mapping.empty()) << p.protocol;
+    for (const TypeMapping& m : p.class_mapping) {
+      std::string upper(m.type);
+      for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      for (const std::string& written : {std::string(m.type), upper}) {
+        EXPECT_EQ(parse_type(written, p.convention), m.category) << written;
+        if (protocol.convention == p.convention) {
+          EXPECT_EQ(protocol.category_of_type(written), m.category) << written;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(parse_type("Bus", FileConvention::KittiCamera), std::nullopt);
 }
 
 TEST(DatasetProfile, AnyLabelsSourceIsProbabilitiesAndAnUnknownNameIsUnknown) {
