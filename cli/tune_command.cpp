@@ -9,8 +9,6 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <set>
-#include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/evaluation_options.hpp"
