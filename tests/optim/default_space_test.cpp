@@ -338,8 +338,8 @@ TEST(OfflineFilter, AddsOneThresholdPerClassInTheScoreUnits) {
   EXPECT_EQ(added.absent, -2);
   EXPECT_EQ(added.classes, std::vector<std::string>{"car"});
   EXPECT_EQ(logits.source(), base.source());
-  const Parameter& probability =
-      with_offline_filter(base, "cyclist", "vod-smurf").parameters().back();
+  const ParameterSpace probabilities = with_offline_filter(base, "cyclist", "vod-smurf");
+  const Parameter& probability = probabilities.parameters().back();
   EXPECT_EQ(probability.lower, 0);
   EXPECT_EQ(probability.upper, 1);
   EXPECT_EQ(probability.absent, 0);
