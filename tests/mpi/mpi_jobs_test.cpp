@@ -250,8 +250,8 @@ std::function<std::string(const fs::path&, int)> car_study(const std::string& op
 // One class's SOBOL study: its points, known in advance, are evaluated on different ranks.
 TEST_F(MpiJobs, ASobolStudyIsTheSameOnOneTwoAndThreeRanks) {
   const test::TempFolder dir("mpi_sobol");
-  expect_same_study_on_two_and_three_ranks(
-      dir, car_study("--algo SOBOL --budget 40 --no-baseline"), {"car"});
+  expect_same_study_on_two_and_three_ranks(dir, car_study("--algo SOBOL --budget 40 --no-baseline"),
+                                           {"car"});
   // The defaults, 40 points, and the defaults and the tuned point held out.
   EXPECT_EQ(lines_of(dir / "single" / "journal-car.jsonl"), 1u + 43u);
 }
@@ -260,8 +260,7 @@ TEST_F(MpiJobs, ASobolStudyIsTheSameOnOneTwoAndThreeRanks) {
 // (ranks 0 and 2, each evaluation spread over both) and the baseline on rank 1.
 TEST_F(MpiJobs, AStudyBesideItsBaselineOnGroupsOfRanksIsTheSameAsOneProcess) {
   const test::TempFolder dir("mpi_groups");
-  expect_same_study_on_two_and_three_ranks(dir, car_study("--algo LN_SBPLX --budget 20"),
-                                           {"car"});
+  expect_same_study_on_two_and_three_ranks(dir, car_study("--algo LN_SBPLX --budget 20"), {"car"});
 }
 
 TEST_F(MpiJobs, StudyAndJournalsAreTheSameOnOneTwoAndThreeRanks) {
