@@ -40,16 +40,23 @@ Detection radar_car(double x, double y, std::optional<double> radial_velocity, i
 // CV layout [x y z yaw l w h vx vy vz], velocity in m/s (time unit 1 s).
 const DopplerMeasurement kDoppler(DopplerSettings{}, ConstantVelocityMotion::kDopplerLayout);
 
+// A CV track at (3, 4) moving at (vx, 0) m/s; position variance `p`, velocity variance `pv`.
+Track track_at_3_4(double p, double vx = 1, double pv = 1) {
+  Track t;
+  t.x(0) = 3;
+  t.x(1) = 4;
+  t.x(7) = vx;
+  t.P(0, 0) = t.P(1, 1) = p;
+  t.P(7, 7) = t.P(8, 8) = pv;
+  return t;
+}
+
 // Track at (3, 4) (range 5, line of sight u = (0.6, 0.8)) moving at (1, 0) m/s; position known
 // exactly, velocity variance 1 in x and y. h = u·v = 0.6; h' on the velocity = u; s = R + uᵀ P_v u
 // = 0.25 + 0.36 + 0.64 = 1.25. Measured 2.1: K_v = P_v u / s = (0.48, 0.64), v = (1, 0) + K_v
 // · 1.5 = (1.72, 0.96); P_v = P_v − P_v u uᵀ P_v / s = [[0.712, −0.384], [−0.384, 0.488]].
 TEST(DopplerMeasurement, ExtendedKalmanUpdateByHand) {
-  Track t;
-  t.x(0) = 3;
-  t.x(1) = 4;
-  t.x(7) = 1;
-  t.P(7, 7) = t.P(8, 8) = 1;
+  Track t = track_at_3_4(0);
   kDoppler.update(t, radar_car(3, 4, 2.1));
   EXPECT_NEAR(t.x(7), 1.72, 1e-12);
   EXPECT_NEAR(t.x(8), 0.96, 1e-12);
@@ -66,12 +73,7 @@ TEST(DopplerMeasurement, ExtendedKalmanUpdateByHand) {
 // With the position uncertain, h' on the position is (v − h u) / r = ((1, 0) − 0.6 (0.6, 0.8))
 // / 5 = (0.128, −0.096); position variance 2 adds 2 (0.128² + 0.096²) = 0.0512 to s.
 TEST(DopplerMeasurement, PositionEntersThroughTheJacobian) {
-  Track t;
-  t.x(0) = 3;
-  t.x(1) = 4;
-  t.x(7) = 1;
-  t.P(0, 0) = t.P(1, 1) = 2;
-  t.P(7, 7) = t.P(8, 8) = 1;
+  const Track t = track_at_3_4(2);
   const auto inn = kDoppler.innovation(t);
   ASSERT_TRUE(inn.has_value());
   EXPECT_NEAR(inn->predicted, 0.6, 1e-12);
@@ -86,10 +88,7 @@ TEST(DopplerMeasurement, PositionEntersThroughTheJacobian) {
 
 // Birth at (3, 4) with vr = 2: v = 2 u = (1.2, 1.6); P_v = 0.25 u uᵀ + 10000 t tᵀ, t = (−0.8, 0.6).
 TEST(DopplerMeasurement, BirthVelocityAlongTheLineOfSight) {
-  Track t;
-  t.x(0) = 3;
-  t.x(1) = 4;
-  t.P(7, 7) = t.P(8, 8) = 10000;
+  Track t = track_at_3_4(0, 0, 10000);
   kDoppler.init_velocity(t, radar_car(3, 4, 2.0));
   EXPECT_NEAR(t.x(7), 1.2, 1e-12);
   EXPECT_NEAR(t.x(8), 1.6, 1e-12);
@@ -98,10 +97,7 @@ TEST(DopplerMeasurement, BirthVelocityAlongTheLineOfSight) {
   EXPECT_NEAR(t.P(8, 8), 0.25 * 0.64 + 10000 * 0.36, 1e-9);
   // In the constant-velocity model's units (time unit 0.1 s) the state velocity is per 0.1 s.
   const DopplerMeasurement per_frame(DopplerSettings{}, ConstantVelocityMotion::kDopplerLayout, 10);
-  Track f;
-  f.x(0) = 3;
-  f.x(1) = 4;
-  f.P(7, 7) = f.P(8, 8) = 10000;
+  Track f = track_at_3_4(0, 0, 10000);
   per_frame.init_velocity(f, radar_car(3, 4, 2.0));
   EXPECT_NEAR(f.x(7), 0.12, 1e-12);
   EXPECT_NEAR(f.P(7, 7), 0.25 / 100 * 0.36 + 10000 * 0.64, 1e-9);

@@ -41,6 +41,21 @@ void update_with(const Kf& kf, Filtered& f, const Kf::Measurement& z) {
   kf.update(f.x, f.P, z - Kf::measured(f.x));
 }
 
+// Distinct noise entries, and the dense textbook filter's H, Q and R for them.
+struct Textbook {
+  Kf::Noise noise = castrack_noise();
+  Eigen::Matrix<double, 7, 13> H = Eigen::Matrix<double, 7, 13>::Zero();
+  Kf::Covariance Q = Kf::Covariance::Zero();
+  Kf::MeasurementCovariance R = Kf::MeasurementCovariance::Zero();
+  Textbook() {
+    for (int i = 0; i < 13; ++i) noise.process[i] = 0.5 + 0.1 * i;
+    for (int m = 0; m < 7; ++m) noise.measurement[m] = 0.02 * (m + 1);
+    for (int m = 0; m < 7; ++m) H(m, Kf::kMeasuredIndex[m]) = 1;
+    for (int i = 0; i < 13; ++i) Q(i, i) = noise.process[i];
+    for (int m = 0; m < 7; ++m) R(m, m) = noise.measurement[m];
+  }
+};
+
 TEST(ConstantAccelerationKf, TransitionMovesByVelocityAndAcceleration) {
   Kf::Noise noise = castrack_noise();
   noise.process.fill(0);
@@ -99,19 +114,12 @@ TEST(ConstantAccelerationKf, InnovationReachesVelocityThroughCorrelation) {
 
 // The block computation equals the dense textbook filter on a moving, noisy target.
 TEST(ConstantAccelerationKf, MatchesDenseFilter) {
-  Kf::Noise noise = castrack_noise();
-  for (int i = 0; i < 13; ++i) noise.process[i] = 0.5 + 0.1 * i;
-  for (int m = 0; m < 7; ++m) noise.measurement[m] = 0.02 * (m + 1);
+  const Textbook t;
+  const auto& [noise, H, Q, R] = t;
   const Kf kf(noise);
   Filtered f = born(kf, measurement(1, 2, 3));
   Kf::State x = f.x;
   Kf::Covariance P = f.P;
-  Eigen::Matrix<double, 7, 13> H = Eigen::Matrix<double, 7, 13>::Zero();
-  for (int m = 0; m < 7; ++m) H(m, Kf::kMeasuredIndex[m]) = 1;
-  Kf::Covariance Q = Kf::Covariance::Zero();
-  for (int i = 0; i < 13; ++i) Q(i, i) = noise.process[i];
-  Kf::MeasurementCovariance R = Kf::MeasurementCovariance::Zero();
-  for (int m = 0; m < 7; ++m) R(m, m) = noise.measurement[m];
   for (int step = 1; step <= 6; ++step) {
     const double dt = 0.1 * step;
     const Kf::Covariance A = Kf::transition(dt);
@@ -157,9 +165,8 @@ namespace {
 // textbook filter (A P A' + Q; K = P H' S⁻¹, P = (I − K H) P), and on a block-diagonal
 // covariance they equal the structured steps.
 TEST(ConstantAccelerationKf, DenseStepsOnACoupledCovariance) {
-  Kf::Noise noise = castrack_noise();
-  for (int i = 0; i < 13; ++i) noise.process[i] = 0.5 + 0.1 * i;
-  for (int m = 0; m < 7; ++m) noise.measurement[m] = 0.02 * (m + 1);
+  const Textbook t;
+  const auto& [noise, H, Q, R] = t;
   const Kf kf(noise);
   Eigen::Matrix<double, 13, 13> L = Eigen::Matrix<double, 13, 13>::Zero();
   for (int i = 0; i < 13; ++i)
@@ -167,12 +174,6 @@ TEST(ConstantAccelerationKf, DenseStepsOnACoupledCovariance) {
       L(i, j) = i == j ? 1.0 + 0.1 * i : 0.05 * ((i * 7 + j * 3) % 5 - 2);
   Kf::Covariance P = L * L.transpose(), P_ref = P;
   Kf::State x = Kf::State::LinSpaced(0.5, 7), x_ref = x;
-  Eigen::Matrix<double, 7, 13> H = Eigen::Matrix<double, 7, 13>::Zero();
-  for (int m = 0; m < 7; ++m) H(m, Kf::kMeasuredIndex[m]) = 1;
-  Kf::Covariance Q = Kf::Covariance::Zero();
-  for (int i = 0; i < 13; ++i) Q(i, i) = noise.process[i];
-  Kf::MeasurementCovariance R = Kf::MeasurementCovariance::Zero();
-  for (int m = 0; m < 7; ++m) R(m, m) = noise.measurement[m];
   kf.predict_dense(x, P, 0.1);
   const Kf::Covariance A = Kf::transition(0.1);
   x_ref = A * x_ref;
