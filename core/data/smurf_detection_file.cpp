@@ -120,19 +120,21 @@ void add_radar_summaries(const JsonReader& in, const json& radar, const std::str
   if (detections.empty()) return;
   const json& velocity = in.array(in.member(radar, where, "velocity_r_compensated"),
                                   where + "/velocity_r_compensated", "velocity_r_compensated");
+  // Every per-point array has one entry per radar point.
+  const auto same_points = [&](const json& values, const std::string& field) {
+    if (values.size() != velocity.size())
+      in.fail(
+          where + "/" + field, field,
+          fmt::format("has {} points, velocity_r_compensated {}", values.size(), velocity.size()));
+  };
   const json& rcs = in.array(in.member(radar, where, "RCS"), where + "/RCS", "RCS");
-  if (rcs.size() != velocity.size())
-    in.fail(where + "/RCS", "RCS",
-            fmt::format("has {} points, velocity_r_compensated {}", rcs.size(), velocity.size()));
+  same_points(rcs, "RCS");
   // velocity_r (as measured, relative to the moving radar) is optional.
   const auto relative_it = radar.find("velocity_r");
   const json* relative = relative_it == radar.end()
                              ? nullptr
                              : &in.array(*relative_it, where + "/velocity_r", "velocity_r");
-  if (relative && relative->size() != velocity.size())
-    in.fail(
-        where + "/velocity_r", "velocity_r",
-        fmt::format("has {} points, velocity_r_compensated {}", relative->size(), velocity.size()));
+  if (relative) same_points(*relative, "velocity_r");
   for (std::size_t b = 0; b < detections.size(); ++b) {
     const std::string row_where = where + "/bbox_mask/" + std::to_string(b);
     const json& row = in.array(mask[b], row_where, "bbox_mask");

@@ -6,7 +6,7 @@
 // residual, and a birth velocity along the line of sight.
 //
 // Configuration (a motion model's "doppler" object; absent: no Doppler):
-//   variance     R of the radial velocity, (m/s)² (default 0.25: SMURF's mean over a box's points)
+//   variance     R of the radial velocity, (m/s)² (default 0.25, i.e. σ = 0.5 m/s; not fitted)
 //   min_points   radar points a detection needs for its Doppler to count (default 1)
 //   velocity     "compensated" (default: ego-motion compensated, for tracks whose velocity is
 //                over ground, i.e. with "ego_motion" and poses) or "relative" (as measured, for
@@ -43,7 +43,6 @@ struct DopplerStateLayout {
 
 // `velocity_unit` (m/s per unit of the state's velocity) converts a model's velocity to the
 // radar's m/s: the constant-velocity model's state moves per time unit (1 / time_unit).
-
 class DopplerMeasurement {
  public:
   DopplerMeasurement(const DopplerSettings& settings, const DopplerStateLayout& layout,
@@ -59,8 +58,6 @@ class DopplerMeasurement {
   void init_velocity(Track& track, const Detection& detection) const;
   // None at the sensor's position (no line of sight).
   std::optional<DopplerInnovation> innovation(const Track& track) const;
-
-  const DopplerSettings& settings() const { return s_; }
 
  private:
   struct Linearisation {

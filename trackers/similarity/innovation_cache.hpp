@@ -5,7 +5,6 @@
 // a pair whose detection has a radial velocity adds it to the residual (8 dimensions) through
 // the Schur complement of S, so the 7 x 7 form is still the only matrix work per pair.
 
-#include <cmath>
 #include <optional>
 #include <span>
 #include <vector>
@@ -40,11 +39,11 @@ class InnovationCache {
   double log_det(std::size_t t) const { return entries_[t].log_det; }
   // Whether the pair's residual holds the radial velocity (8 dimensions).
   bool uses_doppler(std::size_t t, std::size_t d) const {
-    return any_doppler_ && doppler_entries_[t] && dopplers_[d].has_value();
+    return doppler_entries_[t] && dopplers_[d].has_value();
   }
   // ln(2π s) of the track's Doppler part (s its conditional variance), or 0 without one.
   double doppler_log_term(std::size_t t) const {
-    return any_doppler_ && doppler_entries_[t] ? doppler_entries_[t]->log_term : 0.0;
+    return doppler_entries_[t] ? doppler_entries_[t]->log_term : 0.0;
   }
   // sqrt of the largest eigenvalue of S's (x, y) block: ||dxy|| <= d * gate_scale.
   double gate_scale(std::size_t t) const { return entries_[t].gate_scale; }
