@@ -1,21 +1,8 @@
 #include "core/data/ground_truth_file.hpp"
 
-#include <fmt/format.h>
-
-#include "core/data/frame_order.hpp"
-#include "core/data/track_id_check.hpp"
-#include "core/io/input_error.hpp"
+#include "core/data/kitti_object_file.hpp"
 
 namespace motbench {
-
-namespace {
-
-[[noreturn]] void fail(const std::string& path, const KittiTrackingRow& r, const char* field,
-                       const std::string& what) {
-  throw InputError(path, std::to_string(r.line), field, what);
-}
-
-}  // namespace
 
 std::optional<ImageBox> known_image_box(const ImageBox& b) {
   if (b.x1 == -1 && b.y1 == -1 && b.x2 == -1 && b.y2 == -1) return std::nullopt;
@@ -26,49 +13,36 @@ ImageBox image_box_or_unknown(const std::optional<ImageBox>& box) {
   return box ? *box : ImageBox{-1, -1, -1, -1};
 }
 
-PerFrame<GroundTruthObject> ground_truth_from_rows(const std::string& path,
-                                                   const std::vector<KittiTrackingRow>& rows,
-                                                   std::size_t num_frames,
-                                                   FileConvention convention) {
-  PerFrame<GroundTruthObject> frames(num_frames);
-  TrackIdCheck ids(path);
-  long previous = -1;
-  for (const KittiTrackingRow& r : rows) {
-    if (auto problem = frame_order_problem(r.frame, previous, num_frames))
-      fail(path, r, "frame", *problem);
-    previous = r.frame;
-    const auto category = parse_type(r.type, convention);
-    if (!category)
-      fail(path, r, "type",
-           fmt::format("unknown class '{}' for the {} convention", r.type,
-                       convention_name(convention)));
-    if (r.track_id < 0 && *category != Category::DontCare)
-      fail(path, r, "id",
-           fmt::format("track id {} is negative on a '{}' object", r.track_id, r.type));
-    ids.add(r, *category);
-    GroundTruthObject o;
-    o.track_id = r.track_id;
-    o.category = *category;
-    o.type = r.type;
-    o.box = box_of(r, convention);
-    o.image_box = known_image_box(r.image_box);
-    o.truncation = r.truncation;
-    o.occlusion = r.occlusion;
-    o.alpha = r.alpha;
-    o.score = r.score.value_or(1.0);
-    frames[static_cast<std::size_t>(r.frame)].push_back(std::move(o));
-  }
-  ids.finish();
-  return frames;
+namespace {
+
+KittiObjectRules ground_truth_rules(std::size_t num_frames, FileConvention convention) {
+  KittiObjectRules rules;
+  rules.convention = convention;
+  rules.num_frames = num_frames;
+  rules.ascending_frames = true;
+  rules.ids_nonnegative = true;
+  return rules;
 }
+
+auto ground_truth_object(FileConvention convention) {
+  return [convention](const KittiTrackingRow& r, Category category) {
+    return kitti_object<GroundTruthObject>(r, category, box_of(r, convention),
+                                           known_image_box(r.image_box));
+  };
+}
+
+}  // namespace
 
 PerFrame<GroundTruthObject> read_ground_truth_file(const std::string& path, std::size_t num_frames,
                                                    FileConvention convention) {
-  KittiTrackingReadOptions options;
-  options.require_sorted_frames = true;
-  options.allow_nonpositive_size = true;  // DontCare regions only
-  return ground_truth_from_rows(path, read_kitti_tracking_file(path, options), num_frames,
-                                convention);
+  return read_kitti_objects<GroundTruthObject>(path, ground_truth_rules(num_frames, convention),
+                                               ground_truth_object(convention));
+}
+
+PerFrame<GroundTruthObject> parse_ground_truth(const std::string& path, std::string_view content,
+                                               std::size_t num_frames, FileConvention convention) {
+  return parse_kitti_objects<GroundTruthObject>(
+      path, content, ground_truth_rules(num_frames, convention), ground_truth_object(convention));
 }
 
 std::vector<KittiTrackingRow> ground_truth_rows(const PerFrame<GroundTruthObject>& frames,

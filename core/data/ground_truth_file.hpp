@@ -11,17 +11,15 @@
 
 namespace motbench {
 
-// Reads `path` for a sequence of `num_frames` frames. Beyond the row checks of
-// read_kitti_tracking_file: frames in order and inside the sequence, a known type for the
-// convention, a track id >= 0 on every object but DontCare, and the one track-id rule of
-// core/data/track_id_check.hpp (at most once per frame and class).
-// An image box of four -1 means "unknown".
+// Reads `path` for a sequence of `num_frames` frames by the rules of
+// core/data/kitti_object_file.hpp, all of them: frames in order and inside the sequence, a
+// known type for the convention, a track id >= 0 on every object but DontCare, the one
+// track-id rule. Boxes in the tracking frame; an image box of four -1 means "unknown".
 PerFrame<GroundTruthObject> read_ground_truth_file(const std::string& path, std::size_t num_frames,
                                                    FileConvention convention);
-PerFrame<GroundTruthObject> ground_truth_from_rows(const std::string& path,
-                                                   const std::vector<KittiTrackingRow>& rows,
-                                                   std::size_t num_frames,
-                                                   FileConvention convention);
+// The same on a file's `content`, named `path` in errors.
+PerFrame<GroundTruthObject> parse_ground_truth(const std::string& path, std::string_view content,
+                                               std::size_t num_frames, FileConvention convention);
 
 // The file rows of the ground truth, frame by frame in stored order; View-of-Delft rows carry
 // the score column.

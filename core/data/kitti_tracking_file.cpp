@@ -102,6 +102,13 @@ void read_each_kitti_tracking_row(const std::string& path, const KittiTrackingRe
   for_each_row(t, options, row);
 }
 
+void parse_each_kitti_tracking_row(const std::string& path, std::string_view content,
+                                   const KittiTrackingReadOptions& options,
+                                   const std::function<void(const KittiTrackingRow&)>& row) {
+  TextTable t(path, content, ' ');
+  for_each_row(t, options, row);
+}
+
 std::vector<KittiTrackingRow> read_kitti_tracking_file(const std::string& path,
                                                        const KittiTrackingReadOptions& options) {
   const std::string content = read_text_file(path);

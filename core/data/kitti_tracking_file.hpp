@@ -63,6 +63,10 @@ std::vector<KittiTrackingRow> parse_kitti_tracking(const std::string& path,
 // hold the whole file, nor its rows, at once.
 void read_each_kitti_tracking_row(const std::string& path, const KittiTrackingReadOptions& options,
                                   const std::function<void(const KittiTrackingRow&)>& row);
+// The same on a file's `content`, named `path` in errors.
+void parse_each_kitti_tracking_row(const std::string& path, std::string_view content,
+                                   const KittiTrackingReadOptions& options,
+                                   const std::function<void(const KittiTrackingRow&)>& row);
 
 // How numbers are written: six decimals as KITTI does, or the shortest text that reads back
 // as the same double (for files such as View-of-Delft's that carry full precision).

@@ -2,10 +2,8 @@
 
 #include <fmt/format.h>
 
-#include "core/data/frame_order.hpp"
 #include "core/data/ground_truth_file.hpp"
-#include "core/data/track_id_check.hpp"
-#include "core/io/input_error.hpp"
+#include "core/data/kitti_object_file.hpp"
 #include "core/io/text_file.hpp"
 
 namespace motbench {
@@ -36,39 +34,25 @@ void write_tracking_results_file(const std::string& path, const PerFrame<Tracked
 
 namespace {
 
-// Every row of a results file, checked, with its category and box in the tracking frame.
-template <class Visit>
-void visit_results_rows(const std::string& path, std::string_view content, std::size_t num_frames,
-                        FileConvention convention, Visit visit) {
-  KittiTrackingReadOptions options;
-  options.require_score = true;
-  options.require_sorted_frames = true;
-  const std::vector<KittiTrackingRow> rows = parse_kitti_tracking(path, content, options);
-  long previous = -1;
-  for (const KittiTrackingRow& r : rows) {
-    const std::string line = std::to_string(r.line);
-    if (auto problem = frame_order_problem(r.frame, previous, num_frames))
-      throw InputError(path, line, "frame", *problem);
-    previous = r.frame;
-    const auto category = parse_type(r.type, convention);
-    if (!category)
-      throw InputError(path, line, "type",
-                       fmt::format("unknown class '{}' for the {} convention", r.type,
-                                   convention_name(convention)));
-    visit(r, *category, box_of(r, convention));
-  }
+// Results files: the score column, frames in order inside the sequence; tracks also follow the
+// track-id rules, detections have no ids to check.
+KittiObjectRules results_rules(std::size_t num_frames, FileConvention convention, bool tracks) {
+  KittiObjectRules rules;
+  rules.convention = convention;
+  rules.num_frames = num_frames;
+  rules.ascending_frames = true;
+  rules.require_score = true;
+  rules.allow_nonpositive_size = false;
+  rules.ids_nonnegative = tracks;
+  rules.check_ids = tracks;
+  return rules;
 }
 
-// The fields a Detection and a TrackedObject share, from one checked row.
 template <class Object>
-Object object_of(const KittiTrackingRow& r, Category category, const Box& box) {
-  Object o;
-  o.category = category;
-  o.box = box;
-  o.score = *r.score;
-  o.image_box = known_image_box(r.image_box);
-  o.alpha = r.alpha;
-  return o;
+auto results_object(FileConvention convention) {
+  return [convention](const KittiTrackingRow& r, Category category) {
+    return kitti_object<Object>(r, category, box_of(r, convention), known_image_box(r.image_box));
+  };
 }
 
 }  // namespace
@@ -77,31 +61,14 @@ PerFrame<Detection> parse_tracking_results_as_detections(const std::string& path
                                                          std::string_view content,
                                                          std::size_t num_frames,
                                                          FileConvention convention) {
-  PerFrame<Detection> frames(num_frames);
-  visit_results_rows(
-      path, content, num_frames, convention,
-      [&](const KittiTrackingRow& r, Category category, const Box& box) {
-        frames[static_cast<std::size_t>(r.frame)].push_back(object_of<Detection>(r, category, box));
-      });
-  return frames;
+  return parse_kitti_objects<Detection>(path, content, results_rules(num_frames, convention, false),
+                                        results_object<Detection>(convention));
 }
 
 PerFrame<TrackedObject> read_tracking_results(const std::string& path, std::size_t num_frames,
                                               FileConvention convention) {
-  PerFrame<TrackedObject> frames(num_frames);
-  TrackIdCheck ids(path);
-  visit_results_rows(path, read_text_file(path), num_frames, convention,
-                     [&](const KittiTrackingRow& r, Category category, const Box& box) {
-                       if (r.track_id < 0)
-                         throw InputError(path, std::to_string(r.line), "id",
-                                          "a track id must be 0 or more");
-                       ids.add(r, category);
-                       TrackedObject o = object_of<TrackedObject>(r, category, box);
-                       o.track_id = r.track_id;
-                       frames[static_cast<std::size_t>(r.frame)].push_back(o);
-                     });
-  ids.finish();
-  return frames;
+  return read_kitti_objects<TrackedObject>(path, results_rules(num_frames, convention, true),
+                                           results_object<TrackedObject>(convention));
 }
 
 PerFrame<Detection> read_tracking_results_as_detections(const std::string& path,

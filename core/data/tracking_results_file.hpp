@@ -26,7 +26,8 @@ void write_tracking_results_file(const std::string& path, const PerFrame<Tracked
 // field: not 18 columns, bad numbers, size <= 0, unknown class, frames out of order or beyond
 // `num_frames`.
 // A tracker's results file read back as tracked objects, with the same checks, and also: a
-// track id below 0 is an error, and ids follow core/data/track_id_check.hpp's rule.
+// track id below 0 is an error (but on DontCare rows), and ids follow the track-id rule
+// (core/data/kitti_object_file.hpp states every rule).
 PerFrame<TrackedObject> read_tracking_results(const std::string& path, std::size_t num_frames,
                                               FileConvention convention);
 

@@ -8,11 +8,8 @@
 #include <cstdint>
 #include <exception>
 #include <filesystem>
-#include <iterator>
-#include <tuple>
 
-#include "core/data/kitti_tracking_file.hpp"
-#include "core/data/track_id_check.hpp"
+#include "core/data/kitti_object_file.hpp"
 #include "core/io/input_error.hpp"
 #include "core/io/text_table.hpp"
 
@@ -22,61 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string line_of(const KittiTrackingRow& r) {
-  return std::to_string(r.line);
-}
-
-Category category_of(const KittiTrackingRow& r, const Protocol& p, const std::string& path) {
-  const std::optional<Category> c = p.category_of_type(r.type);
-  if (!c)
-    throw InputError(path, line_of(r), "type",
-                     fmt::format("unknown class name '{}' for the {} protocol", r.type, p.name));
-  return *c;
-}
-
-void check_frame(const KittiTrackingRow& r, std::optional<std::size_t> num_frames,
-                 const std::string& path) {
-  if (num_frames && static_cast<std::size_t>(r.frame) >= *num_frames)
-    throw InputError(path, line_of(r), "frame",
-                     fmt::format("frame {} is outside the sequence (frames 0 … {} in the seqmap)",
-                                 r.frame, *num_frames - 1));
-}
-
-// Sorts objects into frames. A file's rows of one frame usually come together, so they are
-// gathered in one scratch vector and moved into their frame at its exact size: growing each
-// frame's vector row by row would allocate and move several times per frame.
-template <class T>
-class FrameCollector {
- public:
-  explicit FrameCollector(std::optional<std::size_t> num_frames) {
-    if (num_frames) frames_.resize(*num_frames);
-  }
-  void add(int frame, T object) {
-    if (frame != frame_) flush();
-    frame_ = frame;
-    pending_.push_back(std::move(object));
-  }
-  PerFrame<T> finish() {
-    flush();
-    return std::move(frames_);
-  }
-
- private:
-  void flush() {
-    if (pending_.empty()) return;
-    const auto f = static_cast<std::size_t>(frame_);
-    if (f >= frames_.size()) frames_.resize(f + 1);
-    std::vector<T>& out = frames_[f];
-    if (out.empty()) out.reserve(pending_.size());  // else a frame seen again: let it grow
-    std::move(pending_.begin(), pending_.end(), std::back_inserter(out));
-    pending_.clear();
-  }
-
-  PerFrame<T> frames_;
-  std::vector<T> pending_;
-  int frame_ = -1;
-};
-
 // The box the protocol's evaluation reads for a row: its camera-frame copy when it has one.
 Box evaluated_box(const KittiTrackingRow& r, const Protocol& p) {
   if (p.camera_frame_decimals)
@@ -84,10 +26,22 @@ Box evaluated_box(const KittiTrackingRow& r, const Protocol& p) {
   return box_of(r, p.convention);
 }
 
-KittiTrackingReadOptions read_options() {
-  KittiTrackingReadOptions o;
-  o.allow_nonpositive_size = true;  // DontCare rows carry -1 placeholder sizes
-  return o;
+// The evaluator reads files as TrackEval does: frames in any order, negative ids allowed (they
+// take no part in the id rule); the frame range and the id rule as everywhere.
+KittiObjectRules evaluation_rules(const Protocol& protocol, std::optional<std::size_t> num_frames) {
+  KittiObjectRules rules;
+  rules.convention = protocol.convention;
+  rules.num_frames = num_frames;
+  return rules;
+}
+
+// The raw image box: TrackEval keeps -1 -1 -1 -1 as a box of height 0 (its min-height rule
+// removes such tracker rows).
+template <class Object>
+auto evaluated_object(const Protocol& protocol) {
+  return [&protocol](const KittiTrackingRow& r, Category category) {
+    return kitti_object<Object>(r, category, evaluated_box(r, protocol), r.image_box);
+  };
 }
 
 }  // namespace
@@ -98,59 +52,17 @@ std::vector<SeqmapEntry> read_seqmap(const std::string& path) {
   return out;
 }
 
-namespace {
-
-// The checks both sides share (frame range, class name, the track-id rule), then
-// make(row, category) builds the side's object.
-template <class Object, class Make>
-PerFrame<Object> read_objects(const std::string& path, const Protocol& protocol,
-                              std::optional<std::size_t> num_frames, Make make) {
-  FrameCollector<Object> frames(num_frames);
-  TrackIdCheck duplicates(path);
-  read_each_kitti_tracking_row(path, read_options(), [&](const KittiTrackingRow& r) {
-    check_frame(r, num_frames, path);
-    const Category category = category_of(r, protocol, path);
-    duplicates.add(r, category);
-    frames.add(r.frame, make(r, category));
-  });
-  duplicates.finish();
-  return frames.finish();
-}
-
-}  // namespace
-
 PerFrame<GroundTruthObject> read_ground_truth_file(const std::string& path,
                                                    const Protocol& protocol,
                                                    std::optional<std::size_t> num_frames) {
-  return read_objects<GroundTruthObject>(path, protocol, num_frames,
-                                         [&](const KittiTrackingRow& r, Category category) {
-                                           GroundTruthObject g;
-                                           g.track_id = r.track_id;
-                                           g.category = category;
-                                           g.type = r.type;
-                                           g.box = evaluated_box(r, protocol);
-                                           g.image_box = r.image_box;
-                                           g.truncation = r.truncation;
-                                           g.occlusion = r.occlusion;
-                                           g.alpha = r.alpha;
-                                           g.score = r.score.value_or(1.0);
-                                           return g;
-                                         });
+  return read_kitti_objects<GroundTruthObject>(path, evaluation_rules(protocol, num_frames),
+                                               evaluated_object<GroundTruthObject>(protocol));
 }
 
 PerFrame<TrackedObject> read_tracker_file(const std::string& path, const Protocol& protocol,
                                           std::optional<std::size_t> num_frames) {
-  return read_objects<TrackedObject>(path, protocol, num_frames,
-                                     [&](const KittiTrackingRow& r, Category category) {
-                                       TrackedObject o;
-                                       o.track_id = r.track_id;
-                                       o.category = category;
-                                       o.box = evaluated_box(r, protocol);
-                                       o.score = r.score.value_or(1.0);
-                                       o.image_box = r.image_box;
-                                       o.alpha = r.alpha;
-                                       return o;
-                                     });
+  return read_kitti_objects<TrackedObject>(path, evaluation_rules(protocol, num_frames),
+                                           evaluated_object<TrackedObject>(protocol));
 }
 
 namespace {

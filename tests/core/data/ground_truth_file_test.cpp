@@ -65,7 +65,7 @@ RoundTrip round_trip_all(const std::string& dir, FileConvention convention, Numb
     const std::string written = format_ground_truth(gt, convention, format);
     const auto again = parse_kitti_tracking(path, written, options);
     expect_same_rows(original, again, tol, path);
-    const auto gt_again = ground_truth_from_rows(path, again, e.num_frames, convention);
+    const auto gt_again = parse_ground_truth(path, written, e.num_frames, convention);
     EXPECT_EQ(format_ground_truth(gt_again, convention, format), written) << path;
     ++n.files;
     n.rows += original.size();
@@ -138,11 +138,7 @@ const std::string kRow = "0 3 Car 0 0 -1.5 10 20 30 40 1.5 1.6 4.0 1.0 1.5 10.0 
 
 TEST(GroundTruthFile, BadInputNamesLineAndField) {
   const auto parse = [](const std::string& content, std::size_t frames = 10) {
-    KittiTrackingReadOptions o;
-    o.require_sorted_frames = true;
-    o.allow_nonpositive_size = true;
-    return ground_truth_from_rows("gt.txt", parse_kitti_tracking("gt.txt", content, o), frames,
-                                  FileConvention::KittiCamera);
+    return parse_ground_truth("gt.txt", content, frames, FileConvention::KittiCamera);
   };
   EXPECT_EQ(parse(kRow + "\n")[0].size(), 1u);
   test::expect_input_error([&] { parse("0 3 Car 0 0 -1.5 10 20 30 40 1.5 1.6 4.0\n"); }, "1", "x",

@@ -1,0 +1,72 @@
+#include "core/data/kitti_object_file.hpp"
+
+#include <fmt/format.h>
+
+#include "core/data/frame_order.hpp"
+#include "core/data/track_id_check.hpp"
+#include "core/io/input_error.hpp"
+
+namespace motbench {
+
+namespace {
+
+KittiTrackingReadOptions row_options(const KittiObjectRules& rules) {
+  KittiTrackingReadOptions o;
+  o.require_score = rules.require_score;
+  o.require_sorted_frames = rules.ascending_frames;
+  o.allow_nonpositive_size = rules.allow_nonpositive_size;
+  return o;
+}
+
+// The rules' checks on rows the row reader has checked already, in file order.
+class ObjectChecks {
+ public:
+  ObjectChecks(const std::string& path, const KittiObjectRules& rules,
+               const KittiObjectVisitor& row)
+      : path_(path), rules_(rules), row_(row), ids_(path) {}
+
+  void operator()(const KittiTrackingRow& r) {
+    if (rules_.num_frames && static_cast<std::size_t>(r.frame) >= *rules_.num_frames)
+      fail(r, "frame", *frame_order_problem(r.frame, -1, *rules_.num_frames));
+    const std::optional<Category> category = parse_type(r.type, rules_.convention);
+    if (!category)
+      fail(r, "type",
+           fmt::format("unknown class '{}' for the {} convention", r.type,
+                       convention_name(rules_.convention)));
+    if (rules_.ids_nonnegative && r.track_id < 0 && *category != Category::DontCare)
+      fail(r, "id", fmt::format("track id {} is negative on a '{}' object", r.track_id, r.type));
+    if (rules_.check_ids) ids_.add(r, *category);
+    row_(r, *category);
+  }
+  void finish() {
+    if (rules_.check_ids) ids_.finish();
+  }
+
+ private:
+  [[noreturn]] void fail(const KittiTrackingRow& r, const char* field, const std::string& what) {
+    throw InputError(path_, std::to_string(r.line), field, what);
+  }
+
+  const std::string& path_;
+  const KittiObjectRules& rules_;
+  const KittiObjectVisitor& row_;
+  TrackIdCheck ids_;
+};
+
+}  // namespace
+
+void for_each_kitti_object(const std::string& path, const KittiObjectRules& rules,
+                           const KittiObjectVisitor& row) {
+  ObjectChecks checks(path, rules, row);
+  read_each_kitti_tracking_row(path, row_options(rules), std::ref(checks));
+  checks.finish();
+}
+
+void for_each_kitti_object(const std::string& path, std::string_view content,
+                           const KittiObjectRules& rules, const KittiObjectVisitor& row) {
+  ObjectChecks checks(path, rules, row);
+  parse_each_kitti_tracking_row(path, content, row_options(rules), std::ref(checks));
+  checks.finish();
+}
+
+}  // namespace motbench
