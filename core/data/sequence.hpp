@@ -23,6 +23,9 @@ struct RadarSummary {
   double mean_rcs = 0;
   // As the radar measured it, relative to the moving sensor, m/s (when the source has it).
   std::optional<double> mean_relative_radial_velocity = std::nullopt;
+  // The sample covariance (xx, xy, yy) of the points' (x, y) in the tracking frame, m^2, when
+  // the source has point positions and the box holds two points or more.
+  std::optional<std::array<double, 3>> point_covariance_xy = std::nullopt;
 };
 
 struct GroundTruthObject {

@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <vector>
 
 #include "core/io/input_error.hpp"
 #include "core/io/json_document.hpp"
@@ -106,6 +108,22 @@ std::vector<Detection> frame_detections(const JsonReader& in, const json& boxes,
   return out;
 }
 
+// The sample covariance (xx, xy, yy) of two points or more.
+std::array<double, 3> sample_covariance(const std::vector<std::array<double, 2>>& xy) {
+  double mx = 0, my = 0;
+  for (const auto& p : xy) mx += p[0], my += p[1];
+  const double n = static_cast<double>(xy.size());
+  mx /= n, my /= n;
+  std::array<double, 3> c{0, 0, 0};
+  for (const auto& p : xy) {
+    c[0] += (p[0] - mx) * (p[0] - mx);
+    c[1] += (p[0] - mx) * (p[1] - my);
+    c[2] += (p[1] - my) * (p[1] - my);
+  }
+  for (double& v : c) v /= n - 1;
+  return c;
+}
+
 // Fills each detection's radar summary from the frame's `bbox_mask`, one row per detection.
 void add_radar_summaries(const JsonReader& in, const json& radar, const std::string& frame,
                          std::vector<Detection>& detections) {
@@ -135,6 +153,19 @@ void add_radar_summaries(const JsonReader& in, const json& radar, const std::str
                              ? nullptr
                              : &in.array(*relative_it, where + "/velocity_r", "velocity_r");
   if (relative) same_points(*relative, "velocity_r");
+  // Point positions [x, y, z] (radar frame = tracking frame) are optional too.
+  const auto position_it = radar.find("position");
+  const json* positions = position_it == radar.end()
+                              ? nullptr
+                              : &in.array(*position_it, where + "/position", "position");
+  if (positions) same_points(*positions, "position");
+  const auto point_xy = [&](std::size_t p) {
+    const std::string pw = where + "/position/" + std::to_string(p);
+    const json& xyz = in.array((*positions)[p], pw, "position");
+    if (xyz.size() != 3) in.fail(pw, "position", fmt::format("has {} entries, not 3", xyz.size()));
+    return std::array<double, 2>{in.number(xyz[0], pw + "/0", "position"),
+                                 in.number(xyz[1], pw + "/1", "position")};
+  };
   for (std::size_t b = 0; b < detections.size(); ++b) {
     const std::string row_where = where + "/bbox_mask/" + std::to_string(b);
     const json& row = in.array(mask[b], row_where, "bbox_mask");
@@ -143,6 +174,7 @@ void add_radar_summaries(const JsonReader& in, const json& radar, const std::str
               fmt::format("has {} entries for {} radar points", row.size(), velocity.size()));
     RadarSummary s;
     double sum_v = 0, sum_rcs = 0, sum_relative = 0;
+    std::vector<std::array<double, 2>> xy;
     for (std::size_t p = 0; p < row.size(); ++p) {
       if (!row[p].is_boolean())
         in.fail(row_where + "/" + std::to_string(p), "bbox_mask", "is not true or false");
@@ -154,7 +186,9 @@ void add_radar_summaries(const JsonReader& in, const json& radar, const std::str
       if (relative)
         sum_relative +=
             in.number((*relative)[p], where + "/velocity_r/" + std::to_string(p), "velocity_r");
+      if (positions) xy.push_back(point_xy(p));
     }
+    if (xy.size() >= 2) s.point_covariance_xy = sample_covariance(xy);
     if (s.num_points > 0) {
       s.mean_radial_velocity = sum_v / s.num_points;
       s.mean_rcs = sum_rcs / s.num_points;

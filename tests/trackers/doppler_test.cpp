@@ -270,20 +270,15 @@ TEST(DopplerTracking, DetectionsWithoutPointsChangeNothing) {
 }
 
 TEST(DopplerTracking, BadSettingsNameTheirJsonPath) {
-  const std::vector<std::pair<json, std::string>> cases = {
-      {{{"variance", -1}}, "/classes/car/prediction/doppler/variance"},
-      {{{"min_points", 0}}, "/classes/car/prediction/doppler/min_points"},
-      {{{"velocity", "radial"}}, "/classes/car/prediction/doppler/velocity"},
-      {{{"sigma", 1}}, "/classes/car/prediction/doppler/sigma"},
+  const auto doppler = [](const json& settings) {
+    return json{{"pipeline", {{"prediction", {{"doppler", settings}}}}}};
   };
-  for (const auto& [settings, path] : cases) {
-    try {
-      tracker_with("ab3dmot-mh", {{"pipeline", {{"prediction", {{"doppler", settings}}}}}});
-      ADD_FAILURE() << "accepted " << settings.dump();
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-    }
-  }
+  test::expect_rejected(
+      "ab3dmot-mh",
+      {{doppler({{"variance", -1}}), "/classes/car/prediction/doppler/variance"},
+       {doppler({{"min_points", 0}}), "/classes/car/prediction/doppler/min_points"},
+       {doppler({{"velocity", "radial"}}), "/classes/car/prediction/doppler/velocity"},
+       {doppler({{"sigma", 1}}), "/classes/car/prediction/doppler/sigma"}});
 }
 
 }  // namespace

@@ -7,8 +7,10 @@
 #include <utility>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/io/input_error.hpp"
 #include "trackers/tracker_factory.hpp"
 
 namespace motbench::test {
@@ -19,6 +21,19 @@ inline MultiClassTracker tracker_with(const std::string& preset, const nlohmann:
   auto layers = tracker_config_layers(preset, params);
   layers.push_back({"test", overrides});
   return build_tracker(TrackerConfig(std::move(layers)));
+}
+
+// Each override layer must be refused with an InputError naming its JSON path.
+inline void expect_rejected(const std::string& preset,
+                            const std::vector<std::pair<nlohmann::json, std::string>>& cases) {
+  for (const auto& [overrides, path] : cases) {
+    try {
+      tracker_with(preset, overrides);
+      ADD_FAILURE() << "accepted " << overrides.dump();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
 }
 
 class SceneStepper {

@@ -107,6 +107,12 @@ Innovation ConstantAccelerationMotion::innovation(const Track& track) const {
   return inn;
 }
 
+MeasurementVector ConstantAccelerationMotion::measurement_variance() const {
+  MeasurementVector r;
+  for (int i = 0; i < 7; ++i) r(i) = filter_.noise().measurement[kInterfaceFromFilter[i]];
+  return r;
+}
+
 MeasurementVector ConstantAccelerationMotion::measurement(const Detection& detection) const {
   const Box& b = detection.box;
   MeasurementVector m;

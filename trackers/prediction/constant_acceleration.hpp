@@ -53,6 +53,7 @@ class ConstantAccelerationMotion : public MotionModel {
   // In the interface's order [x y z yaw l w h].
   Innovation innovation(const Track& track) const override;
   MeasurementVector measurement(const Detection& detection) const override;
+  MeasurementVector measurement_variance() const override;
   std::optional<double> doppler(const Detection& detection) const override;
 
   const ConstantAccelerationKf& filter() const { return filter_; }

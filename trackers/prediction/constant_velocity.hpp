@@ -49,6 +49,9 @@ class ConstantVelocityMotion : public MotionModel {
   bool has_innovation() const override { return true; }
   Innovation innovation(const Track& track) const override;
   MeasurementVector measurement(const Detection& detection) const override;
+  MeasurementVector measurement_variance() const override {
+    return Eigen::Map<const MeasurementVector>(filter_.noise().measurement.data());
+  }
   std::optional<double> doppler(const Detection& detection) const override;
 
   const ConstantVelocityKf& filter() const { return filter_; }

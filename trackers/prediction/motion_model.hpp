@@ -52,6 +52,8 @@ class MotionModel {
   virtual bool has_innovation() const { return false; }
   virtual Innovation innovation(const Track& track) const;
   virtual MeasurementVector measurement(const Detection& detection) const;
+  // The diagonal of the measurement covariance R in innovation() (zero without a filter).
+  virtual MeasurementVector measurement_variance() const { return MeasurementVector::Zero(); }
   // The detection's radial velocity as the model measures it (none without Doppler).
   virtual std::optional<double> doppler(const Detection& detection) const {
     (void)detection;

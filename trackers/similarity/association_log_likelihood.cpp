@@ -25,7 +25,7 @@ double DetectionProbability::operator()(double score) const {
 void AssociationLogLikelihood::prepare(std::span<const Track* const> tracks,
                                        std::span<const Detection> detections,
                                        const MotionModel& motion) {
-  cache_.prepare(tracks, detections, motion);
+  cache_.prepare(tracks, detections, motion, noise_ ? &*noise_ : nullptr);
   gates_.resize(tracks.size());
   for (std::size_t t = 0; t < tracks.size(); ++t) {
     // A pair with Doppler adds ln(2π s) to the cost: the gate allows for it when it is negative.
@@ -71,7 +71,8 @@ std::unique_ptr<Similarity> make_association_log_likelihood(const ConfigNode& no
     node.fail("type",
               "association_log_likelihood needs a Kalman motion model (innovation covariance)");
   const double threshold = node.number("threshold", 40.0);
-  return std::make_unique<AssociationLogLikelihood>(threshold, detection_probability_of(node));
+  return std::make_unique<AssociationLogLikelihood>(threshold, detection_probability_of(node),
+                                                    detection_noise_of(node));
 }
 
 }  // namespace motbench

@@ -12,8 +12,11 @@
 //                          {"from_score": "identity" | "logistic", "scale": a, "offset": b,
 //                           "min": m}: P_D = clamp(score) or 1 / (1 + exp(-(a score + b))),
 //                          never below m (default 1e-3).
+//   detection_noise        optional: a covariance per detection
+//                          (trackers/similarity/detection_noise.hpp)
 
 #include <memory>
+#include <optional>
 
 #include "trackers/config/config_node.hpp"
 #include "trackers/similarity/innovation_cache.hpp"
@@ -32,8 +35,9 @@ struct DetectionProbability {
 
 class AssociationLogLikelihood : public Similarity {
  public:
-  AssociationLogLikelihood(double threshold, DetectionProbability pd)
-      : threshold_(threshold), pd_(pd) {}
+  AssociationLogLikelihood(double threshold, DetectionProbability pd,
+                           std::optional<DetectionNoise> noise = std::nullopt)
+      : threshold_(threshold), pd_(pd), noise_(noise) {}
 
   void prepare(std::span<const Track* const> tracks, std::span<const Detection> detections,
                const MotionModel& motion) override;
@@ -45,6 +49,7 @@ class AssociationLogLikelihood : public Similarity {
  private:
   double threshold_;
   DetectionProbability pd_;
+  std::optional<DetectionNoise> noise_;
   InnovationCache cache_;
   std::vector<double> gates_, log_pd_;
 };

@@ -15,37 +15,87 @@ double fold_half_turn(double a) {
   return a;
 }
 
+namespace {
+
+double largest_xy_eigenvalue(const MeasurementCovariance& m) {
+  const double a = m(0, 0), b = m(0, 1), c = m(1, 1);
+  return (a + c) / 2 + std::sqrt((a - c) * (a - c) / 4 + b * b);
+}
+
+}  // namespace
+
+void InnovationCache::fill_entry(const MeasurementCovariance& S,
+                                 const std::optional<DopplerInnovation>& doppler, Entry& e,
+                                 std::optional<DopplerEntry>& de) {
+  const Eigen::LLT<MeasurementCovariance> llt(S);
+  e.s_inverse = llt.solve(MeasurementCovariance::Identity());
+  e.log_det = 2 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
+  e.gate_scale = std::sqrt(largest_xy_eigenvalue(S));
+  de.reset();
+  if (doppler) {
+    DopplerEntry& d = de.emplace(DopplerEntry{});
+    d.predicted = doppler->predicted;
+    d.cross = doppler->cross;
+    d.variance = doppler->variance;
+    d.s_inverse_cross = e.s_inverse * doppler->cross;
+    // A Schur complement of a covariance with R > 0 added: positive but for rounding.
+    d.conditional_variance =
+        std::max(doppler->variance - doppler->cross.dot(d.s_inverse_cross), 1e-12);
+    d.log_term = std::log(2 * std::numbers::pi * d.conditional_variance);
+    any_doppler_ = true;
+  }
+}
+
 void InnovationCache::prepare(std::span<const Track* const> tracks,
-                              std::span<const Detection> detections, const MotionModel& motion) {
+                              std::span<const Detection> detections, const MotionModel& motion,
+                              const DetectionNoise* noise) {
   entries_.resize(tracks.size());
   doppler_entries_.assign(tracks.size(), std::nullopt);
   any_doppler_ = false;
-  for (std::size_t t = 0; t < tracks.size(); ++t) {
-    const Innovation inn = motion.innovation(*tracks[t]);
-    Entry& e = entries_[t];
-    e.predicted = inn.predicted;
-    const Eigen::LLT<MeasurementCovariance> llt(inn.S);
-    e.s_inverse = llt.solve(MeasurementCovariance::Identity());
-    e.log_det = 2 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
-    const double a = inn.S(0, 0), b = inn.S(0, 1), c = inn.S(1, 1);
-    const double lambda_max = (a + c) / 2 + std::sqrt((a - c) * (a - c) / 4 + b * b);
-    e.gate_scale = std::sqrt(lambda_max);
-    if (inn.doppler) {
-      DopplerEntry& de = doppler_entries_[t].emplace(DopplerEntry{});
-      de.predicted = inn.doppler->predicted;
-      de.s_inverse_cross = e.s_inverse * inn.doppler->cross;
-      // A Schur complement of a covariance with R > 0 added: positive but for rounding.
-      de.conditional_variance =
-          std::max(inn.doppler->variance - inn.doppler->cross.dot(de.s_inverse_cross), 1e-12);
-      de.log_term = std::log(2 * std::numbers::pi * de.conditional_variance);
-      any_doppler_ = true;
-    }
-  }
+  per_detection_ = noise != nullptr;
   measurements_.resize(detections.size());
   dopplers_.resize(detections.size());
   for (std::size_t d = 0; d < detections.size(); ++d) {
     measurements_[d] = motion.measurement(detections[d]);
     dopplers_[d] = motion.doppler(detections[d]);
+  }
+  if (noise) {
+    prepare_per_detection(tracks, detections, motion, *noise);
+  } else {
+    for (std::size_t t = 0; t < tracks.size(); ++t) {
+      const Innovation inn = motion.innovation(*tracks[t]);
+      entries_[t].predicted = inn.predicted;
+      fill_entry(inn.S, inn.doppler, entries_[t], doppler_entries_[t]);
+    }
+  }
+  general_ = any_doppler_ || per_detection_;
+}
+
+void InnovationCache::prepare_per_detection(std::span<const Track* const> tracks,
+                                            std::span<const Detection> detections,
+                                            const MotionModel& motion,
+                                            const DetectionNoise& noise) {
+  const MeasurementVector r = motion.measurement_variance();
+  extra_noise_.resize(detections.size());
+  // R_d - R >= (s_min - 1) R, and its (x, y) block's largest eigenvalue is at most `widest`:
+  // the bounds that keep the per-track gates valid for every pair.
+  double s_min = noise.max_scale, widest = 0;
+  for (std::size_t d = 0; d < detections.size(); ++d) {
+    extra_noise_[d] = noise.extra(detections[d], r);
+    s_min = std::min(s_min, noise.scale(detections[d]));
+    widest = std::max(widest, largest_xy_eigenvalue(extra_noise_[d]));
+  }
+  track_covariances_.resize(tracks.size());
+  for (std::size_t t = 0; t < tracks.size(); ++t) {
+    const Innovation inn = motion.innovation(*tracks[t]);
+    track_covariances_[t] = inn.S;
+    Entry& e = entries_[t];
+    e.predicted = inn.predicted;
+    // ln |S| and ln(2π s) of the smallest S any detection can give: lower bounds.
+    MeasurementCovariance lowest = inn.S;
+    lowest.diagonal() += (s_min - 1) * r;
+    fill_entry(lowest, inn.doppler, e, doppler_entries_[t]);
+    e.gate_scale = std::sqrt(largest_xy_eigenvalue(inn.S) + widest);
   }
 }
 
@@ -58,6 +108,7 @@ double InnovationCache::box_squared_distance(std::size_t t, std::size_t d) const
 
 double InnovationCache::joint_squared_distance(std::size_t t, std::size_t d,
                                                double* log_det) const {
+  if (per_detection_) return pair_squared_distance(t, d, log_det);
   // The box part through box_squared_distance: one copy of its quadratic form, which the
   // compiler then inlines in the hot path.
   const double d2 = box_squared_distance(t, d);
@@ -70,6 +121,25 @@ double InnovationCache::joint_squared_distance(std::size_t t, std::size_t d,
   const double r = *dopplers_[d] - de->predicted - de->s_inverse_cross.dot(y);
   if (log_det) *log_det += de->log_term;
   return d2 + r * r / de->conditional_variance;
+}
+
+}  // namespace motbench
+
+namespace motbench {
+
+double InnovationCache::pair_squared_distance(std::size_t t, std::size_t d, double* log_det) const {
+  MeasurementVector y = measurements_[d] - entries_[t].predicted;
+  y(3) = fold_half_turn(y(3));
+  const Eigen::LLT<MeasurementCovariance> llt(track_covariances_[t] + extra_noise_[d]);
+  double d2 = y.dot(llt.solve(y));
+  if (log_det) *log_det = 2 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
+  const std::optional<DopplerEntry>& de = doppler_entries_[t];
+  if (!de || !dopplers_[d]) return d2;
+  const MeasurementVector s_inverse_cross = llt.solve(de->cross);
+  const double s = std::max(de->variance - de->cross.dot(s_inverse_cross), 1e-12);
+  const double residual = *dopplers_[d] - de->predicted - s_inverse_cross.dot(y);
+  if (log_det) *log_det += std::log(2 * std::numbers::pi * s);
+  return d2 + residual * residual / s;
 }
 
 }  // namespace motbench

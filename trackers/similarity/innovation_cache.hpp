@@ -3,7 +3,10 @@
 // log-determinant of its innovation covariance S = H P H^T + R and a BEV gate scale, so that
 // Mahalanobis-type costs cost one 7 x 7 quadratic form per pair. With a Doppler-measuring model,
 // a pair whose detection has a radial velocity adds it to the residual (8 dimensions) through
-// the Schur complement of S, so the 7 x 7 form is still the only matrix work per pair.
+// the Schur complement of S, so the 7 x 7 form is still the only matrix work per pair. With a
+// per-detection covariance (trackers/similarity/detection_noise.hpp) each pair has its own
+// S = H P H^T + R_d: a 7 x 7 Cholesky factorisation per pair, and the per-track gate values
+// become bounds over the frame's detections.
 
 #include <optional>
 #include <span>
@@ -13,45 +16,51 @@
 
 #include "core/data/sequence.hpp"
 #include "trackers/prediction/motion_model.hpp"
+#include "trackers/similarity/detection_noise.hpp"
 #include "trackers/track.hpp"
 
 namespace motbench {
 
 class InnovationCache {
  public:
+  // With `noise`, each detection's R_d replaces the model's R.
   void prepare(std::span<const Track* const> tracks, std::span<const Detection> detections,
-               const MotionModel& motion);
+               const MotionModel& motion, const DetectionNoise* noise = nullptr);
 
   // d^2 = y^T S^-1 y with y = z - H x, its heading entry folded into [-pi/2, pi/2]; with
   // Doppler, + (e - c^T S^-1 y)^2 / s with e the radial-velocity residual, c the cross
   // covariance and s = variance - c^T S^-1 c (the joint 8-dimensional form).
   double squared_distance(std::size_t t, std::size_t d) const {
-    return any_doppler_ ? joint_squared_distance(t, d, nullptr) : box_squared_distance(t, d);
+    return general_ ? joint_squared_distance(t, d, nullptr) : box_squared_distance(t, d);
   }
   // The same, and the log-determinant of the pair's residual covariance: ln |S| (7 dimensions)
   // or, with Doppler, ln |S| + ln(2π s) (8 dimensions, the 8th 2π factor included).
   double squared_distance(std::size_t t, std::size_t d, double& log_det) const {
-    if (any_doppler_) return joint_squared_distance(t, d, &log_det);
+    if (general_) return joint_squared_distance(t, d, &log_det);
     log_det = entries_[t].log_det;
     return box_squared_distance(t, d);
   }
-  // ln |S|, 7 dimensions.
+  // ln |S|, 7 dimensions (with per-detection R: a lower bound over the frame's detections).
   double log_det(std::size_t t) const { return entries_[t].log_det; }
   // Whether the pair's residual holds the radial velocity (8 dimensions).
   bool uses_doppler(std::size_t t, std::size_t d) const {
     return doppler_entries_[t] && dopplers_[d].has_value();
   }
-  // ln(2π s) of the track's Doppler part (s its conditional variance), or 0 without one.
+  // ln(2π s) of the track's Doppler part (s its conditional variance), or 0 without one (with
+  // per-detection R: a lower bound).
   double doppler_log_term(std::size_t t) const {
     return doppler_entries_[t] ? doppler_entries_[t]->log_term : 0.0;
   }
-  // sqrt of the largest eigenvalue of S's (x, y) block: ||dxy|| <= d * gate_scale.
+  // sqrt of the largest eigenvalue of S's (x, y) block: ||dxy|| <= d * gate_scale (with
+  // per-detection R: of every pair's S).
   double gate_scale(std::size_t t) const { return entries_[t].gate_scale; }
   const MeasurementVector& measurement(std::size_t d) const { return measurements_[d]; }
 
  private:
   struct DopplerEntry {
     double predicted = 0;
+    MeasurementVector cross = MeasurementVector::Zero();  // c, for a per-pair S
+    double variance = 1;
     MeasurementVector s_inverse_cross = MeasurementVector::Zero();  // S^-1 c
     double conditional_variance = 1;                                // s = variance - c^T S^-1 c
     double log_term = 0;                                            // ln(2π s)
@@ -62,9 +71,16 @@ class InnovationCache {
     double log_det = 0;
     double gate_scale = 0;
   };
+  void fill_entry(const MeasurementCovariance& S, const std::optional<DopplerInnovation>& doppler,
+                  Entry& e, std::optional<DopplerEntry>& de);
   // y^T S^-1 y alone: the whole cost when no track measures Doppler (the hot path).
   double box_squared_distance(std::size_t t, std::size_t d) const;
   double joint_squared_distance(std::size_t t, std::size_t d, double* log_det) const;
+  // The joint form with the pair's own S = H P H^T + R_d.
+  double pair_squared_distance(std::size_t t, std::size_t d, double* log_det) const;
+  void prepare_per_detection(std::span<const Track* const> tracks,
+                             std::span<const Detection> detections, const MotionModel& motion,
+                             const DetectionNoise& noise);
 
   std::vector<Entry> entries_;
   // Per track, apart from entries_ so that the box-only path reads what it always read.
@@ -72,6 +88,10 @@ class InnovationCache {
   std::vector<MeasurementVector> measurements_;
   std::vector<std::optional<double>> dopplers_;
   bool any_doppler_ = false;  // some track of this association has a Doppler part
+  // Per-detection R: per track H P H^T + R, per detection R_d - R.
+  std::vector<MeasurementCovariance> track_covariances_, extra_noise_;
+  bool per_detection_ = false;
+  bool general_ = false;  // any_doppler_ or per_detection_: not the box-only hot path
 };
 
 // Folds an angle difference into [-pi/2, pi/2] (a heading and its reverse are one box).

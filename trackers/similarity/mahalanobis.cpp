@@ -9,7 +9,7 @@ std::unique_ptr<Similarity> make_mahalanobis_similarity(const ConfigNode& node,
   if (!motion.has_innovation())
     node.fail("type", "mahalanobis needs a Kalman motion model (innovation covariance)");
   const double threshold = node.number("threshold", 11.0, 0.0, std::numeric_limits<double>::max());
-  return std::make_unique<MahalanobisSimilarity>(threshold);
+  return std::make_unique<MahalanobisSimilarity>(threshold, detection_noise_of(node));
 }
 
 }  // namespace motbench

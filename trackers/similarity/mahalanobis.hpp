@@ -5,10 +5,12 @@
 // quadratic form alone is at least ||dxy||^2 / lambda_max(S_xy), so ||dxy|| <= threshold
 // * sqrt(lambda_max(S_xy)). Needs a motion model with an innovation covariance.
 //
-// Configuration (type "mahalanobis"): threshold (default 11).
+// Configuration (type "mahalanobis"): threshold (default 11); detection_noise (optional, a
+// covariance per detection: trackers/similarity/detection_noise.hpp).
 
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "trackers/config/config_node.hpp"
 #include "trackers/similarity/innovation_cache.hpp"
@@ -18,11 +20,13 @@ namespace motbench {
 
 class MahalanobisSimilarity : public Similarity {
  public:
-  explicit MahalanobisSimilarity(double threshold) : threshold_(threshold) {}
+  explicit MahalanobisSimilarity(double threshold,
+                                 std::optional<DetectionNoise> noise = std::nullopt)
+      : threshold_(threshold), noise_(noise) {}
 
   void prepare(std::span<const Track* const> tracks, std::span<const Detection> detections,
                const MotionModel& motion) override {
-    cache_.prepare(tracks, detections, motion);
+    cache_.prepare(tracks, detections, motion, noise_ ? &*noise_ : nullptr);
   }
   double cost(std::size_t t, std::size_t d) const override {
     return std::sqrt(cache_.squared_distance(t, d));
@@ -33,6 +37,7 @@ class MahalanobisSimilarity : public Similarity {
 
  private:
   double threshold_;
+  std::optional<DetectionNoise> noise_;
   InnovationCache cache_;
 };
 

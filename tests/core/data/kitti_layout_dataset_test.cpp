@@ -137,7 +137,15 @@ TEST(KittiLayoutDataset, SmurfDetectionsAndRadarSummariesByHand) {
   ASSERT_TRUE(ped.radar->mean_relative_radial_velocity.has_value());
   EXPECT_NEAR(*ped.radar->mean_relative_radial_velocity, -1.0698912824903215, 1e-12);
   EXPECT_NEAR(*f0[6].radar->mean_relative_radial_velocity, -0.7869540214538574, 1e-12);
+  // The points' (x, y) sample covariance (python, by hand; their mean (3.326, -2.566) lies
+  // inside the box: positions are in the radar frame, the tracking frame).
+  ASSERT_TRUE(ped.radar->point_covariance_xy.has_value());
+  EXPECT_NEAR((*ped.radar->point_covariance_xy)[0], 0.02194176968914906, 1e-12);
+  EXPECT_NEAR((*ped.radar->point_covariance_xy)[1], -0.001157771167155055, 1e-12);
+  EXPECT_NEAR((*ped.radar->point_covariance_xy)[2], 0.0021855883792990683, 1e-12);
+  EXPECT_NEAR((*f0[6].radar->point_covariance_xy)[2], 0.11580399897313783, 1e-12);
   EXPECT_EQ(f0[0].radar->num_points, 0);  // the first car has no radar point inside
+  EXPECT_FALSE(f0[0].radar->point_covariance_xy.has_value());
   EXPECT_FALSE(f0[0].radar->mean_relative_radial_velocity.has_value());
   EXPECT_DOUBLE_EQ(f0[0].score, 0.2786);
   // time_stamp_info: microseconds, 0.1 s apart.
