@@ -11,6 +11,8 @@
 #include "cli/option_lists.hpp"
 #include "cli/terminal.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
+#include "core/io/text_file.hpp"
+#include "results/ego_motion_board.hpp"
 #include "results/leaderboard_gain.hpp"
 #include "results/leaderboard_run.hpp"
 #include "trackers/config/preset_catalog.hpp"
@@ -27,7 +29,32 @@ struct LeaderboardOptions {
   std::string data;
   std::vector<std::string> tuned, results;
   int threads = 0;
+  bool ego_motion_board = false;
+  double ego_translation_noise = 0.05, ego_yaw_noise = 0.002;
 };
+
+// The seed paper's Table 3 on the synthetic benchmark: OUT/ego_motion.md and .json, printed.
+void write_ego_motion_board(const LeaderboardOptions& o, const LeaderboardPlan& plan,
+                            RunControl control) {
+  EgoMotionBoardOptions board;
+  board.split = o.split;
+  board.translation_noise = o.ego_translation_noise;
+  board.yaw_noise = o.ego_yaw_noise;
+  board.presets.clear();
+  for (const std::string& p : plan.presets)
+    if (preset_json(p)) board.presets.push_back(p);  // catalogue presets: they have parameter sets
+  if (board.presets.empty()) throw UsageError("--ego-motion-board: no catalogue preset to run");
+  Progress bar("ego-motion board");
+  control.progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); };
+  const std::optional<Table> t = run_ego_motion_board(board, control);
+  bar.finish();
+  if (!t) throw UsageError("interrupted");
+  write_file_atomically((std::filesystem::path(o.out) / "ego_motion.md").string(),
+                        to_markdown(*t) + "\n");
+  write_file_atomically((std::filesystem::path(o.out) / "ego_motion.json").string(),
+                        to_json(*t).dump(2) + "\n");
+  fmt::print("{}\nwrote {}/ego_motion.md, ego_motion.json\n", to_markdown(*t), o.out);
+}
 
 void run(const LeaderboardOptions& o) {
   install_stop_handler();
@@ -87,6 +114,7 @@ void run(const LeaderboardOptions& o) {
       "\nwrote {0}/leaderboard.md, leaderboard.csv, leaderboard.json, report.html, run.json "
       "({1:.1f} s, {2} threads)\n",
       o.out, run_info["wall_seconds"].get<double>(), run_info["threads"].get<int>());
+  if (o.ego_motion_board) write_ego_motion_board(o, plan, control);
 }
 
 }  // namespace
@@ -138,6 +166,19 @@ void add_leaderboard_command(CLI::App& app) {
                   "NAME, on the board of DATASET/SOURCE, or without it on every board all of "
                   "whose sequences have a file in DIR");
   cmd->add_option("--threads", o->threads, "worker threads (0 = all cores)")->capture_default_str();
+  cmd->add_flag(
+      "--ego-motion-board", o->ego_motion_board,
+      "also the seed paper's Table 3 on the synthetic benchmark (labels source, --split): "
+      "each catalogue preset with the true ego motion, a stationary ego and poses "
+      "estimated with noise; HOTA DetA AssA MOTA MOTP of the class average, in "
+      "OUT/ego_motion.md and ego_motion.json");
+  cmd->add_option("--ego-translation-noise", o->ego_translation_noise,
+                  "noise of the estimated poses for --ego-motion-board, m per frame (random walk)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--ego-yaw-noise", o->ego_yaw_noise, "the same, rad per frame")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
   cmd->callback([o] { run(*o); });
 }
 
