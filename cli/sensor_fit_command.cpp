@@ -9,9 +9,13 @@
 #include "cli/commands.hpp"
 #include "cli/terminal.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
+#include "core/eval/protocol.hpp"
 #include "core/io/input_error.hpp"
 #include "core/io/text_file.hpp"
 #include "core/sim/sensor_fit.hpp"
+#include "results/leaderboard_run.hpp"
+#include "results/sensor_fidelity.hpp"
+#include "trackers/config/preset_catalog.hpp"
 
 namespace motbench::cli {
 
@@ -26,6 +30,9 @@ struct SensorFitCommandOptions {
   double match_distance = 2.0;
   std::uint64_t seed = 1;
   std::size_t replicas = 50;
+  std::size_t fidelity_seeds = 5;
+  std::string fidelity_out;
+  int threads = 0;
   std::string data;
 };
 
@@ -59,6 +66,92 @@ void print_table(const sim::SensorFit& fit, const sim::DetectionStatistics& agai
   }
 }
 
+// "center-dist d0 4 m", "3d-iou".
+std::string similarity_label(const EvalSimilarity& s) {
+  if (s.kind != SimilarityKind::CenterDistance) return std::string(similarity_name(s.kind));
+  return fmt::format("{} d0 {} m", similarity_name(s.kind), s.zero_distance);
+}
+
+// Preset rows, per class HOTA (points) on the real detections, on the simulations (mean ± sd)
+// and their difference.
+void print_fidelity(const FidelityTable& table, const EvalSettings& evaluation) {
+  fmt::print(
+      "\nHOTA (%) on the real detections and on the fitted model simulated from the same ground "
+      "truth ({} protocol, {}; simulated: mean ± sd of {} seed(s) from seed {}; diff = "
+      "simulated - real):\n",
+      evaluation.protocol.name, similarity_label(evaluation.similarity), table.seeds, table.seed);
+  std::string classes = fmt::format("{:<12}", "");
+  std::string columns = fmt::format("{:<12}", "preset");
+  for (Category c : kTrackedCategories) {
+    classes += fmt::format(" | {:<26}", category_name(c));
+    columns += fmt::format(" | {:>5} {:>13} {:>6}", "real", "simulated", "diff");
+  }
+  classes.erase(classes.find_last_not_of(' ') + 1);
+  fmt::print("{}\n{}\n", classes, columns);
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    if (i % std::size(kTrackedCategories) == 0) fmt::print("{:<12}", table.rows[i].preset);
+    const FidelityRow& r = table.rows[i];
+    fmt::print(" | {:>5.1f} {:>6.1f} ± {:<4.1f} {:>+6.1f}", 100 * r.real, 100 * r.simulated_mean,
+               100 * r.simulated_sd, 100 * r.difference());
+    if ((i + 1) % std::size(kTrackedCategories) == 0) fmt::print("\n");
+  }
+}
+
+// Every preset on the real detections and on the model's simulations; printed, and written to
+// --fidelity-out when given.
+void run_fidelity(const SensorFitCommandOptions& o, const Dataset& dataset,
+                  const DatasetProfile& profile, const std::vector<Sequence>& sequences,
+                  const sim::SensorModel& model) {
+  const std::optional<EvalSettings> evaluation = fidelity_evaluation(profile);
+  if (!evaluation) {
+    fmt::print(stderr,
+               "motbench: note: no fidelity table: every evaluation of {} needs image boxes, "
+               "which simulated detections lack\n",
+               dataset.name());
+    return;
+  }
+  const SourceProfile source = profile.source(o.detections);
+  FidelityRequest request{sequences,
+                          source,
+                          model,
+                          *evaluation,
+                          dataset.convention(),
+                          leaderboard_presets(preset_names()),
+                          o.seed,
+                          o.fidelity_seeds};
+  if (source.params.empty())
+    fmt::print(stderr,
+               "motbench: note: source {} has scores of unknown units: the presets run with "
+               "their own thresholds\n",
+               source.name);
+  install_stop_handler();
+  std::optional<FidelityTable> table;
+  {
+    Progress progress("fidelity");
+    table = measure_fidelity(
+        request, RunControl{o.threads, &stop_flag(), [&](std::size_t done, std::size_t total) {
+                              progress.update(done, total);
+                            }});
+    if (table) progress.finish();
+  }
+  if (!table) throw UsageError("interrupted");
+  print_fidelity(*table, request.evaluation);
+  if (o.fidelity_out.empty()) return;
+  std::vector<std::string> names;
+  for (const Sequence& s : sequences) names.push_back(s.name);
+  nlohmann::ordered_json j{{"dataset", dataset.name()},
+                           {"detections", source.name},
+                           {"params", source.params},
+                           {"model", model.name},
+                           {"sequences", names},
+                           {"protocol", request.evaluation.protocol.name},
+                           {"similarity", similarity_name(request.evaluation.similarity.kind)},
+                           {"zero_distance", request.evaluation.similarity.zero_distance}};
+  j.update(fidelity_to_json(*table));
+  write_file_atomically(o.fidelity_out, j.dump(2) + "\n");
+  fmt::print("\nwrote {}\n", o.fidelity_out);
+}
+
 void run(const SensorFitCommandOptions& o) {
   const std::unique_ptr<Dataset> dataset =
       open_dataset(o.dataset, o.data.empty() ? find_data_root() : o.data);
@@ -81,7 +174,8 @@ void run(const SensorFitCommandOptions& o) {
       o.name.empty() ? fmt::format("{}-{}-fit", dataset->name(), o.detections) : o.name;
   sim::SensorFit fit = sim::fit_sensor_model(sequences, o.detections, name, options);
   // A simulation of the model then has the units of the fitted source (its parameter set).
-  fit.model.score_units = dataset_profile(o.dataset, *dataset).source(o.detections).units;
+  const DatasetProfile profile = dataset_profile(o.dataset, *dataset);
+  fit.model.score_units = profile.source(o.detections).units;
   const auto simulate = [&](const sim::SensorModel& model) {
     return sim::measure_simulated(sequences, model, o.seed, options, o.replicas);
   };
@@ -95,6 +189,7 @@ void run(const SensorFitCommandOptions& o) {
   print_table(fit, again, radar, lidar, o);
   write_file_atomically(o.out, sim::sensor_model_to_json(fit.model).dump(2) + "\n");
   fmt::print("\nwrote {} (use it as motbench simulate --sensor {})\n", o.out, o.out);
+  if (o.fidelity_seeds > 0) run_fidelity(o, *dataset, profile, sequences, fit.model);
 }
 
 }  // namespace
@@ -112,7 +207,10 @@ void add_sensor_fit_command(CLI::App& app) {
       "measured figures (score means of matched / unmatched detections) and the recall / "
       "false-positive rate that the fitted model and the radar and lidar presets give on the "
       "same ground truth. The fitted rates are calibrated by simulation so that the model "
-      "reproduces the measured ones.");
+      "reproduces the measured ones. Then, with --fidelity-seeds N > 0, the fidelity table: every "
+      "preset's HOTA per class (the dataset's protocol, as motbench eval) on the real detections "
+      "against its mean and sd over N simulations of the fitted model on the same ground truth, "
+      "and their difference.");
   cmd->add_option("--dataset", o->dataset, "kitti, vod, synthetic or a KITTI-layout folder")
       ->capture_default_str();
   cmd->add_option("--detections", o->detections,
@@ -124,11 +222,21 @@ void add_sensor_fit_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "sensor-model JSON to write")->capture_default_str();
   cmd->add_option("--name", o->name, "model name (default DATASET-SOURCE-fit)");
   cmd->add_option("--match-distance", o->match_distance, "match gate, m")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "seed of the check simulations")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the check simulations and of the fidelity table's")
+      ->capture_default_str();
   cmd->add_option("--replicas", o->replicas,
                   "simulations pooled per check (their mean recall and FP rate)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--fidelity-seeds", o->fidelity_seeds,
+                  "simulations of the fitted model per sequence for the fidelity table (every "
+                  "preset's HOTA per class on the real detections against the mean ± sd over "
+                  "these seeds, from --seed, on the same ground truth); 0 = no table")
+      ->capture_default_str();
+  cmd->add_option("--fidelity-out", o->fidelity_out,
+                  "JSON file to write the fidelity table to (HOTA as fractions)");
+  cmd->add_option("--threads", o->threads, "worker threads of the fidelity table (0 = all cores)")
+      ->capture_default_str();
   cmd->add_option("--data", o->data,
                   "folder holding kitti/ and vod/ (default: $MOTBENCH_DATA or ../shared/data)");
   cmd->callback([o] { run(*o); });

@@ -31,6 +31,15 @@ std::string params_for(const std::string& preset, const SourceProfile& source) {
                   preset));
 }
 
+EvalSettings evaluation_settings(const Protocol& protocol, const EvaluationProfile& e) {
+  EvalSettings s = default_settings(protocol);
+  s.similarity.kind = e.similarity;
+  if (e.zero_distance) s.similarity.zero_distance = *e.zero_distance;
+  if (e.min_height) s.min_height = *e.min_height;
+  s.metrics.insert(s.metrics.end(), e.extra_metrics.begin(), e.extra_metrics.end());
+  return s;
+}
+
 std::vector<std::string> leaderboard_presets(const std::vector<std::string>& names) {
   // The seed paper's order first, then any other preset.
   std::vector<std::string> out;
@@ -93,12 +102,7 @@ struct NamedEvaluation {
 };
 
 NamedEvaluation named_evaluation(const Protocol& protocol, const EvaluationProfile& e) {
-  EvalSettings s = default_settings(protocol);
-  s.similarity.kind = e.similarity;
-  if (e.zero_distance) s.similarity.zero_distance = *e.zero_distance;
-  if (e.min_height) s.min_height = *e.min_height;
-  s.metrics.insert(s.metrics.end(), e.extra_metrics.begin(), e.extra_metrics.end());
-  return {e.label(), std::move(s)};
+  return {e.label(), evaluation_settings(protocol, e)};
 }
 
 // The evaluations of a dataset's leaderboards, as its profile lists them.

@@ -12,6 +12,7 @@
 
 #include "core/data/dataset.hpp"
 #include "core/datasets/dataset_profile.hpp"
+#include "core/eval/protocol.hpp"
 #include "optim/parallel_runner.hpp"
 #include "results/leaderboard.hpp"
 
@@ -48,6 +49,9 @@ struct LeaderboardPlan {
 // InputError when a catalogue preset has no set for the source's units rather than run it with
 // thresholds in other units.
 std::string params_for(const std::string& preset, const SourceProfile& source);
+
+// The settings of one of a dataset profile's evaluations under its protocol (a leaderboard's).
+EvalSettings evaluation_settings(const Protocol& protocol, const EvaluationProfile& e);
 
 // `names` in the seed paper's order (ab3dmot, ab3dmot-mh, ab3dmot-all, castrack, simpletrack,
 // centerpoint), then the others in their order.

@@ -192,9 +192,11 @@ TEST(SimulateCommand, DegradesRealViewOfDelftLabels) {
 TEST(SensorFitCommand, FitsSmurfAndTheModelDrivesSimulate) {
   MOTBENCH_REQUIRE_DIR(test::data_dir() + "/vod/detections/smurf");
   const test::TempFolder dir("sensor_fit");
-  const auto r = run_motbench("sensor-fit --dataset vod --detections smurf --data " +
-                              test::data_dir() + " --out " + (dir / "smurf.json").string());
+  const auto r =
+      run_motbench("sensor-fit --dataset vod --detections smurf --fidelity-seeds 0 --data " +
+                   test::data_dir() + " --out " + (dir / "smurf.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("HOTA (%)"), std::string::npos) << r.out;  // no fidelity table
   EXPECT_NE(r.out.find("2 sequence(s) (0008 0018)"), std::string::npos) << r.out;
   const auto model = nlohmann::json::parse(read_whole_file(dir / "smurf.json"));
   EXPECT_EQ(model["name"], "vod-smurf-fit");
@@ -217,6 +219,66 @@ TEST(SensorFitCommand, FitsSmurfAndTheModelDrivesSimulate) {
                                 test::data_dir() + " --out " + (dir / "x.json").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("unknown detection source 'radar'"), std::string::npos) << bad.err;
+  fs::remove_all(dir);
+}
+
+// The fidelity table: every preset's HOTA per class on the real SMURF detections (those the
+// leaderboard's vod / smurf board gives) against the fitted model's simulations.
+TEST(SensorFitCommand, PrintsEveryPresetsHotaOnRealAndSimulatedDetections) {
+  MOTBENCH_REQUIRE_DIR(test::data_dir() + "/vod/detections/smurf");
+  const test::TempFolder dir("sensor_fit_fidelity");
+  const auto r = run_motbench(
+      "sensor-fit --dataset vod --detections smurf --fidelity-seeds 2 "
+      "--threads 2 --data " +
+      test::data_dir() + " --out " + (dir / "smurf.json").string() + " --fidelity-out " +
+      (dir / "fidelity.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("HOTA (%) on the real detections and on the fitted model simulated from "
+                       "the same ground truth (vod protocol, center-dist d0 4 m; simulated: "
+                       "mean ± sd of 2 seed(s) from seed 1"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("preset       |  real     simulated   diff |"), std::string::npos) << r.out;
+  const std::vector<std::string> presets{"ab3dmot",  "ab3dmot-mh",  "ab3dmot-all",
+                                         "castrack", "simpletrack", "centerpoint"};
+  std::size_t preset_lines = 0;
+  for (const auto& row : rows_of(r.out))
+    if (row.size() == 1 + 3 * 6 && row[1] == "|") {
+      EXPECT_EQ(row[0], presets.at(preset_lines));
+      ++preset_lines;
+    }
+  EXPECT_EQ(preset_lines, presets.size()) << r.out;
+  EXPECT_NE(r.err.find("fidelity"), std::string::npos) << r.err;  // the progress line
+
+  const auto j = nlohmann::json::parse(read_whole_file(dir / "fidelity.json"));
+  EXPECT_EQ(j["params"], "vod-smurf");
+  EXPECT_EQ(j["zero_distance"], 4.0);
+  EXPECT_EQ(j["sequences"], (std::vector<std::string>{"0008", "0018"}));
+  ASSERT_EQ(j["rows"].size(), 18u);
+  // The real column is the leaderboard's vod / smurf board.
+  const auto lb = run_motbench("leaderboard --datasets vod --threads 2 --data " + test::data_dir() +
+                               " --out " + (dir / "lb").string());
+  ASSERT_EQ(lb.exit_code, 0) << lb.err;
+  const auto board = nlohmann::json::parse(read_whole_file(dir / "lb/leaderboard.json"));
+  std::size_t compared = 0;
+  for (const auto& b : board["boards"])
+    if (b["source"] == "smurf")
+      for (const auto& row : j["rows"])
+        for (const auto& lb_row : b["rows"])
+          if (lb_row["tracker"] == row["preset"]) {
+            EXPECT_NEAR(lb_row["classes"][row["class"].get<std::string>()]["HOTA"].get<double>(),
+                        row["real"].get<double>(), 1e-12)
+                << row;
+            ++compared;
+          }
+  EXPECT_EQ(compared, 18u);
+  for (const auto& row : j["rows"]) {
+    ASSERT_EQ(row["simulated"].size(), 2u);
+    EXPECT_NEAR(row["simulated_mean"].get<double>(),
+                (row["simulated"][0].get<double>() + row["simulated"][1].get<double>()) / 2, 1e-15);
+    EXPECT_NEAR(row["difference"].get<double>(),
+                row["simulated_mean"].get<double>() - row["real"].get<double>(), 1e-15);
+  }
   fs::remove_all(dir);
 }
 
@@ -277,8 +339,9 @@ TEST(SimulateCommand, HelpDocumentsEveryOption) {
         "--ego-translation-noise", "--ego-yaw-noise", "--from", "--split", "--data", "--out"})
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
   const auto fit = run_motbench("sensor-fit --help");
-  for (const char* option : {"--dataset", "--detections", "--split", "--out", "--name",
-                             "--match-distance", "--seed", "--replicas", "--data"})
+  for (const char* option :
+       {"--dataset", "--detections", "--split", "--out", "--name", "--match-distance", "--seed",
+        "--replicas", "--fidelity-seeds", "--fidelity-out", "--threads", "--data"})
     EXPECT_NE(fit.out.find(option), std::string::npos) << option;
 }
 

@@ -1,0 +1,130 @@
+#include "results/sensor_fidelity.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iterator>
+
+#include "core/io/input_error.hpp"
+#include "core/sim/random.hpp"
+#include "core/sim/sensor_simulation.hpp"
+#include "optim/scores.hpp"
+#include "optim/track_and_evaluate.hpp"
+#include "results/leaderboard_run.hpp"
+
+namespace motbench {
+
+namespace {
+
+const std::vector<Category> kFidelityClasses(std::begin(kTrackedCategories),
+                                             std::end(kTrackedCategories));
+
+// The source name of seed k's simulation: never the real source's.
+std::string simulated_source_name(const std::string& real, std::size_t k) {
+  return fmt::format("{}~simulated-{}", real, k);
+}
+
+// Copies of the sequences holding the real detections and every seed's simulation of the model
+// on their ground truth; nullopt when stopped.
+std::optional<std::vector<Sequence>> with_simulations(const FidelityRequest& r,
+                                                      const RunControl& control) {
+  const std::string& real = r.source.name;
+  std::vector<Sequence> out;
+  for (const Sequence& in : r.sequences) {
+    const auto it = in.detections.find(real);
+    if (it == in.detections.end())
+      throw InputError(in.name, "", "detections",
+                       "sequence has no detections from source \"" + real + "\"");
+    Sequence s = in;
+    s.detections = {{real, it->second}};
+    out.push_back(std::move(s));
+  }
+  const std::size_t n = out.size();
+  std::vector<PerFrame<Detection>> simulated(r.seeds * n);
+  RunControl quiet = control;
+  quiet.progress = nullptr;
+  const bool complete = run_parallel(
+      simulated.size(),
+      [&](std::size_t j) {
+        const std::size_t k = j / n, i = j % n;
+        simulated[j] = sim::simulate_detections(r.sequences[i], r.model,
+                                                sim::mix_seed(sim::mix_seed(r.seed, k), i));
+      },
+      quiet);
+  if (!complete) return std::nullopt;
+  for (std::size_t j = 0; j < simulated.size(); ++j)
+    out[j % n].detections[simulated_source_name(real, j / n)] = std::move(simulated[j]);
+  return out;
+}
+
+double hota_of(const Evaluation& e, std::size_t class_index) {
+  return scores_of(e.combined[class_index]).get(Metric::HOTA);
+}
+
+}  // namespace
+
+std::optional<EvalSettings> fidelity_evaluation(const DatasetProfile& profile) {
+  for (const EvaluationProfile& e : profile.evaluations)
+    if (e.similarity != SimilarityKind::ImageIou) {
+      EvalSettings s = evaluation_settings(*find_protocol(profile.protocol), e);
+      s.metrics = default_metric_names();  // HOTA's; not the board's extras (sAMOTA)
+      return s;
+    }
+  return std::nullopt;
+}
+
+std::optional<FidelityTable> measure_fidelity(const FidelityRequest& request,
+                                              const RunControl& control) {
+  std::vector<TrackerConfig> configs;
+  for (const std::string& preset : request.presets)
+    configs.push_back(load_tracker_config(preset, params_for(preset, request.source)));
+  const auto sequences = with_simulations(request, control);
+  if (!sequences) return std::nullopt;
+
+  // Request 0 tracks the real detections, request 1 + k seed k's simulation.
+  std::vector<RunRequest> requests;
+  for (std::size_t k = 0; k <= request.seeds; ++k)
+    requests.push_back(
+        RunRequest{configs,
+                   *sequences,
+                   k == 0 ? request.source.name : simulated_source_name(request.source.name, k - 1),
+                   kFidelityClasses,
+                   {request.evaluation},
+                   request.convention});
+  const auto results = run_requests(requests, control);
+  if (!results) return std::nullopt;
+
+  FidelityTable table{{}, request.seeds, request.seed};
+  for (std::size_t c = 0; c < configs.size(); ++c)
+    for (std::size_t k = 0; k < kFidelityClasses.size(); ++k) {
+      FidelityRow row{
+          request.presets[c], kFidelityClasses[k], hota_of((*results)[0][c][0], k), {}, 0, 0};
+      for (std::size_t s = 1; s < results->size(); ++s)
+        row.simulated.push_back(hota_of((*results)[s][c][0], k));
+      for (double v : row.simulated) row.simulated_mean += v;
+      if (!row.simulated.empty()) row.simulated_mean /= static_cast<double>(row.simulated.size());
+      if (row.simulated.size() > 1) {
+        double squares = 0;
+        for (double v : row.simulated)
+          squares += (v - row.simulated_mean) * (v - row.simulated_mean);
+        row.simulated_sd = std::sqrt(squares / static_cast<double>(row.simulated.size() - 1));
+      }
+      table.rows.push_back(std::move(row));
+    }
+  return table;
+}
+
+nlohmann::ordered_json fidelity_to_json(const FidelityTable& table) {
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (const FidelityRow& r : table.rows)
+    rows.push_back({{"preset", r.preset},
+                    {"class", category_name(r.cls)},
+                    {"real", r.real},
+                    {"simulated_mean", r.simulated_mean},
+                    {"simulated_sd", r.simulated_sd},
+                    {"difference", r.difference()},
+                    {"simulated", r.simulated}});
+  return {{"score", "HOTA"}, {"seed", table.seed}, {"seeds", table.seeds}, {"rows", rows}};
+}
+
+}  // namespace motbench
