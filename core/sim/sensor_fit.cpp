@@ -355,13 +355,17 @@ ClassSensorModel fit_class(const Samples& s, const SensorFitOptions& o) {
 // object counts as a hit and not as a false positive. A model that copies the measured recall
 // and false-positive rate would therefore re-measure with a higher recall and fewer false
 // positives. A few rounds of simulate-and-rescale on the same ground truth remove that bias.
+// Each round's measurement is noisy (a class of a few tracks with long miss bursts varies by
+// about 0.2 in recall from one simulation to the next), so round k applies its ratio to the
+// power 1 / (k + 1): the first removes the bias, the later ones average their noise out
+// (a Robbins-Monro step) instead of handing the last round's noise to the model.
 void calibrate_rates(SensorFit& fit, std::span<const Sequence> sequences,
                      const SensorFitOptions& options) {
   // Each round pools simulations of at least 60,000 frames: one simulation of a few hundred
   // frames varies by ten per cent and more (misses come in bursts, clutter persists), and the
   // last round's noise stays in the model.
-  constexpr int kRounds = 3;
-  constexpr double kFramesPerRound = 60000;
+  constexpr int kRounds = 6;
+  constexpr double kFramesPerRound = 120000;
   constexpr std::uint64_t kCalibrationSeed = 0x5E11F17;
   std::size_t frames = 0;
   for (const Sequence& s : sequences) frames += s.num_frames();
@@ -375,14 +379,16 @@ void calibrate_rates(SensorFit& fit, std::span<const Sequence> sequences,
       const ClassDetectionStatistics& want = fit.measured.for_category(c);
       const ClassDetectionStatistics& got = again.for_category(c);
       ClassSensorModel& m = *fit.model.for_category(c);
+      const double step = 1.0 / (round + 1);
       if (want.recall() > 0 && got.recall() > 0) {
-        const double ratio = want.recall() / got.recall();
+        const double ratio = std::pow(want.recall() / got.recall(), step);
         for (auto& [range, p] : m.detection_probability) p = std::clamp(p * ratio, 0.0, 1.0);
       }
       if (want.false_positives_per_frame() > 0 && got.false_positives_per_frame() > 0)
-        m.false_positives.rate =
-            std::min(1000.0, m.false_positives.rate * want.false_positives_per_frame() /
-                                 got.false_positives_per_frame());
+        m.false_positives.rate = std::min(
+            1000.0,
+            m.false_positives.rate *
+                std::pow(want.false_positives_per_frame() / got.false_positives_per_frame(), step));
     }
   }
 }

@@ -14,8 +14,16 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// A score from the normal cut to [min, max]. While most draws land inside (the presets), by
+// rejection — the draws the built-in benchmark was made with; when fewer than half would (a fit
+// whose normal lies mostly outside: SMURF's false-positive scores have their mean near -2.7 for
+// [0.1, 0.65]), by inverting the CDF: rejection would fall back to one clamped value.
 double draw_score(const ScoreDistribution& s, Rng& rng) {
   if (s.sigma <= 0) return std::clamp(s.mean, s.min, s.max);
+  const auto cdf = [&](double x) {
+    return 0.5 * std::erfc(-(x - s.mean) / s.sigma / std::numbers::sqrt2);
+  };
+  if (cdf(s.max) - cdf(s.min) < 0.5) return rng.truncated_normal(s.mean, s.sigma, s.min, s.max);
   for (int attempt = 0; attempt < 16; ++attempt) {
     const double x = rng.normal(s.mean, s.sigma);
     if (x >= s.min && x <= s.max) return x;

@@ -74,8 +74,10 @@ TEST(RealLabels, FittedSmurfModelReproducesRecallAndFalsePositiveRate) {
   EXPECT_GT(fit.measured.pedestrian.recall(), 0.34);
   EXPECT_LT(fit.measured.pedestrian.recall(), 0.48);
   EXPECT_GT(fit.measured.car.false_positives_per_frame(), 1.5);
-  // The fitted model, applied to the same ground truth (mean of 50 simulations).
-  const DetectionStatistics again = measure_simulated(seqs, fit.model, 2024, {}, 50);
+  // The fitted model, applied to the same ground truth (mean of 1,000 simulations: the
+  // cyclists, 68 boxes of a few tracks with long miss bursts, vary by about 0.2 in recall from
+  // one simulation to the next, so 1,000 leave a standard error near 0.006).
+  const DetectionStatistics again = measure_simulated(seqs, fit.model, 2024, {}, 1000);
   for (Category c : kTrackedCategories) {
     SCOPED_TRACE(std::string(category_name(c)));
     const ClassDetectionStatistics &m = fit.measured.for_category(c), &r = again.for_category(c);
