@@ -158,8 +158,10 @@ void add_leaderboard_command(CLI::App& app) {
       "--tuned", o->tuned,
       "study folder written by motbench tune (repeatable or comma-separated): its "
       "tracker.json becomes the row tuned:FOLDER (its base name) on the boards of the dataset "
-      "and detections of study.json's tuned_on; refused (exit 2) if tuned on a "
-      "sequence such a board shows; an offline study is listed last, never bold");
+      "and detections of study.json's tuned_on (and, for a study of simulated detections, "
+      "of the real source they simulate: tuned_on's simulation_of, marked 'tuned on a "
+      "simulation of'); refused (exit 2) if tuned on a sequence such a board shows; an "
+      "offline study is listed last, never bold");
   cmd->add_option("--results", o->results,
                   "NAME=DIR[@DATASET/SOURCE] (repeatable): results any tracker already wrote "
                   "(DIR/SEQ.txt, KITTI tracking format, the dataset's convention) as the row "

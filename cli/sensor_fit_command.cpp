@@ -176,6 +176,7 @@ void run(const SensorFitCommandOptions& o) {
   // A simulation of the model then has the units of the fitted source (its parameter set).
   const DatasetProfile profile = dataset_profile(o.dataset, *dataset);
   fit.model.score_units = profile.source(o.detections).units;
+  fit.model.fitted_on = sim::FittedOn{dataset->name(), o.detections};
   const auto simulate = [&](const sim::SensorModel& model) {
     return sim::measure_simulated(sequences, model, o.seed, options, o.replicas);
   };

@@ -110,7 +110,7 @@ struct StudyInputs {
             {"min_height", evaluation.min_height}};
   }
   StudyOrigin origin(const std::string& train_split, double wall_seconds) const {
-    return {dataset->name(), source, train_split, train, wall_seconds};
+    return {dataset->name(), source, train_split, train, wall_seconds, source_profile.simulates};
   }
 };
 

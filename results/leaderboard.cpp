@@ -211,8 +211,12 @@ std::string row_label(const LeaderboardCell& cell) {
   std::vector<std::string> notes;
   if (cell.tuned_on) {
     const std::size_t n = cell.tuned_on->sequences.size();
-    notes.push_back(
-        fmt::format("tuned on {} {} sequence{}", cell.tuned_on->dataset, n, n == 1 ? "" : "s"));
+    const auto& real = cell.tuned_on->simulation_of;
+    // A study of a simulation shown beside the real source it simulates says so.
+    const bool simulated = real && real->dataset == cell.dataset && real->detections == cell.source;
+    notes.push_back(fmt::format("tuned on {}{} {} sequence{}", simulated ? "a simulation of " : "",
+                                simulated ? real->dataset : cell.tuned_on->dataset, n,
+                                n == 1 ? "" : "s"));
   }
   if (cell.offline) notes.push_back("offline");
   if (notes.empty()) return cell.tracker;
@@ -432,10 +436,14 @@ nlohmann::ordered_json leaderboard_json(const Leaderboard& lb) {
       std::optional<std::vector<std::optional<PresetGain>>> gains;
       if (tuned_board) gains = gains_over_best_preset(cells, *c);
       nlohmann::ordered_json tuned_on = nullptr;
-      if (c->tuned_on)
+      if (c->tuned_on) {
         tuned_on = {{"dataset", c->tuned_on->dataset},
                     {"detections", c->tuned_on->detections},
                     {"sequences", c->tuned_on->sequences}};
+        if (const auto& real = c->tuned_on->simulation_of)
+          tuned_on["simulation_of"] = {{"dataset", real->dataset},
+                                       {"detections", real->detections}};
+      }
       rows.push_back({{"tracker", c->tracker},
                       {"tuned_on", std::move(tuned_on)},
                       {"offline", c->offline},

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/sim/sensor_model.hpp"
+
 #include "core/datasets/dataset_profile.hpp"
 #include "core/eval/evaluation.hpp"
 #include "results/table.hpp"
@@ -20,6 +22,8 @@ struct TunedOn {
   std::string dataset;     // "kitti", "synthetic", ...
   std::string detections;  // the detection source, "pointrcnn", "lidar", ...
   std::vector<std::string> sequences;
+  // Tuned on detections simulated by a model of this real source: shown on its boards.
+  std::optional<sim::FittedOn> simulation_of = std::nullopt;
   bool operator==(const TunedOn&) const = default;
 };
 

@@ -62,6 +62,13 @@ TunedOn tuned_on_of(const std::string& file, const nlohmann::json& study) {
                        "not a sequence name (a string)");
     on.sequences.push_back((*seqs)[i].get<std::string>());
   }
+  if (const auto sim = it->find("simulation_of"); sim != it->end()) {
+    if (!sim->is_object())
+      throw InputError(file, "/tuned_on/simulation_of", "simulation_of",
+                       "expected {\"dataset\", \"detections\"}");
+    on.simulation_of =
+        sim::FittedOn{string_field(file, *sim, "dataset"), string_field(file, *sim, "detections")};
+  }
   return on;
 }
 
@@ -89,7 +96,9 @@ TunedStudy read_tuned_study(const std::string& folder) {
 }
 
 bool shown_on(const TunedStudy& study, const std::string& dataset, const std::string& source) {
-  return study.tuned_on.dataset == dataset && study.tuned_on.detections == source;
+  const std::optional<sim::FittedOn>& real = study.tuned_on.simulation_of;
+  return (study.tuned_on.dataset == dataset && study.tuned_on.detections == source) ||
+         (real && real->dataset == dataset && real->detections == source);
 }
 
 void check_not_tuned_on(const TunedStudy& study, const std::vector<std::string>& sequences,

@@ -10,7 +10,11 @@
 namespace motbench {
 
 nlohmann::json StudyOrigin::tuned_on() const {
-  return {{"dataset", dataset}, {"detections", detections}, {"sequences", train}};
+  nlohmann::json j{{"dataset", dataset}, {"detections", detections}, {"sequences", train}};
+  if (simulation_of)
+    j["simulation_of"] = {{"dataset", simulation_of->dataset},
+                          {"detections", simulation_of->detections}};
+  return j;
 }
 
 namespace {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/sim/sensor_model.hpp"
 #include "optim/pipeline_tuning.hpp"
 #include "optim/tuning.hpp"
 #include "trackers/config/tracker_config.hpp"
@@ -19,8 +20,11 @@ struct StudyOrigin {
   std::string train_split;         // the training split as asked for: a split or sequence list
   std::vector<std::string> train;  // its sequences
   double wall_seconds = 0;         // of the whole command
+  // The real source the tuned detections simulate (the folder's dataset.json says so).
+  std::optional<sim::FittedOn> simulation_of = std::nullopt;
 
-  // {"dataset", "detections", "sequences"}.
+  // {"dataset", "detections", "sequences"} and, for a simulation, "simulation_of":
+  // {"dataset", "detections"}.
   nlohmann::json tuned_on() const;
 };
 

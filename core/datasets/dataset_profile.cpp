@@ -44,8 +44,8 @@ SourceProfile declared_source(const std::string& file, const std::string& name,
   if (!j.is_object())
     throw InputError(file, at, name, "expected {\"score_units\", \"sensor\", \"params\"}");
   for (const auto& [key, value] : j.items())
-    if (key != "score_units" && key != "sensor" && key != "params")
-      throw InputError(file, at, key, "unknown key (score_units, sensor, params)");
+    if (key != "score_units" && key != "sensor" && key != "params" && key != "simulates")
+      throw InputError(file, at, key, "unknown key (score_units, sensor, params, simulates)");
   const auto text = [&](const char* key) -> std::optional<std::string> {
     const auto it = j.find(key);
     if (it == j.end()) return std::nullopt;
@@ -70,6 +70,16 @@ SourceProfile declared_source(const std::string& file, const std::string& name,
   }
   SourceProfile s = source_of(name, sensor, *units);
   if (const auto params = text("params")) s.params = *params;
+  if (const auto it = j.find("simulates"); it != j.end()) {
+    const auto field = [&](const char* key) {
+      const auto f = it->is_object() ? it->find(key) : it->end();
+      if (f == it->end() || !f->is_string() || f->get<std::string>().empty())
+        throw InputError(file, at + "/simulates", key,
+                         "expected {\"dataset\": NAME, \"detections\": SOURCE}");
+      return f->get<std::string>();
+    };
+    s.simulates = sim::FittedOn{field("dataset"), field("detections")};
+  }
   return s;
 }
 
@@ -186,6 +196,9 @@ std::string folder_profile_json(std::span<const SourceProfile> sources) {
     entry["score_units"] = score_units_name(s.units);
     if (s.sensor != SensorKind::Other) entry["sensor"] = sensor_kind_name(s.sensor);
     if (s.params != parameter_set_for(s.units)) entry["params"] = s.params;
+    if (s.simulates)
+      entry["simulates"] = {{"dataset", s.simulates->dataset},
+                            {"detections", s.simulates->detections}};
   }
   return j.dump(2) + "\n";
 }
@@ -195,7 +208,9 @@ SourceProfile simulated_source(const std::string& name, const sim::SensorModel& 
   SensorKind kind = doppler ? SensorKind::Radar : SensorKind::Other;
   if (name == "perfect") kind = SensorKind::Label;
   if (const auto preset = parse_sensor_kind(name)) kind = *preset;
-  return source_of(name, kind, sim::score_units_of(model));
+  SourceProfile s = source_of(name, kind, sim::score_units_of(model));
+  s.simulates = model.fitted_on;
+  return s;
 }
 
 DatasetProfile folder_profile(const std::string& folder, const std::string& protocol,

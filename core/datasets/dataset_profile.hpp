@@ -37,6 +37,9 @@ struct SourceProfile {
   SensorKind sensor = SensorKind::Other;
   ScoreUnits units = ScoreUnits::Unknown;
   std::string params;  // parameter_set_for(units) unless declared otherwise; "" when none
+  // Detections simulated by a model fitted to this real source (dataset.json's "simulates":
+  // {"dataset", "detections"}): studies tuned on them are shown on that source's boards.
+  std::optional<sim::FittedOn> simulates = std::nullopt;
 };
 
 // One evaluation of a dataset's leaderboard, under its protocol.

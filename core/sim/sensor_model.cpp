@@ -253,7 +253,8 @@ SensorModel sensor_model_preset(const std::string& name) {
 
 SensorModel sensor_model_from_json(const nlohmann::json& j, const std::string& file) {
   const Reader r(j, file, "");
-  r.only({"name", "description", "score_units", "max_range", "half_field_of_view", "classes"});
+  r.only({"name", "description", "score_units", "max_range", "half_field_of_view", "classes",
+          "fitted_on"});
   SensorModel m;
   r.text("name", m.name);
   r.text("description", m.description);
@@ -266,6 +267,16 @@ SensorModel sensor_model_from_json(const nlohmann::json& j, const std::string& f
   }
   r.number("max_range", m.max_range, 1, 10000);
   r.number("half_field_of_view", m.half_field_of_view, 1, 180);
+  if (r.has("fitted_on")) {
+    const Reader on = r.child("fitted_on");
+    on.only({"dataset", "detections"});
+    FittedOn f;
+    on.text("dataset", f.dataset);
+    on.text("detections", f.detections);
+    if (f.dataset.empty() || f.detections.empty())
+      r.fail("fitted_on", "needs a non-empty \"dataset\" and \"detections\"");
+    m.fitted_on = f;
+  }
   if (r.has("classes")) {
     const Reader classes = r.child("classes");
     classes.only({"car", "pedestrian", "cyclist"});
@@ -286,6 +297,8 @@ nlohmann::json sensor_model_to_json(const SensorModel& m) {
                      {"pedestrian", class_json(m.pedestrian)},
                      {"cyclist", class_json(m.cyclist)}}}};
   if (m.score_units != ScoreUnits::Unknown) j["score_units"] = score_units_name(m.score_units);
+  if (m.fitted_on)
+    j["fitted_on"] = {{"dataset", m.fitted_on->dataset}, {"detections", m.fitted_on->detections}};
   return j;
 }
 

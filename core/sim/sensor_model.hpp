@@ -56,6 +56,13 @@ struct ClassSensorModel {
   double detection_probability_at(double range) const;
 };
 
+// The real detection source a model was fitted to (sensor-fit): a study tuned on the model's
+// simulations is then shown beside that source's results, marked "tuned on a simulation".
+struct FittedOn {
+  std::string dataset, detections;
+  bool operator==(const FittedOn&) const = default;
+};
+
 struct SensorModel {
   std::string name = "perfect";
   std::string description;
@@ -65,6 +72,7 @@ struct SensorModel {
   double max_range = 50;           // m: false positives fall within this range ...
   double half_field_of_view = 60;  // ... and azimuth (degrees)
   ClassSensorModel car, pedestrian, cyclist;
+  std::optional<FittedOn> fitted_on;
 
   // The model of a tracked class (Car, Pedestrian, Cyclist); nullptr for any other category.
   const ClassSensorModel* for_category(Category c) const;

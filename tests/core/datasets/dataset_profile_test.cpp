@@ -8,10 +8,12 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/eval/protocol.hpp"
 #include "core/io/input_error.hpp"
+#include "core/io/text_file.hpp"
 #include "core/sim/sensor_model.hpp"
 #include "support/temp_folder.hpp"
 
@@ -195,6 +197,11 @@ TEST_F(DatasetJsonTest, BadFilesNameTheirPathAndField) {
             "/sources/a gain");
   EXPECT_EQ(error_of(R"({"sources": {"a": {"score_units": "logits", "sensor": "sonar"}}})"),
             "/sources/a/sensor sensor");
+  EXPECT_EQ(error_of(R"({"sources": {"a": {"score_units": "logits", "simulates": "vod"}}})"),
+            "/sources/a/simulates dataset");
+  EXPECT_EQ(error_of(R"({"sources": {"a": {"score_units": "logits", "simulates":
+                         {"dataset": "vod"}}}})"),
+            "/sources/a/simulates detections");
   EXPECT_EQ(error_of(R"({"source": {}})"), " source");
   EXPECT_EQ(error_of(R"([])"), " ");
 }
@@ -212,6 +219,17 @@ TEST(SimulatedSource, UnitsFromTheModelKindFromThePresetOrDoppler) {
   EXPECT_EQ(simulated_source("fit", logits).sensor, SensorKind::Other);
   logits.score_units = ScoreUnits::Logits;
   EXPECT_EQ(simulated_source("fit", logits).params, "kitti-pointrcnn");
+  // A fitted model's real source becomes the simulated source's "simulates", and round-trips.
+  EXPECT_FALSE(radar.simulates.has_value());
+  logits.fitted_on = sim::FittedOn{"kitti", "pointrcnn"};
+  const SourceProfile fit = simulated_source("fit", logits);
+  EXPECT_EQ(fit.simulates, logits.fitted_on);
+  const test::TempFolder dir("simulates");
+  const std::string file = (dir.path() / "dataset.json").string();
+  write_file_atomically(file, folder_profile_json(std::vector<SourceProfile>{fit}));
+  EXPECT_EQ(read_folder_profile_file(file).at(0).simulates, logits.fitted_on);
+  EXPECT_EQ(sim::sensor_model_from_json(sim::sensor_model_to_json(logits), "m.json").fitted_on,
+            logits.fitted_on);
 }
 
 }  // namespace
