@@ -40,14 +40,9 @@ void check_round_trip(const std::vector<KittiTrackingRow>& rows) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text = fuzz::as_text(data, size);
-  fuzz::expect_only_input_errors([&] {
-    KittiTrackingReadOptions labels;
-    labels.allow_nonpositive_size = true;
-    const auto rows = parse_kitti_tracking("labels.txt", text, labels);
-    for (auto convention : {FileConvention::KittiCamera, FileConvention::VodRadar})
-      fuzz::expect_only_input_errors(
-          [&] { (void)ground_truth_from_rows("labels.txt", rows, kFrames, convention); });
-  });
+  for (auto convention : {FileConvention::KittiCamera, FileConvention::VodRadar})
+    fuzz::expect_only_input_errors(
+        [&] { (void)parse_ground_truth("labels.txt", text, kFrames, convention); });
   fuzz::expect_only_input_errors([&] { check_round_trip(parse_kitti_tracking("rows.txt", text)); });
   for (auto convention : {FileConvention::KittiCamera, FileConvention::VodRadar})
     fuzz::expect_only_input_errors([&] {
