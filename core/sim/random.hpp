@@ -106,7 +106,9 @@ class Rng {
     const double fa = cdf(a), fb = cdf(b);
     const double nearest = mirrored ? lo : (hi < mean ? hi : mean);
     if (!(fb > fa)) return std::clamp(nearest, lo, hi);  // beyond double precision
-    const double z = inverse_normal_cdf(fa + (fb - fa) * uniform());
+    const double p = fa + (fb - fa) * uniform();
+    if (!(p > 0)) return mirrored ? hi : lo;  // the quantile of 0 is -infinity
+    const double z = inverse_normal_cdf(p);
     return std::clamp(mirrored ? mean - sigma * z : mean + sigma * z, lo, hi);
   }
 
