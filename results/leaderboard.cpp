@@ -207,6 +207,15 @@ std::vector<std::optional<double>> leaderboard_values(const ClassMetrics& m) {
   return trackeval_layout().values(m);
 }
 
+nlohmann::ordered_json to_json(const TunedOn& on) {
+  nlohmann::ordered_json j{
+      {"dataset", on.dataset}, {"detections", on.detections}, {"sequences", on.sequences}};
+  if (on.simulation_of)
+    j["simulation_of"] = {{"dataset", on.simulation_of->dataset},
+                          {"detections", on.simulation_of->detections}};
+  return j;
+}
+
 std::string row_label(const LeaderboardCell& cell) {
   std::vector<std::string> notes;
   if (cell.tuned_on) {
@@ -436,14 +445,7 @@ nlohmann::ordered_json leaderboard_json(const Leaderboard& lb) {
       std::optional<std::vector<std::optional<PresetGain>>> gains;
       if (tuned_board) gains = gains_over_best_preset(cells, *c);
       nlohmann::ordered_json tuned_on = nullptr;
-      if (c->tuned_on) {
-        tuned_on = {{"dataset", c->tuned_on->dataset},
-                    {"detections", c->tuned_on->detections},
-                    {"sequences", c->tuned_on->sequences}};
-        if (const auto& real = c->tuned_on->simulation_of)
-          tuned_on["simulation_of"] = {{"dataset", real->dataset},
-                                       {"detections", real->detections}};
-      }
+      if (c->tuned_on) tuned_on = to_json(*c->tuned_on);
       rows.push_back({{"tracker", c->tracker},
                       {"tuned_on", std::move(tuned_on)},
                       {"offline", c->offline},

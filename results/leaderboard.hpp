@@ -26,6 +26,9 @@ struct TunedOn {
   std::optional<sim::FittedOn> simulation_of = std::nullopt;
   bool operator==(const TunedOn&) const = default;
 };
+// {"dataset", "detections", "sequences"[, "simulation_of": {"dataset", "detections"}]}, as
+// leaderboard.json and run.json write it.
+nlohmann::ordered_json to_json(const TunedOn& on);
 
 struct LeaderboardCell {
   std::string tracker;     // preset name, or "tuned:<study folder>" for a tuned row

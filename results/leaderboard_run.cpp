@@ -240,10 +240,7 @@ std::optional<Leaderboard> run_leaderboard(const LeaderboardPlan& plan, const Ru
     for (const TunedStudy& study : studies)
       run_info["tuned"].push_back({{"name", study.name},
                                    {"folder", study.folder},
-                                   {"tuned_on",
-                                    {{"dataset", study.tuned_on.dataset},
-                                     {"detections", study.tuned_on.detections},
-                                     {"sequences", study.tuned_on.sequences}}},
+                                   {"tuned_on", to_json(study.tuned_on)},
                                    {"offline", study.offline}});
   }
 
