@@ -96,8 +96,7 @@ void add_data_command(CLI::App& app) {
                    "comma-separated detection sources (default: every source of the dataset)");
   info->add_option("--split", o->split, "split: all, train, val (or any the dataset has)")
       ->capture_default_str();
-  info->add_option("--data", o->data,
-                   "folder holding kitti/ and vod/ (default: $MOTBENCH_DATA or ../shared/data)");
+  add_data_root_option(*info, o->data);
   info->callback([o] { run(*o); });
 }
 

@@ -205,8 +205,7 @@ void add_eval_command(CLI::App& app) {
       "--dataset", opts->dataset,
       "Instead of --gt: kitti, vod (real data, $MOTBENCH_DATA or ../shared/data) or a "
       "folder in KITTI layout; its label_02, the sequences of --split and its protocol");
-  cmd->add_option("--data", opts->data,
-                  "Folder holding kitti/ and vod/ (default: $MOTBENCH_DATA or ../shared/data)");
+  add_data_root_option(*cmd, opts->data);
   cmd->add_option("--split", opts->split, "Split of --dataset (default val)");
   cmd->add_option("--seqmap", opts->seqmap,
                   "Seqmap file (lines 'SEQ empty 000000 NFRAMES'): the sequences and frame counts; "

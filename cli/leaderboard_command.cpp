@@ -151,9 +151,7 @@ void add_leaderboard_command(CLI::App& app) {
   cmd->add_option("--split", o->split, "split of every dataset (train, val, all)")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
-  cmd->add_option("--data", o->data,
-                  "folder holding kitti/ and vod/ (default: $MOTBENCH_DATA "
-                  "or ../shared/data)");
+  add_data_root_option(*cmd, o->data);
   cmd->add_option(
       "--tuned", o->tuned,
       "study folder written by motbench tune (repeatable or comma-separated): its "

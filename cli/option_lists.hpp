@@ -1,5 +1,6 @@
 #pragma once
-// Parsing of list-valued command-line options shared by the subcommands, and their defaults.
+// Command-line options shared by the subcommands: parsing of list-valued ones, their defaults,
+// and the --data option.
 
 #include <fmt/format.h>
 
@@ -38,6 +39,12 @@ inline std::vector<Category> class_list(const std::string& text, const std::stri
     start = end + 1;
   }
   return out;
+}
+
+// --data: where the real datasets are, for every command that reads them.
+inline void add_data_root_option(CLI::App& command, std::string& data) {
+  command.add_option("--data", data,
+                     "folder holding kitti/ and vod/ (default: $MOTBENCH_DATA or ../shared/data)");
 }
 
 // The help of --dataset, for the commands that take a synthetic dataset as well as files.

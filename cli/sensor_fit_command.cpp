@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/option_lists.hpp"
 #include "cli/terminal.hpp"
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/eval/protocol.hpp"
@@ -238,8 +239,7 @@ void add_sensor_fit_command(CLI::App& app) {
                   "JSON file to write the fidelity table to (HOTA as fractions)");
   cmd->add_option("--threads", o->threads, "worker threads of the fidelity table (0 = all cores)")
       ->capture_default_str();
-  cmd->add_option("--data", o->data,
-                  "folder holding kitti/ and vod/ (default: $MOTBENCH_DATA or ../shared/data)");
+  add_data_root_option(*cmd, o->data);
   cmd->callback([o] { run(*o); });
 }
 

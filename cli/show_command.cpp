@@ -138,8 +138,7 @@ void add_show_command(CLI::App& app) {
       "Example: motbench show --dataset kitti --detections pointrcnn --sequence 0001 "
       "--preset ab3dmot --params kitti-pointrcnn --compare-preset castrack --class car");
   cmd->add_option("--dataset", o->dataset, kDatasetHelp);
-  cmd->add_option("--data", o->data,
-                  "Folder holding kitti/ and vod/ (default: $MOTBENCH_DATA or ../shared/data)");
+  add_data_root_option(*cmd, o->data);
   cmd->add_option("--detections", o->detections,
                   "Detection source drawn and tracked (default: the dataset's first source)");
   cmd->add_option("--sequence", o->sequence, "The sequence to show")->required();

@@ -208,8 +208,7 @@ void add_simulate_command(CLI::App& app) {
                   "folder): its labels, converted to the KITTI camera frame, with simulated "
                   "detections; --sequences/--frames/--objects are then unused");
   cmd->add_option("--split", o->split, "split of --from to write")->capture_default_str();
-  cmd->add_option("--data", o->data,
-                  "folder holding kitti/ and vod/ (default: $MOTBENCH_DATA or ../shared/data)");
+  add_data_root_option(*cmd, o->data);
   cmd->add_option("--out", o->out, "output folder (required)");
   cmd->callback([o] { run(*o); });
 }

@@ -480,8 +480,7 @@ void add_tune_command(CLI::App& app) {
                 "continue the journals in --out: nothing evaluated is evaluated again");
   cmd->add_flag("--no-baseline", o->no_baseline, "skip the SOBOL baseline study");
   cmd->add_option("--out", o->out, "output folder (default: studies/<preset>-<class|all>)");
-  cmd->add_option("--data", o->data,
-                  "folder holding kitti/ and vod/ (default: $MOTBENCH_DATA or ../shared/data)");
+  add_data_root_option(*cmd, o->data);
   cmd->add_option("--search", o->search,
                   "'preset': search one preset's numbers; 'pipeline': per class, search the "
                   "choice of component of every stage (preprocessing, prediction, similarity, "

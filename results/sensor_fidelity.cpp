@@ -7,6 +7,7 @@
 
 #include "core/io/input_error.hpp"
 #include "core/sim/random.hpp"
+#include "core/sim/sample_statistics.hpp"
 #include "core/sim/sensor_simulation.hpp"
 #include "optim/scores.hpp"
 #include "optim/track_and_evaluate.hpp"
@@ -101,14 +102,8 @@ std::optional<FidelityTable> measure_fidelity(const FidelityRequest& request,
           request.presets[c], kFidelityClasses[k], hota_of((*results)[0][c][0], k), {}, 0, 0};
       for (std::size_t s = 1; s < results->size(); ++s)
         row.simulated.push_back(hota_of((*results)[s][c][0], k));
-      for (double v : row.simulated) row.simulated_mean += v;
-      if (!row.simulated.empty()) row.simulated_mean /= static_cast<double>(row.simulated.size());
-      if (row.simulated.size() > 1) {
-        double squares = 0;
-        for (double v : row.simulated)
-          squares += (v - row.simulated_mean) * (v - row.simulated_mean);
-        row.simulated_sd = std::sqrt(squares / static_cast<double>(row.simulated.size() - 1));
-      }
+      row.simulated_mean = sim::mean(row.simulated);
+      row.simulated_sd = sim::sample_standard_deviation(row.simulated);
       table.rows.push_back(std::move(row));
     }
   return table;

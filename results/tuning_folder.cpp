@@ -5,16 +5,13 @@
 #include "core/io/text_file.hpp"
 #include "optim/pipeline_report.hpp"
 #include "optim/tuning_report.hpp"
+#include "results/leaderboard.hpp"
 #include "results/study_report.hpp"
 
 namespace motbench {
 
 nlohmann::json StudyOrigin::tuned_on() const {
-  nlohmann::json j{{"dataset", dataset}, {"detections", detections}, {"sequences", train}};
-  if (simulation_of)
-    j["simulation_of"] = {{"dataset", simulation_of->dataset},
-                          {"detections", simulation_of->detections}};
-  return j;
+  return to_json(TunedOn{dataset, detections, train, simulation_of});
 }
 
 namespace {

@@ -24,25 +24,20 @@ KittiObjectRules ground_truth_rules(std::size_t num_frames, FileConvention conve
   return rules;
 }
 
-auto ground_truth_object(FileConvention convention) {
-  return [convention](const KittiTrackingRow& r, Category category) {
-    return kitti_object<GroundTruthObject>(r, category, box_of(r, convention),
-                                           known_image_box(r.image_box));
-  };
-}
-
 }  // namespace
 
 PerFrame<GroundTruthObject> read_ground_truth_file(const std::string& path, std::size_t num_frames,
                                                    FileConvention convention) {
-  return read_kitti_objects<GroundTruthObject>(path, ground_truth_rules(num_frames, convention),
-                                               ground_truth_object(convention));
+  return read_kitti_objects<GroundTruthObject>(
+      path, ground_truth_rules(num_frames, convention),
+      tracking_frame_object<GroundTruthObject>(convention));
 }
 
 PerFrame<GroundTruthObject> parse_ground_truth(const std::string& path, std::string_view content,
                                                std::size_t num_frames, FileConvention convention) {
-  return parse_kitti_objects<GroundTruthObject>(
-      path, content, ground_truth_rules(num_frames, convention), ground_truth_object(convention));
+  return read_kitti_objects<GroundTruthObject>(path, ground_truth_rules(num_frames, convention),
+                                               tracking_frame_object<GroundTruthObject>(convention),
+                                               content);
 }
 
 std::vector<KittiTrackingRow> ground_truth_rows(const PerFrame<GroundTruthObject>& frames,

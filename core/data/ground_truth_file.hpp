@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/data/kitti_object_file.hpp"
 #include "core/data/kitti_tracking_file.hpp"
 #include "core/data/sequence.hpp"
 
@@ -32,5 +33,14 @@ std::string format_ground_truth(const PerFrame<GroundTruthObject>& frames,
 // The image box of a row, or nothing when the file writes -1 -1 -1 -1; and the other way round.
 std::optional<ImageBox> known_image_box(const ImageBox& box);
 ImageBox image_box_or_unknown(const std::optional<ImageBox>& box);
+
+// How a dataset's own files make objects of checked rows (read_kitti_objects): the box in the
+// tracking frame, an image box of four -1 "unknown".
+template <class Object>
+auto tracking_frame_object(FileConvention convention) {
+  return [convention](const KittiTrackingRow& r, Category category) {
+    return kitti_object<Object>(r, category, box_of(r, convention), known_image_box(r.image_box));
+  };
+}
 
 }  // namespace motbench

@@ -56,16 +56,12 @@ class ObjectChecks {
 }  // namespace
 
 void for_each_kitti_object(const std::string& path, const KittiObjectRules& rules,
-                           const KittiObjectVisitor& row) {
+                           const KittiObjectVisitor& row, std::optional<std::string_view> content) {
   ObjectChecks checks(path, rules, row);
-  read_each_kitti_tracking_row(path, row_options(rules), std::ref(checks));
-  checks.finish();
-}
-
-void for_each_kitti_object(const std::string& path, std::string_view content,
-                           const KittiObjectRules& rules, const KittiObjectVisitor& row) {
-  ObjectChecks checks(path, rules, row);
-  parse_each_kitti_tracking_row(path, content, row_options(rules), std::ref(checks));
+  if (content)
+    parse_each_kitti_tracking_row(path, *content, row_options(rules), std::ref(checks));
+  else
+    read_each_kitti_tracking_row(path, row_options(rules), std::ref(checks));
   checks.finish();
 }
 

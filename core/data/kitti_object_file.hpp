@@ -37,9 +37,8 @@ struct KittiObjectRules {
 // field.
 using KittiObjectVisitor = std::function<void(const KittiTrackingRow&, Category)>;
 void for_each_kitti_object(const std::string& path, const KittiObjectRules& rules,
-                           const KittiObjectVisitor& row);
-void for_each_kitti_object(const std::string& path, std::string_view content,
-                           const KittiObjectRules& rules, const KittiObjectVisitor& row);
+                           const KittiObjectVisitor& row,
+                           std::optional<std::string_view> content = std::nullopt);
 
 // Sorts objects into frames. A file's rows of one frame usually come together, so they are
 // gathered in one scratch vector and moved into their frame at its exact size: growing each
@@ -98,22 +97,16 @@ Object kitti_object(const KittiTrackingRow& r, Category category, const Box& box
 }
 
 // The objects `make(row, category)` builds of every checked row, per frame; with a known
-// `num_frames`, exactly that many frames.
+// `num_frames`, exactly that many frames. The rows are the file's at `path`, or `content` named
+// `path` in errors.
 template <class Object, class Make>
 PerFrame<Object> read_kitti_objects(const std::string& path, const KittiObjectRules& rules,
-                                    Make make) {
+                                    Make make,
+                                    std::optional<std::string_view> content = std::nullopt) {
   FrameCollector<Object> frames(rules.num_frames);
   for_each_kitti_object(
-      path, rules, [&](const KittiTrackingRow& r, Category c) { frames.add(r.frame, make(r, c)); });
-  return frames.finish();
-}
-template <class Object, class Make>
-PerFrame<Object> parse_kitti_objects(const std::string& path, std::string_view content,
-                                     const KittiObjectRules& rules, Make make) {
-  FrameCollector<Object> frames(rules.num_frames);
-  for_each_kitti_object(path, content, rules, [&](const KittiTrackingRow& r, Category c) {
-    frames.add(r.frame, make(r, c));
-  });
+      path, rules, [&](const KittiTrackingRow& r, Category c) { frames.add(r.frame, make(r, c)); },
+      content);
   return frames.finish();
 }
 

@@ -48,27 +48,20 @@ KittiObjectRules results_rules(std::size_t num_frames, FileConvention convention
   return rules;
 }
 
-template <class Object>
-auto results_object(FileConvention convention) {
-  return [convention](const KittiTrackingRow& r, Category category) {
-    return kitti_object<Object>(r, category, box_of(r, convention), known_image_box(r.image_box));
-  };
-}
-
 }  // namespace
 
 PerFrame<Detection> parse_tracking_results_as_detections(const std::string& path,
                                                          std::string_view content,
                                                          std::size_t num_frames,
                                                          FileConvention convention) {
-  return parse_kitti_objects<Detection>(path, content, results_rules(num_frames, convention, false),
-                                        results_object<Detection>(convention));
+  return read_kitti_objects<Detection>(path, results_rules(num_frames, convention, false),
+                                       tracking_frame_object<Detection>(convention), content);
 }
 
 PerFrame<TrackedObject> read_tracking_results(const std::string& path, std::size_t num_frames,
                                               FileConvention convention) {
   return read_kitti_objects<TrackedObject>(path, results_rules(num_frames, convention, true),
-                                           results_object<TrackedObject>(convention));
+                                           tracking_frame_object<TrackedObject>(convention));
 }
 
 PerFrame<Detection> read_tracking_results_as_detections(const std::string& path,

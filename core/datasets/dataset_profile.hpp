@@ -58,7 +58,7 @@ struct DatasetProfile {
   std::string protocol;  // "kitti", "vod" (core/eval/protocol.hpp)
   FileConvention convention = FileConvention::KittiCamera;
   // How the type names of its label and results files map to categories: its convention's
-  // type_mapping, which the readers apply (parse_type, Protocol::category_of_type).
+  // type_mapping, which every reader applies (parse_type of the convention).
   std::span<const TypeMapping> class_mapping;
   std::vector<SourceProfile> sources;  // the leaderboard's, in board order
   std::vector<EvaluationProfile> evaluations;

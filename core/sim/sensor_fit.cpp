@@ -11,6 +11,7 @@
 
 #include "core/io/input_error.hpp"
 #include "core/sim/random.hpp"
+#include "core/sim/sample_statistics.hpp"
 #include "core/sim/sensor_simulation.hpp"
 
 namespace motbench::sim {
@@ -196,24 +197,12 @@ Collector collect(std::span<const Sequence> sequences, const std::string& source
   return c;
 }
 
-double mean(const std::vector<double>& v) {
-  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
-}
-
 ClassDetectionStatistics finish(const Samples& s) {
   ClassDetectionStatistics st = s.stats;
   st.mean_miss_burst = s.bursts ? double(s.burst_frames) / double(s.bursts) : 0.0;
   st.mean_true_score = mean(s.true_scores);
   st.mean_false_score = mean(s.false_scores);
   return st;
-}
-
-double stddev(const std::vector<double>& v) {
-  if (v.size() < 2) return 0.0;
-  const double m = mean(v);
-  double ss = 0;
-  for (double x : v) ss += (x - m) * (x - m);
-  return std::sqrt(ss / double(v.size() - 1));
 }
 
 // Spread of the bulk of the errors: 1.4826 x the median absolute deviation, which equals the
@@ -249,7 +238,7 @@ double normal_cdf(double x) {
 ScoreDistribution fit_score(const std::vector<double>& scores) {
   if (scores.empty()) return {};
   const auto [lo_it, hi_it] = std::minmax_element(scores.begin(), scores.end());
-  ScoreDistribution s{mean(scores), stddev(scores), *lo_it, *hi_it};
+  ScoreDistribution s{mean(scores), sample_standard_deviation(scores), *lo_it, *hi_it};
   const double width = s.max - s.min;
   if (!(width > 0) || !(s.sigma > 0)) return {s.mean, 0.0, s.min, s.max};
   const double target_mean = s.mean, target_sd = s.sigma;

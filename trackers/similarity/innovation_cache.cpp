@@ -22,6 +22,17 @@ double largest_xy_eigenvalue(const MeasurementCovariance& m) {
   return (a + c) / 2 + std::sqrt((a - c) * (a - c) / 4 + b * b);
 }
 
+double log_determinant(const Eigen::LLT<MeasurementCovariance>& llt) {
+  return 2 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
+}
+
+// s = variance - c^T S^-1 c, the Doppler residual's variance given the box residual: a Schur
+// complement of a covariance with R > 0 added, so positive but for rounding.
+double conditional_variance(double variance, const MeasurementVector& cross,
+                            const MeasurementVector& s_inverse_cross) {
+  return std::max(variance - cross.dot(s_inverse_cross), 1e-12);
+}
+
 }  // namespace
 
 void InnovationCache::fill_entry(const MeasurementCovariance& S,
@@ -29,7 +40,7 @@ void InnovationCache::fill_entry(const MeasurementCovariance& S,
                                  std::optional<DopplerEntry>& de) {
   const Eigen::LLT<MeasurementCovariance> llt(S);
   e.s_inverse = llt.solve(MeasurementCovariance::Identity());
-  e.log_det = 2 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
+  e.log_det = log_determinant(llt);
   e.gate_scale = std::sqrt(largest_xy_eigenvalue(S));
   de.reset();
   if (doppler) {
@@ -38,9 +49,8 @@ void InnovationCache::fill_entry(const MeasurementCovariance& S,
     d.cross = doppler->cross;
     d.variance = doppler->variance;
     d.s_inverse_cross = e.s_inverse * doppler->cross;
-    // A Schur complement of a covariance with R > 0 added: positive but for rounding.
     d.conditional_variance =
-        std::max(doppler->variance - doppler->cross.dot(d.s_inverse_cross), 1e-12);
+        conditional_variance(doppler->variance, doppler->cross, d.s_inverse_cross);
     d.log_term = std::log(2 * std::numbers::pi * d.conditional_variance);
     any_doppler_ = true;
   }
@@ -123,20 +133,16 @@ double InnovationCache::joint_squared_distance(std::size_t t, std::size_t d,
   return d2 + r * r / de->conditional_variance;
 }
 
-}  // namespace motbench
-
-namespace motbench {
-
 double InnovationCache::pair_squared_distance(std::size_t t, std::size_t d, double* log_det) const {
   MeasurementVector y = measurements_[d] - entries_[t].predicted;
   y(3) = fold_half_turn(y(3));
   const Eigen::LLT<MeasurementCovariance> llt(track_covariances_[t] + extra_noise_[d]);
   double d2 = y.dot(llt.solve(y));
-  if (log_det) *log_det = 2 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
+  if (log_det) *log_det = log_determinant(llt);
   const std::optional<DopplerEntry>& de = doppler_entries_[t];
   if (!de || !dopplers_[d]) return d2;
   const MeasurementVector s_inverse_cross = llt.solve(de->cross);
-  const double s = std::max(de->variance - de->cross.dot(s_inverse_cross), 1e-12);
+  const double s = conditional_variance(de->variance, de->cross, s_inverse_cross);
   const double residual = *dopplers_[d] - de->predicted - s_inverse_cross.dot(y);
   if (log_det) *log_det += std::log(2 * std::numbers::pi * s);
   return d2 + residual * residual / s;
