@@ -210,7 +210,9 @@ void add_sensor_fit_command(CLI::App& app) {
       "false-positive rate that the fitted model and the radar and lidar presets give on the "
       "same ground truth. The fitted rates are calibrated by simulation so that the model "
       "reproduces the measured ones. Then, with --fidelity-seeds N > 0, the fidelity table: every "
-      "preset's HOTA per class (the dataset's protocol, as motbench eval) on the real detections "
+      "preset's HOTA per class (the first of the dataset's leaderboard evaluations that needs no "
+      "image boxes: View-of-Delft centre distance as motbench eval, KITTI 3D IoU) on the real "
+      "detections "
       "against its mean and sd over N simulations of the fitted model on the same ground truth, "
       "and their difference.");
   cmd->add_option("--dataset", o->dataset, "kitti, vod, synthetic or a KITTI-layout folder")
