@@ -4,7 +4,11 @@
 // reading them is its own benchmark (the larger part of a `motbench eval` run).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <random>
 #include <string>
 #include <vector>
@@ -14,6 +18,9 @@
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/eval/evaluation.hpp"
 #include "core/eval/tracking_file_evaluation.hpp"
+#include "core/sim/random.hpp"
+#include "core/sim/scenario.hpp"
+#include "core/sim/scene_tiling.hpp"
 
 namespace motbench {
 namespace {
@@ -39,31 +46,60 @@ const LoadedSequence& kitti_sequence() {
   return seq;
 }
 
-// Synthetic sequence 0000 (200 frames); the tracker reports each object with 0.3 m jitter,
-// misses 10 % of its frames and changes its id once in a while.
+// A tracker that reports each object with 0.3 m jitter, misses 10 % of its frames and changes
+// its id once in a while (to id + switched_id_offset, above every ground-truth id).
+LoadedSequence with_jittered_tracks(const Sequence& s, int switched_id_offset) {
+  LoadedSequence out;
+  out.name = s.name;
+  out.ground_truth = s.ground_truth;
+  out.tracks.resize(s.ground_truth.size());
+  std::mt19937 rng(11);
+  std::normal_distribution<double> jitter(0, 0.3);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (std::size_t t = 0; t < s.ground_truth.size(); ++t)
+    for (const GroundTruthObject& g : s.ground_truth[t]) {
+      if (g.track_id < 0 || u(rng) < 0.1) continue;
+      TrackedObject o;
+      o.track_id = g.track_id + (u(rng) < 0.02 ? switched_id_offset : 0);
+      o.category = g.category;
+      o.box = g.box;
+      o.box.x += jitter(rng), o.box.y += jitter(rng);
+      out.tracks[t].push_back(o);
+    }
+  return out;
+}
+
+// Synthetic sequence 0000 (200 frames) with the jittered tracker.
 const LoadedSequence& synthetic_sequence() {
-  static const LoadedSequence seq = [] {
-    const Sequence s = open_dataset("synthetic", "")->load("0000", {});
-    LoadedSequence out;
-    out.name = s.name;
-    out.ground_truth = s.ground_truth;
-    out.tracks.resize(s.ground_truth.size());
-    std::mt19937 rng(11);
-    std::normal_distribution<double> jitter(0, 0.3);
-    std::uniform_real_distribution<double> u(0, 1);
-    for (std::size_t t = 0; t < s.ground_truth.size(); ++t)
-      for (const GroundTruthObject& g : s.ground_truth[t]) {
-        if (g.track_id < 0 || u(rng) < 0.1) continue;
-        TrackedObject o;
-        o.track_id = g.track_id + (u(rng) < 0.02 ? 1000 : 0);
-        o.category = g.category;
-        o.box = g.box;
-        o.box.x += jitter(rng), o.box.y += jitter(rng);
-        out.tracks[t].push_back(o);
-      }
-    return out;
-  }();
+  static const LoadedSequence seq =
+      with_jittered_tracks(open_dataset("synthetic", "")->load("0000", {}), 1000);
   return seq;
+}
+
+// `objects` ground-truth objects a frame (mean over 100 frames): scenes of the synthetic
+// scenario side by side, so the density stays that of one scene (`simulate --tiles`), with the
+// jittered tracker. Built on first use.
+const LoadedSequence& dense_sequence(int objects) {
+  static std::mutex mutex;
+  static std::map<int, std::unique_ptr<LoadedSequence>> cache;
+  const std::lock_guard lock(mutex);
+  auto& slot = cache[objects];
+  if (!slot) {
+    sim::ScenarioOptions options;
+    options.num_frames = 100;
+    std::vector<Sequence> tiles;
+    for (std::size_t rows = 0; rows < static_cast<std::size_t>(objects) * options.num_frames;) {
+      tiles.push_back(
+          sim::generate_scenario(options, sim::mix_seed(20261222, tiles.size()), "dense").sequence);
+      for (const auto& f : tiles.back().ground_truth) rows += f.size();
+    }
+    const Sequence scene = sim::tile_side_by_side(std::move(tiles), 200);
+    int ids = 0;
+    for (const auto& f : scene.ground_truth)
+      for (const GroundTruthObject& g : f) ids = std::max(ids, g.track_id + 1);
+    slot = std::make_unique<LoadedSequence>(with_jittered_tracks(scene, ids));
+  }
+  return *slot;
 }
 
 // Reading one KITTI ground-truth file as `motbench eval` reads it (parsing, checks, objects by
@@ -114,6 +150,14 @@ EvalSettings with(const Protocol& p, SimilarityKind kind, double min_height) {
         [s](benchmark::State& st) { BM_EvaluateSequence(st, synthetic_sequence(), s); })
         ->Unit(benchmark::kMillisecond)
         ->Apply(bench::counted<2>);
+  }
+  // Cost per object as scenes grow at one density (issue "dense scenes"): centre distance.
+  for (int objects : {10, 100, 500, 2000}) {
+    const EvalSettings s = with(vod_protocol(), SimilarityKind::CenterDistance, -1);
+    benchmark::RegisterBenchmark(
+        ("BM_EvaluateSequence/dense_" + std::to_string(objects) + "_center-dist").c_str(),
+        [s, objects](benchmark::State& st) { BM_EvaluateSequence(st, dense_sequence(objects), s); })
+        ->Unit(benchmark::kMillisecond);
   }
   return true;
 }();

@@ -14,6 +14,7 @@
 #include "core/io/text_file.hpp"
 #include "core/sim/kitti_export.hpp"
 #include "core/sim/random.hpp"
+#include "core/sim/scene_tiling.hpp"
 #include "core/sim/sensor_simulation.hpp"
 #include "core/sim/synthetic_dataset.hpp"
 
@@ -26,7 +27,8 @@ struct SimulateOptions {
   std::size_t sequences = 12;
   std::optional<std::size_t> val_sequences;  // default: a third of --sequences
   std::size_t frames = 200;
-  double objects = 16;  // per 100 frames: 6 cars, 6 pedestrians, 4 cyclists
+  double objects = 16;    // per 100 frames: 6 cars, 6 pedestrians, 4 cyclists
+  std::size_t tiles = 1;  // scenes side by side per sequence
   std::uint64_t seed = SyntheticOptions{}.seed;
   double ego_translation_noise = 0, ego_yaw_noise = 0;
   std::string from;  // a dataset whose labels the sensors degrade, instead of synthetic scenes
@@ -55,6 +57,17 @@ std::vector<sim::NamedSensor> load_sensors(const std::string& list) {
   return sensors;
 }
 
+constexpr std::uint64_t kTileStream = 0x711e0000;
+
+// Far enough apart that no object, false positive or pair of boxes of one tile reaches another's
+// (200 m with the presets' 50 m).
+double tile_spacing(const sim::ScenarioOptions& scenario,
+                    const std::vector<sim::NamedSensor>& sensors) {
+  double range = scenario.max_range;
+  for (const auto& s : sensors) range = std::max(range, s.model.max_range);
+  return 2 * range + 100;
+}
+
 std::vector<Sequence> synthetic_sequences(const SimulateOptions& o,
                                           const std::vector<sim::NamedSensor>& sensors,
                                           Progress& progress) {
@@ -67,10 +80,16 @@ std::vector<Sequence> synthetic_sequences(const SimulateOptions& o,
   scenario.ego_yaw_noise = o.ego_yaw_noise;
   std::vector<sim::SyntheticSource> sources;
   for (const auto& s : sensors) sources.push_back({s.name, &s.model});
+  const double spacing = tile_spacing(scenario, sensors);
   std::vector<Sequence> out;
   for (std::size_t i = 0; i < o.sequences; ++i) {
-    out.push_back(
-        sim::generate_synthetic_sequence(scenario, o.seed, i, fmt::format("{:04d}", i), sources));
+    // Tile 0 is the sequence --tiles 1 writes; tile k draws from a stream of its own.
+    std::vector<Sequence> tiles;
+    for (std::size_t k = 0; k < o.tiles; ++k)
+      tiles.push_back(sim::generate_synthetic_sequence(
+          scenario, k == 0 ? o.seed : sim::mix_seed(o.seed, kTileStream + k), i,
+          fmt::format("{:04d}", i), sources));
+    out.push_back(sim::tile_side_by_side(std::move(tiles), spacing));
     progress.update(i + 1, o.sequences);
   }
   return out;
@@ -193,6 +212,13 @@ void add_simulate_command(CLI::App& app) {
                   "road users per 100 frames of a sequence, 6:6:4 cars:pedestrians:cyclists")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10000.0));
+  cmd->add_option("--tiles", o->tiles,
+                  "independent scenes side by side in each sequence, 200 m apart across the view "
+                  "(twice the longest sensor range + 100 m when more), ids renumbered, the first "
+                  "one's ego poses: K times the objects at the density of one, for scaling "
+                  "measurements")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--seed", o->seed, "seed of scenes and sensors")->capture_default_str();
   cmd->add_option("--ego-translation-noise", o->ego_translation_noise,
                   "noise of the written ego-pose estimate, m per frame (random walk; ground truth "
@@ -206,7 +232,7 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--from", o->from,
                   "degrade the ground truth of this dataset instead (kitti, vod or a KITTI-layout "
                   "folder): its labels, converted to the KITTI camera frame, with simulated "
-                  "detections; --sequences/--frames/--objects are then unused");
+                  "detections; --sequences/--frames/--objects/--tiles are then unused");
   cmd->add_option("--split", o->split, "split of --from to write")->capture_default_str();
   add_data_root_option(*cmd, o->data);
   cmd->add_option("--out", o->out, "output folder (required)");

@@ -5,6 +5,7 @@
 // only admissible pairs, solving each connected component of the admissible graph on its own.
 
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace motbench {
@@ -14,7 +15,9 @@ struct AssignmentWorkspace {
   std::vector<double> u, v, shortest, transposed, dense;
   std::vector<int> path, col4row, row4col, remaining;
   std::vector<int> parent, order, root, rows, cols, row_index, col_index, sub_assignment;
-  std::vector<char> row_seen, col_seen;
+  std::vector<char> row_seen, col_seen, listed, near_changes, reaches_free, reached;
+  std::vector<int> owner, near_begin, near_to, scc, low, index, stack, order_of;
+  std::vector<std::pair<int, int>> call;
 };
 
 // Minimises sum cost[r * cols + c] over a complete assignment of the smaller side. Writes
@@ -34,5 +37,18 @@ struct AssignmentPair {
 // Costs must be <= max_cost. Writes row_to_col (size rows) with -1 for unmatched rows.
 void solve_gated_assignment(std::span<const AssignmentPair> pairs, int rows, int cols,
                             double max_cost, std::vector<int>& row_to_col, AssignmentWorkspace& ws);
+
+// Rows x columns of the largest connected component of the pairs (rows and columns as nodes).
+long largest_component_cells(std::span<const AssignmentPair> pairs, int rows, int cols,
+                             AssignmentWorkspace& ws);
+
+// solve_gated_assignment, and whether its matching is shown to be the only one within `margin`
+// of the best total (by the solve's dual variables; a sufficient test, so false may also mean
+// "not shown"). Then every matching within `margin` of the best keeps exactly these pairs — in
+// particular the dense solve of the whole matrix (unlisted pairs at max_cost), whose rounding
+// stays far below `margin`, whatever its tie rule would choose among near-equal optima.
+bool solve_gated_assignment_if_unique(std::span<const AssignmentPair> pairs, int rows, int cols,
+                                      double max_cost, double margin, std::vector<int>& row_to_col,
+                                      AssignmentWorkspace& ws);
 
 }  // namespace motbench

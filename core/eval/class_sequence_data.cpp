@@ -27,6 +27,8 @@ struct FrameBuffers {
   std::vector<GroundTruthObject> rounded_regions;
   std::vector<char> gt_is_distractor, remove_track, matched;
   std::vector<Eigen::Index> keep_rows, keep_cols;
+  std::vector<int> kept_row, kept_col;  // each candidate's index among the kept ones, or -1
+  std::vector<AssignedPair> nonzero;    // the cells of sim that are not 0
   std::vector<int> sorted_ids;
   std::vector<int> gt_index, track_index;  // each object's index in its frame (KeptObjects)
   ScoreMatrix sim, matching;
@@ -71,12 +73,12 @@ void mark_removed_tracks(FrameBuffers& buf, const EvalSettings& s) {
   matched.assign(static_cast<std::size_t>(nt), 0);
   if (ng > 0 && nt > 0) {
     // The solver minimises: the similarities below the threshold zeroed, negated.
-    buf.matching.resize(ng, nt);
-    for (Eigen::Index k = 0; k < buf.matching.size(); ++k) {
-      const double v = buf.sim.data()[k];
-      buf.matching.data()[k] = -(v < kMatchThreshold - kEps ? 0.0 : v);
+    buf.matching.setConstant(ng, nt, -0.0);
+    for (const AssignedPair& c : buf.nonzero) {
+      const double v = buf.sim(c.row, c.col);
+      buf.matching(c.row, c.col) = -(v < kMatchThreshold - kEps ? 0.0 : v);
     }
-    for (const AssignedPair& m : buf.solver.solve_nonzero(buf.matching)) {
+    for (const AssignedPair& m : buf.solver.solve_nonzero(buf.matching, buf.nonzero)) {
       if (!(-buf.matching(m.row, m.col) > 0 + kEps)) continue;
       matched[m.col] = 1;
       const GroundTruthObject& g = *buf.gt[m.row];
@@ -89,6 +91,28 @@ void mark_removed_tracks(FrameBuffers& buf, const EvalSettings& s) {
     const bool too_small = t.image_box && t.image_box->height() <= s.min_height + kEps;
     if (too_small || in_ignore_region(t, buf.regions, s.protocol.ignore_rule))
       buf.remove_track[j] = 1;
+  }
+}
+
+// The kept rows and columns of buf.sim into `out`, with their nonzero cells (the maps from
+// candidate to kept index are monotone, so the cells stay by row, then column).
+void keep_nonzero(FrameBuffers& buf, ScoreMatrix& out, std::vector<AssignedPair>& nonzero) {
+  const auto index = [](const std::vector<Eigen::Index>& keep, Eigen::Index n,
+                        std::vector<int>& map) {
+    map.assign(static_cast<std::size_t>(n), -1);
+    for (std::size_t k = 0; k < keep.size(); ++k)
+      map[static_cast<std::size_t>(keep[k])] = static_cast<int>(k);
+  };
+  index(buf.keep_rows, buf.sim.rows(), buf.kept_row);
+  index(buf.keep_cols, buf.sim.cols(), buf.kept_col);
+  out.setZero(static_cast<Eigen::Index>(buf.keep_rows.size()),
+              static_cast<Eigen::Index>(buf.keep_cols.size()));
+  for (const AssignedPair& c : buf.nonzero) {
+    const int i = buf.kept_row[static_cast<std::size_t>(c.row)],
+              j = buf.kept_col[static_cast<std::size_t>(c.col)];
+    if (i < 0 || j < 0) continue;
+    out(i, j) = buf.sim(c.row, c.col);
+    nonzero.push_back({i, j});
   }
 }
 
@@ -163,6 +187,13 @@ void record_sources(const SequenceView& seq, std::size_t t, FrameBuffers& buf) {
 
 }  // namespace
 
+void ClassSequenceData::push_frame(ScoreMatrix sim) {
+  const std::vector<AssignedPair> cells = nonzero_cells_of(sim);
+  nonzero_cells.insert(nonzero_cells.end(), cells.begin(), cells.end());
+  nonzero_end.push_back(nonzero_cells.size());
+  similarity.push_back(std::move(sim));
+}
+
 ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSettings& s,
                              KeptObjects* kept) {
   const std::vector<Category> distractors = s.protocol.distractors(cls);
@@ -171,6 +202,7 @@ ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSe
   data.gt_ids.resize(num_frames);
   data.tracker_ids.resize(num_frames);
   data.similarity.resize(num_frames);
+  data.nonzero_end.reserve(num_frames);
   FrameBuffers buf;
   if (kept) kept->gt.assign(num_frames, {}), kept->tracker.assign(num_frames, {});
   for (std::size_t t = 0; t < num_frames; ++t) {
@@ -190,7 +222,7 @@ ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSe
         if (o.track_id >= 0 && o.category == cls) buf.tracks.push_back(&o);
     if (kept) record_sources(seq, t, buf);
     if (s.protocol.camera_frame_decimals) round_boxes(buf, *s.protocol.camera_frame_decimals);
-    fill_similarity(s.similarity, buf.gt, buf.tracks, buf.sim);
+    fill_similarity(s.similarity, buf.gt, buf.tracks, buf.sim, buf.nonzero);
     mark_removed_tracks(buf, s);
 
     std::vector<Eigen::Index>& keep_rows = buf.keep_rows;
@@ -210,13 +242,8 @@ ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSe
         data.tracker_ids[t].push_back(buf.tracks[j]->track_id);
         if (kept) kept->tracker[t].push_back(buf.track_index[j]);
       }
-    ScoreMatrix& out = data.similarity[t];
-    out.resize(static_cast<Eigen::Index>(keep_rows.size()),
-               static_cast<Eigen::Index>(keep_cols.size()));
-    for (std::size_t i = 0; i < keep_rows.size(); ++i)
-      for (std::size_t j = 0; j < keep_cols.size(); ++j)
-        out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
-            buf.sim(keep_rows[i], keep_cols[j]);
+    keep_nonzero(buf, data.similarity[t], data.nonzero_cells);
+    data.nonzero_end.push_back(data.nonzero_cells.size());
     check_unique(data.tracker_ids[t], buf.sorted_ids, seq.name, t, "tracker");
     check_unique(data.gt_ids[t], buf.sorted_ids, seq.name, t, "ground-truth");
     data.num_gt_dets += static_cast<long>(data.gt_ids[t].size());

@@ -17,10 +17,20 @@ namespace motbench {
 struct ClassSequenceData {
   std::vector<std::vector<int>> gt_ids, tracker_ids;  // one entry per frame
   std::vector<ScoreMatrix> similarity;                // gt x tracker, one per frame
+  // The cells of similarity[t] that are not 0, by row then column: the pairs a metric can
+  // match (dense scenes hold far fewer of them than cells). All frames' in one array.
+  std::vector<AssignedPair> nonzero_cells;
+  std::vector<std::size_t> nonzero_end;  // frame t's cells end here (start: frame t - 1's end)
   int num_gt_ids = 0, num_tracker_ids = 0;
   long num_gt_dets = 0, num_tracker_dets = 0;
 
   std::size_t num_frames() const { return gt_ids.size(); }
+  std::span<const AssignedPair> nonzero(std::size_t t) const {
+    const std::size_t begin = t == 0 ? 0 : nonzero_end[t - 1];
+    return std::span(nonzero_cells).subspan(begin, nonzero_end[t] - begin);
+  }
+  // Appends the next frame's matrix and lists its nonzero cells (hand-made data, tests).
+  void push_frame(ScoreMatrix sim);
 };
 
 // One sequence's inputs for the evaluator, without copies: per frame the ground truth and the

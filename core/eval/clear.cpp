@@ -91,16 +91,26 @@ const std::vector<ClearMatch>& ClearMatcher::match(std::size_t t) {
   const auto& tids = data_.tracker_ids[t];
   if (gids.empty() || tids.empty()) return matches_;
   const ScoreMatrix& sim = data_.similarity[t];
-  cost_.resize(sim.rows(), sim.cols());
-  for (Eigen::Index i = 0; i < sim.rows(); ++i)
-    for (Eigen::Index j = 0; j < sim.cols(); ++j) {
-      const double continues = tids[j] == previous_frame_tracker_[gids[i]] ? 1.0 : 0.0;
-      const double score = sim(i, j) < threshold_ - kEps ? 0.0 : 1000 * continues + sim(i, j);
-      cost_(i, j) = -score;
-    }
+  const auto cost = [&](Eigen::Index i, Eigen::Index j) {
+    const double continues = tids[j] == previous_frame_tracker_[gids[i]] ? 1.0 : 0.0;
+    return -(sim(i, j) < threshold_ - kEps ? 0.0 : 1000 * continues + sim(i, j));
+  };
+  // A pair below the threshold costs 0: with a positive threshold only the nonzero cells can
+  // cost anything.
+  const bool sparse = threshold_ - kEps > 0;
+  if (sparse) {
+    cost_.setConstant(sim.rows(), sim.cols(), -0.0);
+    for (const auto [i, j] : data_.nonzero(t)) cost_(i, j) = cost(i, j);
+  } else {
+    cost_.resize(sim.rows(), sim.cols());
+    for (Eigen::Index i = 0; i < sim.rows(); ++i)
+      for (Eigen::Index j = 0; j < sim.cols(); ++j) cost_(i, j) = cost(i, j);
+  }
   // Each gt row is matched once: its memory is updated as its match is found.
   std::fill(previous_frame_tracker_.begin(), previous_frame_tracker_.end(), kNone);
-  for (const AssignedPair& m : solver_.solve_nonzero(cost_)) {
+  const std::vector<AssignedPair>& pairs =
+      sparse ? solver_.solve_nonzero(cost_, data_.nonzero(t)) : solver_.solve_nonzero(cost_);
+  for (const AssignedPair& m : pairs) {
     if (!(-cost_(m.row, m.col) > 0 + kEps)) continue;
     int& last = last_tracker_[gids[m.row]];
     const int tracker = tids[m.col];

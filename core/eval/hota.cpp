@@ -36,7 +36,87 @@ Hota unmatched_result(double fn, double fp) {
   return r;
 }
 
-using Matrix = Eigen::MatrixXd;
+struct PairMatch {
+  int gt = 0, tracker = 0;
+  double similarity = 0;
+};
+
+// HOTA's global alignment score of each (gt id, tracker id) pair — the pair's summed
+// similarity, each frame's normalised like an IoU over its row and column sums (the
+// "potential"), over the frames either id is in minus it — for every nonzero cell of every
+// frame (ClassSequenceData::nonzero_cells): a dense ng x nt matrix would grow with the square
+// of a scene's ids.
+struct CellAlignment {
+  std::vector<double> gt_count, tracker_count;  // frames each id is in
+  std::vector<double> of_cell;                  // by index in nonzero_cells
+};
+
+CellAlignment cell_alignment(const ClassSequenceData& data) {
+  CellAlignment a;
+  a.gt_count.assign(static_cast<std::size_t>(data.num_gt_ids), 0);
+  a.tracker_count.assign(static_cast<std::size_t>(data.num_tracker_ids), 0);
+  // Every nonzero cell's contribution (0 where TrackEval's denominator is not positive); sorted
+  // by id pair, then cell (frames in order), each pair's sum adds up as the dense accumulation
+  // over frames does (zeros add nothing).
+  struct Contribution {
+    int gt, tracker;
+    std::size_t cell;
+    double value;
+  };
+  std::vector<Contribution> parts;
+  parts.reserve(data.nonzero_cells.size());
+  for (std::size_t t = 0; t < data.num_frames(); ++t) {
+    const auto& gids = data.gt_ids[t];
+    const auto& tids = data.tracker_ids[t];
+    const ScoreMatrix& sim = data.similarity[t];
+    const std::span<const AssignedPair> cells = data.nonzero(t);
+    if (!cells.empty()) {
+      const Eigen::VectorXd col_sum = sim.colwise().sum().transpose();
+      const Eigen::VectorXd row_sum = sim.rowwise().sum();
+      const std::size_t first = static_cast<std::size_t>(cells.data() - data.nonzero_cells.data());
+      for (std::size_t k = 0; k < cells.size(); ++k) {
+        const auto [i, j] = cells[k];
+        const double denom = col_sum[j] + row_sum[i] - sim(i, j);
+        parts.push_back({gids[i], tids[j], first + k, denom > 0 + kEps ? sim(i, j) / denom : 0.0});
+      }
+    }
+    for (int g : gids) a.gt_count[static_cast<std::size_t>(g)] += 1;
+    for (int k : tids) a.tracker_count[static_cast<std::size_t>(k)] += 1;
+  }
+  a.of_cell.resize(data.nonzero_cells.size());
+  const auto alignment_of = [&](int g, int t, double potential) {
+    return potential / (a.gt_count[static_cast<std::size_t>(g)] +
+                        a.tracker_count[static_cast<std::size_t>(t)] - potential);
+  };
+  // Few ids: an ng x nt matrix of sums, cheaper than sorting (and not larger than a few times
+  // the cells); many ids (dense scenes): the contributions sorted by id pair.
+  const auto ng = static_cast<std::size_t>(data.num_gt_ids),
+             nt = static_cast<std::size_t>(data.num_tracker_ids);
+  if (ng * nt <= 4 * parts.size() + 65536) {
+    std::vector<double> potential(ng * nt, 0.0);
+    for (const Contribution& c : parts)
+      potential[static_cast<std::size_t>(c.gt) * nt + static_cast<std::size_t>(c.tracker)] +=
+          c.value;
+    for (const Contribution& c : parts)
+      a.of_cell[c.cell] = alignment_of(
+          c.gt, c.tracker,
+          potential[static_cast<std::size_t>(c.gt) * nt + static_cast<std::size_t>(c.tracker)]);
+    return a;
+  }
+  std::sort(parts.begin(), parts.end(), [](const Contribution& x, const Contribution& y) {
+    return std::tie(x.gt, x.tracker, x.cell) < std::tie(y.gt, y.tracker, y.cell);
+  });
+  for (std::size_t begin = 0; begin < parts.size();) {
+    const int g = parts[begin].gt, t = parts[begin].tracker;
+    double potential = 0;
+    std::size_t end = begin;
+    for (; end < parts.size() && parts[end].gt == g && parts[end].tracker == t; ++end)
+      potential += parts[end].value;
+    const double alignment = alignment_of(g, t, potential);
+    for (; begin < end; ++begin) a.of_cell[parts[begin].cell] = alignment;
+  }
+  return a;
+}
 
 // The similarity a match needs at each alpha (alpha - eps, as TrackEval compares).
 const AlphaArray kAlphaThresholds = [] {
@@ -44,11 +124,6 @@ const AlphaArray kAlphaThresholds = [] {
   for (int a = 0; a < kNumAlphas; ++a) t[a] = hota_alpha(a) - kEps;
   return t;
 }();
-
-struct PairMatch {
-  int gt = 0, tracker = 0;
-  double similarity = 0;
-};
 
 constexpr int kAlphaHalf = 9;  // alpha = 0.5
 
@@ -139,33 +214,7 @@ double hota_alpha(int k) {
 Hota evaluate_hota(const ClassSequenceData& data) {
   if (data.num_tracker_dets == 0) return unmatched_result(static_cast<double>(data.num_gt_dets), 0);
   if (data.num_gt_dets == 0) return unmatched_result(0, static_cast<double>(data.num_tracker_dets));
-  const int ng = data.num_gt_ids, nt = data.num_tracker_ids;
-  Matrix potential = Matrix::Zero(ng, nt);
-  Eigen::VectorXd gt_count = Eigen::VectorXd::Zero(ng), tracker_count = Eigen::VectorXd::Zero(nt);
-
-  // Global association: per frame each pair's similarity normalised like an IoU over the row
-  // and column sums, accumulated per id pair.
-  for (std::size_t t = 0; t < data.num_frames(); ++t) {
-    const auto& gids = data.gt_ids[t];
-    const auto& tids = data.tracker_ids[t];
-    const ScoreMatrix& sim = data.similarity[t];
-    if (!gids.empty() && !tids.empty()) {
-      const Eigen::VectorXd col_sum = sim.colwise().sum().transpose();
-      const Eigen::VectorXd row_sum = sim.rowwise().sum();
-      for (Eigen::Index i = 0; i < sim.rows(); ++i)
-        for (Eigen::Index j = 0; j < sim.cols(); ++j) {
-          const double denom = col_sum[j] + row_sum[i] - sim(i, j);
-          if (denom > 0 + kEps) potential(gids[i], tids[j]) += sim(i, j) / denom;
-        }
-    }
-    for (int g : gids) gt_count[g] += 1;
-    for (int k : tids) tracker_count[k] += 1;
-  }
-  Matrix alignment(ng, nt);
-  for (int i = 0; i < ng; ++i)
-    for (int j = 0; j < nt; ++j)
-      alignment(i, j) = potential(i, j) / (gt_count[i] + tracker_count[j] - potential(i, j));
-
+  const CellAlignment alignment = cell_alignment(data);
   Hota r;
   // Every match at the lowest alpha as (id pair, similarity): the per-alpha match counts of
   // an id pair follow from them, and only pairs that matched at all are stored (19 dense
@@ -182,11 +231,13 @@ Hota evaluate_hota(const ClassSequenceData& data) {
       continue;
     }
     const ScoreMatrix& sim = data.similarity[t];
-    cost.resize(sim.rows(), sim.cols());
-    for (Eigen::Index i = 0; i < sim.rows(); ++i)
-      for (Eigen::Index j = 0; j < sim.cols(); ++j)
-        cost(i, j) = -(alignment(gids[i], tids[j]) * sim(i, j));
-    const std::vector<AssignedPair>& pairs = solver.solve_nonzero(cost);
+    cost.setConstant(sim.rows(), sim.cols(), -0.0);  // -(alignment * 0)
+    const std::span<const AssignedPair> cells = data.nonzero(t);
+    const double* cell_alignment =
+        alignment.of_cell.data() + (cells.data() - data.nonzero_cells.data());
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      cost(cells[k].row, cells[k].col) = -(cell_alignment[k] * sim(cells[k].row, cells[k].col));
+    const std::vector<AssignedPair>& pairs = solver.solve_nonzero(cost, data.nonzero(t));
     for (int a = 0; a < kNumAlphas; ++a) {
       double num_matches = 0, loc_sum = 0;
       for (const AssignedPair& m : pairs) {
@@ -218,9 +269,9 @@ Hota evaluate_hota(const ClassSequenceData& data) {
         if (matched[end].similarity >= kAlphaThresholds[a]) count[a] += 1;
     for (int a = 0; a < kNumAlphas; ++a) {
       const double m = count[a];
-      ass_a[a] += m * (m / std::max(1.0, gt_count[i] + tracker_count[j] - m));
-      ass_re[a] += m * (m / std::max(1.0, gt_count[i]));
-      ass_pr[a] += m * (m / std::max(1.0, tracker_count[j]));
+      ass_a[a] += m * (m / std::max(1.0, alignment.gt_count[i] + alignment.tracker_count[j] - m));
+      ass_re[a] += m * (m / std::max(1.0, alignment.gt_count[i]));
+      ass_pr[a] += m * (m / std::max(1.0, alignment.tracker_count[j]));
     }
     begin = end;
   }

@@ -29,9 +29,14 @@ std::vector<Overlap> overlaps(const ClassSequenceData& data, double threshold,
     const auto& gids = data.gt_ids[t];
     const auto& tids = data.tracker_ids[t];
     const ScoreMatrix& sim = data.similarity[t];
-    for (Eigen::Index i = 0; i < sim.rows(); ++i)
-      for (Eigen::Index j = 0; j < sim.cols(); ++j)
+    if (threshold > 0) {  // only nonzero cells can reach it
+      for (const auto [i, j] : data.nonzero(t))
         if (sim(i, j) >= threshold) hits.emplace_back(gids[i], tids[j]);
+    } else {
+      for (Eigen::Index i = 0; i < sim.rows(); ++i)
+        for (Eigen::Index j = 0; j < sim.cols(); ++j)
+          if (sim(i, j) >= threshold) hits.emplace_back(gids[i], tids[j]);
+    }
     for (int g : gids) gt_count[g] += 1;
     for (int k : tids) tracker_count[k] += 1;
   }

@@ -21,6 +21,9 @@ struct AssignedPair {
   int col = 0;
 };
 
+// The cells of m that are not 0, by row then column.
+std::vector<AssignedPair> nonzero_cells_of(const ScoreMatrix& m);
+
 // Reusable: keeps its buffers between calls, so one matching per frame does not allocate once
 // warm.
 class MinCostMatching {
@@ -29,7 +32,18 @@ class MinCostMatching {
   // count. Costs must be finite. When no cost is positive and each row and each column holds
   // at most one negative cost (most frames: every object overlaps one box at most), every
   // optimal assignment takes exactly those cells, so they are the answer without a solve.
+  // Otherwise, with no positive cost, each group of competing cells (a connected component of
+  // the negative cells) is solved on its own — when its optimum is the only one within a
+  // margin far above rounding, it is the one the dense solve would find, whatever its tie
+  // rule; else (ties, or a positive cost) the whole matrix is solved densely, as scipy does.
   const std::vector<AssignedPair>& solve_nonzero(const ScoreMatrix& cost);
+  // The same, reading only the candidate cells for the nonzero costs: they must hold every
+  // cell whose cost is not 0, by row then column (zeros among them are skipped).
+  const std::vector<AssignedPair>& solve_nonzero(const ScoreMatrix& cost,
+                                                 std::span<const AssignedPair> candidates);
+
+  // How many matrices solve_nonzero had to solve densely (ties or positive costs).
+  long dense_solves() const { return dense_solves_; }
 
   // Minimises the total cost over min(rows, cols) pairs, listed by row. Costs must be finite.
   const std::vector<AssignedPair>& solve(const ScoreMatrix& cost) {
@@ -49,6 +63,13 @@ class MinCostMatching {
   std::vector<int> row_to_col_;
   std::vector<AssignedPair> pairs_;
   std::vector<char> column_taken_;
+  std::vector<AssignmentPair> negative_cells_;
+  long dense_solves_ = 0;
+
+  std::vector<AssignedPair> scanned_;
+
+  // negative_cells_ (every nonzero cost, none positive; `largest` the largest |cost|, >= 1).
+  bool solve_by_component(const ScoreMatrix& cost, double largest);
 };
 
 }  // namespace motbench

@@ -3,6 +3,7 @@
 // 2D image-box IoU, or the 3D ones added on top of it (BEV IoU, 3D IoU, BEV centre distance
 // turned into max(0, 1 - d / d0)), computed in the tracking frame.
 
+#include <cstddef>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -17,6 +18,9 @@ enum class SimilarityKind { ImageIou, BevIou, Iou3d, CenterDistance };
 struct EvalSimilarity {
   SimilarityKind kind = SimilarityKind::ImageIou;
   double zero_distance = 2.0;  // metres, centre distance only: similarity 0 at this distance
+  // Frames of at least this many cells compute only the pairs that can be nonzero (same
+  // results; below it every pair is cheaper). 0: every frame; SIZE_MAX: none (tests).
+  std::size_t windowed_from_cells = 1024;
 };
 
 // "2d-iou", "bev-iou", "3d-iou", "center-dist".
@@ -30,9 +34,13 @@ double image_box_ioa(const ImageBox& a, const ImageBox& region);
 // TrackEval's Euclidean similarity max(0, 1 - |a - b| / zero_distance) between two vectors.
 double euclidean_similarity(const double* a, const double* b, int n, double zero_distance);
 
-// gt.size() x tracks.size() similarities into `out`. Image-box similarity needs the image box
+// gt.size() x tracks.size() similarities into `out`, and its cells that are not 0 (by row, then
+// column) into `nonzero`. Only pairs that can have a nonzero similarity are computed when the
+// frame is large (boxes that can overlap, centres within d0; found by a sweep along x), the
+// others are exactly the 0 that computing them gives. Image-box similarity needs the image box
 // of every object and throws std::invalid_argument naming the side that lacks one.
 void fill_similarity(const EvalSimilarity& sim, const std::vector<const GroundTruthObject*>& gt,
-                     const std::vector<const TrackedObject*>& tracks, ScoreMatrix& out);
+                     const std::vector<const TrackedObject*>& tracks, ScoreMatrix& out,
+                     std::vector<AssignedPair>& nonzero);
 
 }  // namespace motbench

@@ -4,8 +4,10 @@
 // model is a sensor file simulate accepts; bad input exits 2 naming file, path and field.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -108,6 +110,43 @@ TEST(SimulateCommand, SameSeedSameBytesOtherSeedOtherBytes) {
   EXPECT_EQ(a, b);
   EXPECT_NE(a.at("detections/radar/0000.txt"), c.at("detections/radar/0000.txt"));
   EXPECT_NE(a.at("label_02/0001.txt"), c.at("label_02/0001.txt"));
+  fs::remove_all(dir);
+}
+
+// --tiles 3: the --tiles 1 scene, untouched, plus two more 200 m and 400 m to the side (camera
+// x = -y) with ids after those before them; --tiles 1 is the scene without the option.
+TEST(SimulateCommand, TilesLayScenesSideBySide) {
+  const test::TempFolder dir("simulate_tiles");
+  const std::string common = "simulate --sensor radar --sequences 1 --frames 30 --objects 30 ";
+  for (const auto& [name, tiles] :
+       {std::pair{"plain", ""}, {"one", "--tiles 1 "}, {"three", "--tiles 3 "}})
+    ASSERT_EQ(run_motbench(common + tiles + "--out " + (dir / name).string()).exit_code, 0);
+  EXPECT_EQ(folder_bytes(dir / "plain"), folder_bytes(dir / "one"));
+  for (const char* file : {"label_02/0000.txt", "detections/radar/0000.txt"}) {
+    const auto plain = rows_of(read_whole_file(dir / "plain" / file));
+    const auto three = rows_of(read_whole_file(dir / "three" / file));
+    std::vector<std::vector<std::string>> near;
+    int per_tile[3] = {0, 0, 0};
+    std::set<int> ids[3];
+    for (const auto& r : three) {
+      const double x_cam = std::stod(r.at(13));
+      const int tile = static_cast<int>(std::lround(-x_cam / 200));
+      ASSERT_GE(tile, 0);
+      ASSERT_LE(tile, 2);
+      EXPECT_LT(std::abs(x_cam + 200.0 * tile), 60.0);
+      ++per_tile[tile];
+      ids[tile].insert(std::stoi(r.at(1)));
+      if (tile == 0) near.push_back(r);
+    }
+    EXPECT_EQ(near, plain) << file;  // tile 0 is the scene itself
+    EXPECT_GT(per_tile[1], 0);
+    EXPECT_GT(per_tile[2], 0);
+    if (std::string(file).rfind("label_02", 0) == 0) {  // ground-truth ids follow on
+      EXPECT_LT(*ids[0].rbegin(), *ids[1].begin());
+      EXPECT_LT(*ids[1].rbegin(), *ids[2].begin());
+    }
+  }
+  EXPECT_EQ(run_motbench(common + "--tiles 0 --out " + (dir / "zero").string()).exit_code, 2);
   fs::remove_all(dir);
 }
 

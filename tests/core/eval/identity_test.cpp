@@ -65,13 +65,13 @@ ClassSequenceData random_sequence(std::mt19937& rng, int ng, int nt, int frames)
     d.num_tracker_dets += static_cast<long>(tids.size());
     d.gt_ids.push_back(std::move(gids));
     d.tracker_ids.push_back(std::move(tids));
-    d.similarity.push_back(std::move(sim));
+    d.push_frame(std::move(sim));
   }
   // Ids relabelled 0 … n-1 must all occur; make the last frame hold every id, unmatched.
   std::vector<int> all_gt(ng), all_tr(nt);
   for (int g = 0; g < ng; ++g) all_gt[g] = g;
   for (int k = 0; k < nt; ++k) all_tr[k] = k;
-  d.similarity.push_back(ScoreMatrix::Zero(ng, nt));
+  d.push_frame(ScoreMatrix::Zero(ng, nt));
   d.gt_ids.push_back(all_gt);
   d.tracker_ids.push_back(all_tr);
   d.num_gt_dets += ng, d.num_tracker_dets += nt;

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,24 @@ TEST_P(ReferenceCaseTest, MatchesTrackEvalInEveryField) {
   // 3 classes x (1 + sequences) x (52 fields + 11 curves x 19).
   const int per_block = 52 + 11 * 19;
   EXPECT_EQ(compared, 3 * (1 + static_cast<int>(expected.at("sequences").size())) * per_block);
+}
+
+// Computing only the pairs that can be nonzero (the sweep of fill_similarity, from a frame's
+// first cell) and computing every pair give the same bytes on every case.
+TEST_P(ReferenceCaseTest, CandidatePairsAndEveryPairGiveTheSameResults) {
+  const ReferenceCase& c = GetParam();
+  MOTBENCH_REQUIRE_DIR(c.dir);
+  std::ifstream in(c.expected);
+  EvalSettings settings = settings_of(c, nlohmann::json::parse(in));
+  const EvalInputs inputs{c.dir + "/gt", c.dir + "/tracker", c.dir + "/seqmap"};
+  settings.similarity.windowed_from_cells = 0;
+  const std::string windowed =
+      evaluation_to_json(evaluate_files(inputs, settings).evaluation).dump();
+  settings.similarity.windowed_from_cells = std::numeric_limits<std::size_t>::max();
+  const std::string every_pair =
+      evaluation_to_json(evaluate_files(inputs, settings).evaluation).dump();
+  EXPECT_EQ(windowed, every_pair);
+  EXPECT_GT(windowed.size(), 1000u);
 }
 
 // The parameterised test above covers every case folder and every expected file.

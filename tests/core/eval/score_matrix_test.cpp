@@ -3,6 +3,7 @@
 // where it must not) the nonzero pairs are those of the solver's optimum, in row order.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -49,6 +50,55 @@ TEST(MinCostMatching, SolveNonzeroGivesTheNonzeroPairsOfTheFullSolve) {
   }
   EXPECT_GT(shortcut_cases, 500);
   EXPECT_LT(shortcut_cases, 2500);
+}
+
+// Frames of a dense scene: groups of competing cells (blocks along the diagonal, shuffled), one
+// cell joining two of them. With distinct costs each group is solved on its own; with ties
+// (costs from a set of five) the uniqueness test sends the frame to the full solve. Either
+// way the pairs are the full solve's, and the candidate list gives the same as the scan.
+TEST(MinCostMatching, GroupsOfCompetingCellsGiveTheFullSolvesPairs) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> cost_of(-1.0, -0.01);
+  for (const bool ties : {false, true}) {
+    MinCostMatching reused, scanning;
+    const int trials = 400;
+    for (int trial = 0; trial < trials; ++trial) {
+      const int blocks = 20 + static_cast<int>(rng() % 16);  // >= 2,400 cells: solved by groups
+      const int rows = 3 * blocks, cols = 2 * blocks + static_cast<int>(rng() % 5);
+      std::vector<int> row_of(rows), col_of(cols);
+      for (int k = 0; k < rows; ++k) row_of[k] = k;
+      for (int k = 0; k < cols; ++k) col_of[k] = k;
+      std::shuffle(row_of.begin(), row_of.end(), rng);
+      std::shuffle(col_of.begin(), col_of.end(), rng);
+      ScoreMatrix cost = ScoreMatrix::Zero(rows, cols);
+      const double values[] = {-0.5, -0.7, -1.0, -0.9, -0.25};
+      for (int b = 0; b < blocks; ++b)
+        for (int k = 0; k < 4; ++k) {
+          const int i = row_of[3 * b + static_cast<int>(rng() % 3)];
+          const int j = col_of[2 * b + static_cast<int>(rng() % 2)];
+          cost(i, j) = ties ? values[rng() % 5] : cost_of(rng);
+        }
+      // One cell joining two blocks into a larger group.
+      cost(row_of[rng() % rows], col_of[rng() % (2 * blocks)]) = ties ? -0.5 : cost_of(rng);
+      const std::vector<AssignedPair> candidates = nonzero_cells_of(cost);
+      const auto expected = nonzero_pairs_of_full_solve(cost);
+      EXPECT_EQ(pairs_of(reused.solve_nonzero(cost, candidates)), expected) << cost;
+      EXPECT_EQ(pairs_of(scanning.solve_nonzero(cost)), expected) << cost;
+    }
+    // Distinct costs: nearly every frame by groups; ties: many frames solved in full.
+    if (ties)
+      EXPECT_GT(reused.dense_solves(), trials / 4);
+    else
+      EXPECT_LT(reused.dense_solves(), trials / 20);
+    EXPECT_EQ(reused.dense_solves(), scanning.dense_solves());
+  }
+}
+
+TEST(NonzeroCells, ListsTheCellsThatAreNotZeroByRowThenColumn) {
+  ScoreMatrix m = ScoreMatrix::Zero(3, 4);
+  m(0, 3) = 0.5, m(0, 1) = -0.0, m(2, 0) = 1e-300, m(1, 2) = -2;
+  const std::vector<AssignedPair> cells = nonzero_cells_of(m);
+  EXPECT_EQ(pairs_of(cells), (std::vector<std::pair<int, int>>{{0, 3}, {1, 2}, {2, 0}}));
 }
 
 }  // namespace
