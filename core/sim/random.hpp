@@ -20,6 +20,11 @@ constexpr std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t stream) {
   return z ^ (z >> 31);
 }
 
+// The standard normal's CDF.
+inline double normal_cdf(double z) {
+  return 0.5 * std::erfc(-z / std::numbers::sqrt2);
+}
+
 // The standard normal's quantile, p in (0, 1): Acklam's rational approximation (relative error
 // below 1.2e-9) refined by one Halley step on erfc, to about 1e-15.
 inline double inverse_normal_cdf(double p) {

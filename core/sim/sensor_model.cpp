@@ -28,6 +28,12 @@ double ClassSensorModel::detection_probability_at(double range) const {
   return t.back().second;
 }
 
+double quantile_at(const std::vector<double>& quantiles, double u) {
+  const double x = std::clamp(u, 0.0, 1.0) * double(quantiles.size() - 1);
+  const std::size_t i = std::min(static_cast<std::size_t>(x), quantiles.size() - 2);
+  return quantiles[i] + (x - double(i)) * (quantiles[i + 1] - quantiles[i]);
+}
+
 const ClassSensorModel* SensorModel::for_category(Category c) const {
   switch (c) {
     case Category::Car:
@@ -112,14 +118,31 @@ class Reader {
 
 constexpr double kHuge = 1e9;
 
+// A quantile table: at least two non-decreasing numbers, none below `lo`.
+std::vector<double> read_quantiles(const Reader& r, const char* key, double lo) {
+  const auto& v = r.raw(key);
+  if (!v.is_array() || v.size() < 2) r.fail(key, "must be an array of at least 2 numbers");
+  std::vector<double> q;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string where = fmt::format("{}/{}", key, i);
+    if (!v[i].is_number()) r.fail(where, "must be a number");
+    const double x = v[i].get<double>();
+    if (!(x >= lo && x <= kHuge)) r.fail(where, fmt::format("must be in [{}, {}]", lo, kHuge));
+    if (!q.empty() && x < q.back()) r.fail(where, "quantiles must not decrease");
+    q.push_back(x);
+  }
+  return q;
+}
+
 ScoreDistribution read_score(const Reader& r) {
-  r.only({"mean", "sigma", "min", "max"});
+  r.only({"mean", "sigma", "min", "max", "quantiles"});
   ScoreDistribution s;
   r.number("mean", s.mean, -kHuge, kHuge);
   r.number("sigma", s.sigma, 0, kHuge);
   r.number("min", s.min, -kHuge, kHuge);
   r.number("max", s.max, -kHuge, kHuge);
   if (s.min > s.max) r.fail("min", "must not exceed max");
+  if (r.has("quantiles")) s.quantiles = read_quantiles(r, "quantiles", -kHuge);
   return s;
 }
 
@@ -142,7 +165,8 @@ std::vector<std::pair<double, double>> read_probability_table(const Reader& r, c
 }
 
 FalsePositiveModel read_false_positives(const Reader& r) {
-  r.only({"rate", "mean_lifetime", "near_object_fraction", "near_object_distance", "box_size"});
+  r.only({"rate", "mean_lifetime", "near_object_fraction", "near_object_distance", "box_size",
+          "near_detected_fraction"});
   FalsePositiveModel f;
   r.number("rate", f.rate, 0, 1000);
   r.number("mean_lifetime", f.mean_lifetime, 1, kHuge);
@@ -151,13 +175,14 @@ FalsePositiveModel read_false_positives(const Reader& r) {
   if (f.near_object_distance[0] > f.near_object_distance[1])
     r.fail("near_object_distance", "must be [min, max] with min <= max");
   r.numbers("box_size", f.box_size, 0.01, 100);
+  r.number("near_detected_fraction", f.near_detected_fraction, 0, 1);
   return f;
 }
 
 ClassSensorModel read_class(const Reader& r) {
   r.only({"detection_probability", "mean_miss_burst", "position_sigma", "size_sigma", "yaw_sigma",
           "yaw_flip_probability", "true_score", "false_score", "false_positives", "velocity_sigma",
-          "doppler"});
+          "doppler", "detectability_sigma", "position_error_correlation"});
   ClassSensorModel c;
   if (r.has("detection_probability"))
     c.detection_probability = read_probability_table(r, "detection_probability");
@@ -175,6 +200,8 @@ ClassSensorModel read_class(const Reader& r) {
     r.number("velocity_sigma", s, 0, 100);
     c.velocity_sigma = s;
   }
+  r.number("detectability_sigma", c.detectability_sigma, 0, 10);
+  r.number("position_error_correlation", c.position_error_correlation, 0, 0.999);
   if (r.has("doppler")) {
     const Reader d = r.child("doppler");
     d.only({"sigma", "mean_points", "mean_rcs", "rcs_sigma"});
@@ -191,7 +218,9 @@ ClassSensorModel read_class(const Reader& r) {
 // ---- JSON writing -------------------------------------------------------------------------
 
 nlohmann::json score_json(const ScoreDistribution& s) {
-  return {{"mean", s.mean}, {"sigma", s.sigma}, {"min", s.min}, {"max", s.max}};
+  nlohmann::json j{{"mean", s.mean}, {"sigma", s.sigma}, {"min", s.min}, {"max", s.max}};
+  if (!s.quantiles.empty()) j["quantiles"] = s.quantiles;
+  return j;
 }
 
 nlohmann::json class_json(const ClassSensorModel& c) {
@@ -214,7 +243,13 @@ nlohmann::json class_json(const ClassSensorModel& c) {
         {"near_object_distance", f.near_object_distance},
         {"box_size", f.box_size}}},
   };
+  if (f.near_detected_fraction > 0)
+    j["false_positives"]["near_detected_fraction"] = f.near_detected_fraction;
   if (c.velocity_sigma) j["velocity_sigma"] = *c.velocity_sigma;
+  // Written only when on, so that a model without them writes the JSON it always did.
+  if (c.detectability_sigma > 0) j["detectability_sigma"] = c.detectability_sigma;
+  if (c.position_error_correlation > 0)
+    j["position_error_correlation"] = c.position_error_correlation;
   if (c.doppler)
     j["doppler"] = {{"sigma", c.doppler->sigma},
                     {"mean_points", c.doppler->mean_points},

@@ -17,9 +17,16 @@
 
 namespace motbench::sim {
 
-// A normal distribution cut to [min, max] (values outside are drawn again).
+// The value at u in [0, 1] of a quantile table (values at probabilities 0, 1 / (n - 1), ..., 1,
+// n >= 2), linear between them.
+double quantile_at(const std::vector<double>& quantiles, double u);
+
+// A normal distribution cut to [min, max] (values outside are drawn again); or, when
+// `quantiles` is set, the distribution with those quantiles at probabilities 0, 1 / (n - 1),
+// ..., 1 (linear between them; sensor-fit's measured scores, whose shape a cut normal misses).
 struct ScoreDistribution {
   double mean = 1, sigma = 0, min = 1, max = 1;
+  std::vector<double> quantiles;  // empty, or at least two, non-decreasing
 };
 
 struct FalsePositiveModel {
@@ -30,6 +37,10 @@ struct FalsePositiveModel {
   double near_object_fraction = 0;
   std::array<double, 2> near_object_distance{1.0, 5.0};  // m
   std::array<double, 3> box_size{1, 1, 1};               // l, w, h of a false box, m
+  // Share of the near ones placed beside an object detected in the same frame (a second box on
+  // a seen object, as a detector that splits one object's reflections makes) rather than beside
+  // any object; 0 = beside any object.
+  double near_detected_fraction = 0;
 };
 
 // Radial velocity of radar reflections inside a detection (View-of-Delft's 4D radar).
@@ -52,6 +63,15 @@ struct ClassSensorModel {
   FalsePositiveModel false_positives;
   std::optional<double> velocity_sigma;  // when set, detections carry (vx, vy) + noise, m/s
   std::optional<DopplerModel> doppler;   // when set, detections carry a RadarSummary
+  // How the detections of one object hang together (0 = each frame drawn independently, as the
+  // presets do). A track's detection probability is Phi(sqrt(1 + s^2) Phi^-1(p) + s z) with z
+  // standard normal per track and s = detectability_sigma: on average p, but some objects seen
+  // nearly always, others almost never.
+  double detectability_sigma = 0;
+  // Frame-to-frame correlation of an object's centre errors: per labelled frame, the standard
+  // normal behind each of x, y, z follows an AR(1) with this coefficient (scaled by
+  // position_sigma), so that a detector's offset on one object lasts.
+  double position_error_correlation = 0;
 
   double detection_probability_at(double range) const;
 };

@@ -14,11 +14,13 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// A score from the normal cut to [min, max]. While most draws land inside (the presets), by
+// A score from the measured quantiles when the model has them; else from the normal cut to
+// [min, max]. While most draws land inside (the presets), by
 // rejection — the draws the built-in benchmark was made with; when fewer than half would (a fit
 // whose normal lies mostly outside: SMURF's false-positive scores have their mean near -2.7 for
 // [0.1, 0.65]), by inverting the CDF: rejection would fall back to one clamped value.
 double draw_score(const ScoreDistribution& s, Rng& rng) {
+  if (!s.quantiles.empty()) return quantile_at(s.quantiles, rng.uniform());
   if (s.sigma <= 0) return std::clamp(s.mean, s.min, s.max);
   const auto cdf = [&](double x) {
     return 0.5 * std::erfc(-(x - s.mean) / s.sigma / std::numbers::sqrt2);
@@ -108,12 +110,29 @@ Box add_box_noise(Box b, const ClassSensorModel& m, Rng& rng) {
   return b;
 }
 
-// The miss chain and the random stream of one ground-truth track.
+// The miss chain and the random stream of one ground-truth track; the states of the terms that
+// tie its detections together (detectability, correlated centre errors) draw from a stream
+// of their own, so that the draws of `rng` are the same whether those terms are on or off.
 struct TrackState {
   Rng rng;
+  Rng structure;
   bool detected = false;
-  std::size_t last_frame = 0;
+  std::size_t last_frame = static_cast<std::size_t>(-1);
+  double detectability = 0;              // standard normal, per track
+  std::array<double, 3> error{0, 0, 0};  // standard normal AR(1) states of the centre error
 };
+
+// A standard normal AR(1) state one frame on (`continues`), or drawn afresh.
+void advance(double& state, double correlation, bool continues, Rng& rng) {
+  state = continues ? correlation * state + std::sqrt(1 - correlation * correlation) * rng.normal()
+                    : rng.normal();
+}
+
+// The detection probability of a track with standard normal detectability z: its mean over z is p.
+double with_detectability(double p, double sigma, double z) {
+  if (p <= 0 || p >= 1) return p;
+  return normal_cdf(std::sqrt(1 + sigma * sigma) * inverse_normal_cdf(p) + sigma * z);
+}
 
 // A false detection that may persist: fixed in the world (or in the ego frame without poses).
 struct Ghost {
@@ -130,11 +149,21 @@ class Simulation {
 
   PerFrame<Detection> run() {
     PerFrame<Detection> out(seq_.num_frames());
+    // False boxes beside detected objects need every class's detections of the frame first.
+    bool beside_detected = false;
+    for (Category c : kTrackedCategories)
+      beside_detected |= model_.for_category(c)->false_positives.near_detected_fraction > 0;
     for (std::size_t f = 0; f < seq_.num_frames(); ++f) {
       update_ground(f);
-      for (Category c : kTrackedCategories) {
-        true_detections(f, c, out[f]);
-        false_detections(f, c, out[f]);
+      detected_.clear();
+      if (beside_detected) {
+        for (Category c : kTrackedCategories) true_detections(f, c, out[f]);
+        for (Category c : kTrackedCategories) false_detections(f, c, out[f]);
+      } else {
+        for (Category c : kTrackedCategories) {
+          true_detections(f, c, out[f]);
+          false_detections(f, c, out[f]);
+        }
       }
       std::stable_sort(out[f].begin(), out[f].end(), [](const Detection& a, const Detection& b) {
         if (a.category != b.category) return a.category < b.category;
@@ -151,8 +180,11 @@ class Simulation {
     if (it == tracks_.end()) {
       const std::uint64_t stream = (static_cast<std::uint64_t>(c) << 40) ^
                                    static_cast<std::uint64_t>(static_cast<std::uint32_t>(track_id));
-      it = tracks_.emplace(key, TrackState{Rng(mix_seed(seed_, stream)), false, 0}).first;
-      it->second.last_frame = static_cast<std::size_t>(-1);
+      it = tracks_
+               .emplace(key, TrackState{Rng(mix_seed(seed_, stream)),
+                                        Rng(mix_seed(mix_seed(seed_, stream), 0x57u))})
+               .first;
+      it->second.detectability = it->second.structure.normal();
     }
     return it->second;
   }
@@ -162,8 +194,13 @@ class Simulation {
     for (const GroundTruthObject& g : seq_.ground_truth[f]) {
       if (g.category != c) continue;
       TrackState& t = track(c, g.track_id);
-      const double p = m.detection_probability_at(std::hypot(g.box.x, g.box.y));
-      if (f > 0 && t.last_frame == f - 1) {
+      const bool continues = f > 0 && t.last_frame == f - 1;
+      if (m.position_error_correlation > 0)
+        for (double& e : t.error) advance(e, m.position_error_correlation, continues, t.structure);
+      double p = m.detection_probability_at(std::hypot(g.box.x, g.box.y));
+      if (m.detectability_sigma > 0)
+        p = with_detectability(p, m.detectability_sigma, t.detectability);
+      if (continues) {
         const MissChain chain = miss_chain(p, m.mean_miss_burst);
         t.detected = t.detected ? !t.rng.bernoulli(chain.p_miss_after_detection)
                                 : t.rng.bernoulli(chain.p_detection_after_miss);
@@ -172,10 +209,16 @@ class Simulation {
       }
       t.last_frame = f;
       if (!t.detected) continue;
+      detected_.push_back(&g);
       Detection d;
       d.category = c;
       d.box = add_box_noise(g.box, m, t.rng);
       d.score = draw_score(m.true_score, t.rng);
+      if (m.position_error_correlation > 0) {
+        d.box.x = g.box.x + m.position_sigma[0] * t.error[0];
+        d.box.y = g.box.y + m.position_sigma[1] * t.error[1];
+        d.box.z = g.box.z + m.position_sigma[2] * t.error[2];
+      }
       d.alpha = observation_angle(d.box);
       add_motion(d, m, motion_.velocity(f, g), t.rng);
       out.push_back(std::move(d));
@@ -187,16 +230,20 @@ class Simulation {
     const auto& objects = seq_.ground_truth[f];
     std::size_t tracked = 0;
     for (const auto& g : objects) tracked += g.category <= Category::Cyclist;
+    const auto beside = [&](const GroundTruthObject& g) -> Eigen::Vector2d {
+      const double d = rng.uniform(fp.near_object_distance[0], fp.near_object_distance[1]);
+      const double a = rng.uniform(-kPi, kPi);
+      ground = g.box.z - g.box.h / 2;
+      return {g.box.x + d * std::cos(a), g.box.y + d * std::sin(a)};
+    };
     if (tracked > 0 && rng.bernoulli(fp.near_object_fraction)) {
+      if (fp.near_detected_fraction > 0 && !detected_.empty() &&
+          rng.bernoulli(fp.near_detected_fraction))
+        return beside(*detected_[rng.index(detected_.size())]);
       std::size_t k = rng.index(tracked);
       for (const auto& g : objects) {
         if (g.category > Category::Cyclist) continue;
-        if (k-- == 0) {
-          const double d = rng.uniform(fp.near_object_distance[0], fp.near_object_distance[1]);
-          const double a = rng.uniform(-kPi, kPi);
-          ground = g.box.z - g.box.h / 2;
-          return {g.box.x + d * std::cos(a), g.box.y + d * std::sin(a)};
-        }
+        if (k-- == 0) return beside(g);
       }
     }
     const double r_min = 1.0, r_max = std::max(r_min, model_.max_range);
@@ -272,6 +319,7 @@ class Simulation {
   std::map<std::pair<int, int>, TrackState> tracks_;
   std::map<int, Rng> clutter_;
   std::map<int, std::vector<Ghost>> ghosts_;
+  std::vector<const GroundTruthObject*> detected_;  // objects detected in the current frame
   double ground_ = 0;
 };
 
