@@ -19,6 +19,12 @@ namespace motbench::sim {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// Tracks with fewer labelled frames say little about their own recall.
+constexpr std::size_t kMinTrackFrames = 10;
+// The detectability spread is fitted from at least this many such tracks, when their recalls
+// vary by more than this factor times what the miss chain alone gives.
+constexpr std::size_t kMinTracks = 5;
+constexpr double kDetectabilityOn = 1.2;
 
 bool tracked(Category c) {
   return c == Category::Car || c == Category::Pedestrian || c == Category::Cyclist;
@@ -57,12 +63,16 @@ struct TrackHistory {
   bool detected = false;
   bool ever_detected = false;
   std::size_t run = 0;  // current run of misses
+  std::size_t frames = 0, hits = 0;
+  std::array<double, 2> error{0, 0};  // centre error (x, y) of the last hit
 };
 
 // Everything measured on one class, from which both the statistics and the fit follow.
 struct Samples {
   ClassDetectionStatistics stats;
   std::vector<std::pair<double, bool>> range_detected;
+  std::vector<double> track_recalls;  // of tracks with at least kMinTrackFrames labelled frames
+  std::vector<double> errors, error_steps;  // centre errors (x, y), and from one hit to the next
   std::size_t misses_followed = 0,
               misses_ended = 0;  // miss frames with a next frame; detected then
   std::size_t burst_frames = 0, bursts = 0;
@@ -72,7 +82,8 @@ struct Samples {
   std::vector<double> true_scores, false_scores;
   // Positions of the false detections per frame (world when poses exist), sequences apart.
   std::vector<std::vector<Eigen::Vector2d>> false_positions;
-  std::vector<double> false_near;  // distance of near false detections to the nearest object
+  std::vector<double> false_near;   // distance of near false detections to the nearest object
+  std::size_t false_near_seen = 0;  // of them, beside a detected object
   std::array<double, 3> false_size_sum{0, 0, 0};
   double max_range = 0, max_azimuth = 0;  // degrees
 };
@@ -83,6 +94,15 @@ class Collector {
 
   void add(const Sequence& seq, const PerFrame<Detection>& dets) {
     const bool posed = seq.ego_poses.size() == seq.num_frames();
+    // Which objects of each frame are detected (any class), for the false boxes beside them.
+    std::vector<std::vector<char>> seen(seq.num_frames());
+    for (std::size_t f = 0; f < seq.num_frames(); ++f) {
+      seen[f].assign(seq.ground_truth[f].size(), 0);
+      for (Category c : kTrackedCategories) {
+        match_frame(seq.ground_truth[f], dets[f], c, o_.match_distance, gt_to_det_, det_to_gt_);
+        for (std::size_t i = 0; i < gt_to_det_.size(); ++i) seen[f][i] |= gt_to_det_[i] >= 0;
+      }
+    }
     for (Category c : kTrackedCategories) {
       Samples& s = samples(c);
       std::map<int, TrackHistory> history;
@@ -95,7 +115,7 @@ class Collector {
         for (std::size_t i = 0; i < gts.size(); ++i) {
           if (gts[i].category != c) continue;
           const bool hit = gt_to_det_[i] >= 0;
-          add_object(s, history, f, gts[i], hit);
+          add_object(s, history, f, gts[i], hit ? &ds[gt_to_det_[i]] : nullptr);
           if (hit) add_match(s, gts[i], ds[gt_to_det_[i]]);
         }
         auto& current_false = s.false_positions.emplace_back();
@@ -105,10 +125,13 @@ class Collector {
           if (det_to_gt_[j] >= 0) continue;
           const Eigen::Vector2d p = posed ? world(seq.ego_poses[f], ds[j].box)
                                           : Eigen::Vector2d(ds[j].box.x, ds[j].box.y);
-          add_false(s, gts, ds[j]);
+          add_false(s, gts, seen[f], ds[j]);
           current_false.push_back(p);
         }
       }
+      for (const auto& [id, h] : history)
+        if (h.frames >= kMinTrackFrames)
+          s.track_recalls.push_back(double(h.hits) / double(h.frames));
     }
   }
 
@@ -127,7 +150,8 @@ class Collector {
   }
 
   void add_object(Samples& s, std::map<int, TrackHistory>& history, std::size_t f,
-                  const GroundTruthObject& g, bool hit) {
+                  const GroundTruthObject& g, const Detection* d) {
+    const bool hit = d != nullptr;
     ++s.stats.ground_truth;
     s.stats.matched += hit;
     s.range_detected.emplace_back(std::hypot(g.box.x, g.box.y), hit);
@@ -138,6 +162,17 @@ class Collector {
     if (continues && !h.detected) {
       ++s.misses_followed;
       s.misses_ended += hit;
+    }
+    ++h.frames;
+    h.hits += hit;
+    if (hit) {
+      const std::array<double, 2> e{d->box.x - g.box.x, d->box.y - g.box.y};
+      s.errors.insert(s.errors.end(), e.begin(), e.end());
+      if (continues && h.detected) {
+        s.error_steps.push_back(e[0] - h.error[0]);
+        s.error_steps.push_back(e[1] - h.error[1]);
+      }
+      h.error = e;
     }
     if (!continues) h.run = 0;  // a gap in the labels ends any burst unobserved
     if (hit) {
@@ -168,14 +203,21 @@ class Collector {
     s.true_scores.push_back(d.score);
   }
 
-  void add_false(Samples& s, const std::vector<GroundTruthObject>& gts, const Detection& d) {
+  void add_false(Samples& s, const std::vector<GroundTruthObject>& gts,
+                 const std::vector<char>& seen, const Detection& d) {
     ++s.stats.false_positives;
     s.false_scores.push_back(d.score);
     s.false_size_sum[0] += d.box.l, s.false_size_sum[1] += d.box.w, s.false_size_sum[2] += d.box.h;
     double nearest = INFINITY;
-    for (const auto& g : gts)
-      if (tracked(g.category)) nearest = std::min(nearest, bev_distance(g.box, d.box));
-    if (nearest <= o_.near_object_distance) s.false_near.push_back(nearest);
+    bool nearest_seen = false;
+    for (std::size_t i = 0; i < gts.size(); ++i) {
+      const double x = tracked(gts[i].category) ? bev_distance(gts[i].box, d.box) : INFINITY;
+      if (x < nearest) nearest = x, nearest_seen = seen[i];
+    }
+    if (nearest <= o_.near_object_distance) {
+      s.false_near.push_back(nearest);
+      s.false_near_seen += nearest_seen;
+    }
   }
 
   const SensorFitOptions& o_;
@@ -195,14 +237,6 @@ Collector collect(std::span<const Sequence> sequences, const std::string& source
     c.add(seq, it->second);
   }
   return c;
-}
-
-ClassDetectionStatistics finish(const Samples& s) {
-  ClassDetectionStatistics st = s.stats;
-  st.mean_miss_burst = s.bursts ? double(s.burst_frames) / double(s.bursts) : 0.0;
-  st.mean_true_score = mean(s.true_scores);
-  st.mean_false_score = mean(s.false_scores);
-  return st;
 }
 
 // Spread of the bulk of the errors: 1.4826 x the median absolute deviation, which equals the
@@ -229,18 +263,15 @@ double quantile(std::vector<double> v, double q) {
 double normal_pdf(double x) {
   return std::exp(-0.5 * x * x) / std::sqrt(2 * kPi);
 }
-double normal_cdf(double x) {
-  return 0.5 * std::erfc(-x / std::sqrt(2.0));
-}
 
 // The normal distribution that, cut to [lo, hi], has the sample's mean and spread (moment
 // matching by fixed-point iteration): scores cut at a threshold are not normal themselves.
 ScoreDistribution fit_score(const std::vector<double>& scores) {
   if (scores.empty()) return {};
   const auto [lo_it, hi_it] = std::minmax_element(scores.begin(), scores.end());
-  ScoreDistribution s{mean(scores), sample_standard_deviation(scores), *lo_it, *hi_it};
+  ScoreDistribution s{mean(scores), sample_standard_deviation(scores), *lo_it, *hi_it, {}};
   const double width = s.max - s.min;
-  if (!(width > 0) || !(s.sigma > 0)) return {s.mean, 0.0, s.min, s.max};
+  if (!(width > 0) || !(s.sigma > 0)) return {s.mean, 0.0, s.min, s.max, {}};
   const double target_mean = s.mean, target_sd = s.sigma;
   double mu = target_mean, sigma = target_sd;
   for (int iter = 0; iter < 200; ++iter) {
@@ -304,6 +335,40 @@ double continued_share(const Samples& s, double gate) {
   return total ? double(continued) / double(total) : 0.0;
 }
 
+ClassDetectionStatistics finish(const Samples& s) {
+  ClassDetectionStatistics st = s.stats;
+  st.mean_miss_burst = s.bursts ? double(s.burst_frames) / double(s.bursts) : 0.0;
+  st.mean_true_score = mean(s.true_scores);
+  st.mean_false_score = mean(s.false_scores);
+  st.near_false_detected_share =
+      s.false_near.empty() ? 0.0 : double(s.false_near_seen) / double(s.false_near.size());
+  st.tracks = s.track_recalls.size();
+  if (!s.track_recalls.empty()) {
+    const double m = mean(s.track_recalls);
+    double ss = 0;
+    for (double r : s.track_recalls) ss += (r - m) * (r - m);
+    st.track_recall_variance = ss / double(s.track_recalls.size());
+  }
+  const double se = robust_sigma(s.errors), sd = robust_sigma(s.error_steps);
+  if (se > 0 && s.error_steps.size() >= 4)
+    st.position_error_correlation = 1 - sd * sd / (2 * se * se);
+  return st;
+}
+
+// The scores at probabilities 0, 0.05, ..., 1 (empty for fewer than two scores).
+std::vector<double> score_quantiles(std::vector<double> scores) {
+  if (scores.size() < 2) return {};
+  std::sort(scores.begin(), scores.end());
+  constexpr int kSteps = 20;
+  std::vector<double> q;
+  for (int k = 0; k <= kSteps; ++k) {
+    const double x = double(k) / kSteps * double(scores.size() - 1);
+    const auto i = std::min(static_cast<std::size_t>(x), scores.size() - 2);
+    q.push_back(scores[i] + (x - double(i)) * (scores[i + 1] - scores[i]));
+  }
+  return q;
+}
+
 ClassSensorModel fit_class(const Samples& s, const SensorFitOptions& o) {
   ClassSensorModel c;
   c.detection_probability = fit_detection_probability(s, o);
@@ -321,6 +386,14 @@ ClassSensorModel fit_class(const Samples& s, const SensorFitOptions& o) {
   }
   c.true_score = fit_score(s.true_scores);
   c.false_score = fit_score(s.false_scores);
+  // The measured score distributions themselves: on SMURF the cut normal with the measured mean
+  // and spread puts a third more of the false boxes above 0.2 than there are.
+  c.true_score.quantiles = score_quantiles(s.true_scores);
+  c.false_score.quantiles = score_quantiles(s.false_scores);
+  // Starting value of the centre errors' correlation; calibrate_rates moves it (and the
+  // detectability spread and the share of false boxes beside detected objects) until the
+  // simulation re-measures what was measured.
+  c.position_error_correlation = std::clamp(finish(s).position_error_correlation, 0.0, 0.99);
   FalsePositiveModel& fp = c.false_positives;
   const std::size_t n_false = s.stats.false_positives;
   fp.rate = s.stats.frames ? double(n_false) / double(s.stats.frames) : 0.0;
@@ -336,6 +409,8 @@ ClassSensorModel fit_class(const Samples& s, const SensorFitOptions& o) {
       fp.near_object_distance = {quantile(s.false_near, 0.05), quantile(s.false_near, 0.95)};
     for (int a = 0; a < 3; ++a)
       fp.box_size[a] = std::max(0.05, s.false_size_sum[a] / double(n_false));
+    if (!s.false_near.empty())
+      fp.near_detected_fraction = double(s.false_near_seen) / double(s.false_near.size());
   }
   return c;
 }
@@ -373,6 +448,25 @@ void calibrate_rates(SensorFit& fit, std::span<const Sequence> sequences,
         const double ratio = std::pow(want.recall() / got.recall(), step);
         for (auto& [range, p] : m.detection_probability) p = std::clamp(p * ratio, 0.0, 1.0);
       }
+      // Detectability: switched on when the first round (without it) leaves the tracks' recalls
+      // less spread than measured by more than a fifth, then scaled by the ratio of the
+      // variances squared (the variance grows ever more slowly with sigma).
+      if (round == 0 && want.tracks >= kMinTracks &&
+          want.track_recall_variance > kDetectabilityOn * got.track_recall_variance)
+        m.detectability_sigma = 1.0;
+      else if (m.detectability_sigma > 0 && want.track_recall_variance > 0 &&
+               got.track_recall_variance > 0)
+        m.detectability_sigma = std::clamp(
+            m.detectability_sigma *
+                std::pow(want.track_recall_variance / got.track_recall_variance, 2 * step),
+            0.01, 5.0);
+      const auto move = [&](double& x, double target, double now, double lo, double hi) {
+        if (x > 0) x = std::clamp(x + step * (target - now), lo, hi);
+      };
+      move(m.position_error_correlation, want.position_error_correlation,
+           got.position_error_correlation, 0.0, 0.99);
+      move(m.false_positives.near_detected_fraction, want.near_false_detected_share,
+           got.near_false_detected_share, 0.0, 1.0);
       if (want.false_positives_per_frame() > 0 && got.false_positives_per_frame() > 0)
         m.false_positives.rate = std::min(
             1000.0,

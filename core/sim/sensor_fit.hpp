@@ -30,6 +30,15 @@ struct ClassDetectionStatistics {
   std::size_t frames = 0, ground_truth = 0, matched = 0, false_positives = 0;
   double mean_miss_burst = 0;  // mean observed run of misses between two detections (0: none)
   double mean_true_score = 0, mean_false_score = 0;  // of matched / unmatched detections
+  // Share of the false detections near an object (within near_object_distance) whose nearest
+  // object is detected in the same frame.
+  double near_false_detected_share = 0;
+  // How detections of one object hang together (tracks with at least 10 labelled frames):
+  std::size_t tracks = 0;
+  double track_recall_variance = 0;  // population variance of the tracks' recalls
+  // Lag-1 correlation of the centre errors (x and y pooled) of an object's hits in consecutive
+  // frames, robust: 1 - (1.4826 MAD of the frame-to-frame change)^2 / (2 (1.4826 MAD)^2).
+  double position_error_correlation = 0;
   double recall() const { return ground_truth ? double(matched) / double(ground_truth) : 0.0; }
   double false_positives_per_frame() const {
     return frames ? double(false_positives) / double(frames) : 0.0;
