@@ -269,9 +269,9 @@ double normal_pdf(double x) {
 ScoreDistribution fit_score(const std::vector<double>& scores) {
   if (scores.empty()) return {};
   const auto [lo_it, hi_it] = std::minmax_element(scores.begin(), scores.end());
-  ScoreDistribution s{mean(scores), sample_standard_deviation(scores), *lo_it, *hi_it, {}};
+  ScoreDistribution s{mean(scores), sample_standard_deviation(scores), *lo_it, *hi_it};
   const double width = s.max - s.min;
-  if (!(width > 0) || !(s.sigma > 0)) return {s.mean, 0.0, s.min, s.max, {}};
+  if (!(width > 0) || !(s.sigma > 0)) return {s.mean, 0.0, s.min, s.max};
   const double target_mean = s.mean, target_sd = s.sigma;
   double mu = target_mean, sigma = target_sd;
   for (int iter = 0; iter < 200; ++iter) {

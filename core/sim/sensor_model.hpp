@@ -26,7 +26,7 @@ double quantile_at(const std::vector<double>& quantiles, double u);
 // ..., 1 (linear between them; sensor-fit's measured scores, whose shape a cut normal misses).
 struct ScoreDistribution {
   double mean = 1, sigma = 0, min = 1, max = 1;
-  std::vector<double> quantiles;  // empty, or at least two, non-decreasing
+  std::vector<double> quantiles{};  // empty, or at least two, non-decreasing
 };
 
 struct FalsePositiveModel {

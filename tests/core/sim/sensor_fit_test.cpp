@@ -37,7 +37,12 @@ TEST(SensorFit, RecoversAKnownModel) {
   c.false_positives = {1.2, 3.0, 0.0, {1, 5}, {4.0, 1.8, 1.6}};
   truth.pedestrian = truth.car;
   truth.pedestrian.false_positives.rate = 0.3;
+  // Cyclists: the per-object terms, which the car lacks.
   truth.cyclist = truth.car;
+  truth.cyclist.detectability_sigma = 1.0;
+  truth.cyclist.position_error_correlation = 0.6;
+  truth.cyclist.false_positives.near_object_fraction = 0.8;
+  truth.cyclist.false_positives.near_detected_fraction = 0.6;
   const std::vector<Sequence> seqs = simulated(truth, 6, 500);
   const SensorFit fit = fit_sensor_model(seqs, "sensor", "fitted");
   const ClassSensorModel& f = fit.model.car;
@@ -60,6 +65,17 @@ TEST(SensorFit, RecoversAKnownModel) {
   EXPECT_NEAR(f.false_positives.mean_lifetime, 3.0, 0.5);
   EXPECT_NEAR(f.false_positives.box_size[0], 4.0, 0.1);
   EXPECT_NEAR(fit.model.pedestrian.false_positives.rate, 0.3, 0.05);
+  // The scores' quantiles: the median of the cut normal (0.6, 0.15) on [0.1, 1] is 0.6.
+  ASSERT_EQ(f.true_score.quantiles.size(), 21u);
+  EXPECT_NEAR(f.true_score.quantiles[10], 0.6, 0.02);
+  // Per-object terms: near nothing for the car (independent frames: a spread of 0.35 moves p
+  // 0.6 by about 0.1 either way), recovered for the cyclists.
+  EXPECT_LT(f.detectability_sigma, 0.35);
+  EXPECT_LT(f.position_error_correlation, 0.1);
+  const ClassSensorModel& k = fit.model.cyclist;
+  EXPECT_NEAR(k.detectability_sigma, 1.0, 0.35);
+  EXPECT_NEAR(k.position_error_correlation, 0.6, 0.1);
+  EXPECT_NEAR(k.false_positives.near_detected_fraction, 0.6, 0.15);
 }
 
 TEST(SensorFit, FittedRadarReproducesRecallAndFalsePositiveRate) {

@@ -52,6 +52,54 @@ TEST(SensorModel, BadFilesNameTheJsonPath) {
   EXPECT_THROW(sensor_model_preset("sonar"), InputError);
 }
 
+TEST(SensorModel, PerObjectTermsRoundTripAndAreOffByDefault) {
+  const nlohmann::json j = nlohmann::json::parse(R"({"classes": {"pedestrian": {
+      "detectability_sigma": 1.2, "position_error_correlation": 0.7,
+      "true_score": {"mean": 0.4, "sigma": 0.2, "min": 0.1, "max": 0.9,
+                     "quantiles": [0.1, 0.3, 0.3, 0.9]},
+      "false_positives": {"rate": 2, "near_detected_fraction": 0.9}}}})");
+  const SensorModel m = sensor_model_from_json(j, "f");
+  EXPECT_EQ(m.pedestrian.detectability_sigma, 1.2);
+  EXPECT_EQ(m.pedestrian.position_error_correlation, 0.7);
+  EXPECT_EQ(m.pedestrian.true_score.quantiles, (std::vector<double>{0.1, 0.3, 0.3, 0.9}));
+  EXPECT_EQ(m.pedestrian.false_positives.near_detected_fraction, 0.9);
+  const nlohmann::json out = sensor_model_to_json(m);
+  EXPECT_EQ(sensor_model_to_json(sensor_model_from_json(out, "g")), out);
+  EXPECT_EQ(out["classes"]["pedestrian"]["detectability_sigma"], 1.2);
+  // Off: not written, so a model without them (the presets) writes the JSON it always did.
+  EXPECT_EQ(m.car.detectability_sigma, 0.0);
+  EXPECT_EQ(m.car.position_error_correlation, 0.0);
+  EXPECT_TRUE(m.car.true_score.quantiles.empty());
+  for (const char* key : {"detectability_sigma", "position_error_correlation"})
+    EXPECT_FALSE(out["classes"]["car"].contains(key)) << key;
+  EXPECT_FALSE(out["classes"]["car"]["false_positives"].contains("near_detected_fraction"));
+  EXPECT_FALSE(out["classes"]["car"]["true_score"].contains("quantiles"));
+}
+
+TEST(SensorModel, BadPerObjectTermsNameTheJsonPath) {
+  expect_error(R"({"classes": {"car": {"detectability_sigma": -1}}})",
+               "/classes/car/detectability_sigma");
+  expect_error(R"({"classes": {"car": {"position_error_correlation": 1}}})",
+               "/classes/car/position_error_correlation");
+  expect_error(R"({"classes": {"car": {"false_positives": {"near_detected_fraction": 1.5}}}})",
+               "/classes/car/false_positives/near_detected_fraction");
+  expect_error(R"({"classes": {"car": {"true_score": {"quantiles": [0.5]}}}})",
+               "/classes/car/true_score/quantiles");
+  expect_error(R"({"classes": {"car": {"false_score": {"quantiles": [0.5, 0.4]}}}})",
+               "/classes/car/false_score/quantiles/1");
+  expect_error(R"({"classes": {"car": {"true_score": {"quantiles": [0.1, "x"]}}}})",
+               "/classes/car/true_score/quantiles/1");
+}
+
+TEST(SensorModel, QuantileTablesInterpolateLinearly) {
+  const std::vector<double> q{0.1, 0.2, 0.9};  // at probabilities 0, 0.5, 1
+  EXPECT_DOUBLE_EQ(quantile_at(q, 0.0), 0.1);
+  EXPECT_DOUBLE_EQ(quantile_at(q, 0.25), 0.15);
+  EXPECT_DOUBLE_EQ(quantile_at(q, 0.5), 0.2);
+  EXPECT_DOUBLE_EQ(quantile_at(q, 0.75), 0.55);
+  EXPECT_DOUBLE_EQ(quantile_at(q, 1.0), 0.9);
+}
+
 TEST(SensorModel, DetectionProbabilityInterpolatesLinearly) {
   ClassSensorModel c;
   c.detection_probability = {{10, 0.8}, {30, 0.4}};

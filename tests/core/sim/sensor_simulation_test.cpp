@@ -302,5 +302,143 @@ TEST(SensorSimulation, ClutterStaysPutInTheWorldWhileTheEgoMoves) {
   EXPECT_GT(checked, 50);
 }
 
+// The recall of each track of class c (no false positives: every detection within 2 m is its).
+std::vector<double> track_recalls(const Sequence& s, const PerFrame<Detection>& dets, Category c) {
+  std::map<int, std::pair<int, int>> hits_frames;
+  for (std::size_t f = 0; f < s.num_frames(); ++f)
+    for (const GroundTruthObject& g : s.ground_truth[f]) {
+      if (g.category != c) continue;
+      bool hit = false;
+      for (const Detection& d : dets[f])
+        hit |= d.category == c && std::hypot(d.box.x - g.box.x, d.box.y - g.box.y) < 2.0;
+      hits_frames[g.track_id].first += hit;
+      ++hits_frames[g.track_id].second;
+    }
+  std::vector<double> r;
+  for (const auto& [id, hf] : hits_frames) r.push_back(double(hf.first) / double(hf.second));
+  return r;
+}
+
+TEST(SensorSimulation, DetectabilitySpreadsTheTracksRecallsAroundTheSameMean) {
+  const Sequence s = still_scene(100, 200);
+  SensorModel m;
+  m.car = true_only(0.5, 2);  // p 0.5, bursts of 2: each frame independent
+  m.car.detectability_sigma = 1.0;
+  m.pedestrian = true_only(0.5, 2);
+  const PerFrame<Detection> dets = simulate_detections(s, m, 5);
+  // sigma 1 at p 0.5: a track's probability is Phi(z), uniform on (0, 1): variance 1/12 of the
+  // probabilities, plus E[p (1 - p)] / 100 = 1/600 of the frames' draws.
+  const std::vector<double> car = track_recalls(s, dets, Category::Car);
+  ASSERT_EQ(car.size(), 200u);
+  EXPECT_NEAR(mean(car), 0.5, 0.03);
+  EXPECT_NEAR(stddev(car) * stddev(car), 1.0 / 12 + 1.0 / 600, 0.012);
+  // Off: only the frames' draws, p (1 - p) / 100 = 0.0025.
+  const std::vector<double> pedestrian = track_recalls(s, dets, Category::Pedestrian);
+  EXPECT_NEAR(mean(pedestrian), 0.5, 0.01);
+  EXPECT_NEAR(stddev(pedestrian) * stddev(pedestrian), 0.0025, 0.0008);
+}
+
+TEST(SensorSimulation, CorrelatedCentreErrorsKeepTheirSpread) {
+  const Sequence s = still_scene(2000, 6);
+  SensorModel m;
+  m.car = true_only(1.0, 1);
+  m.car.position_error_correlation = 0.8;
+  m.pedestrian = true_only(1.0, 1);
+  const PerFrame<Detection> dets = simulate_detections(s, m, 9);
+  for (const auto& [c, rho] :
+       {std::pair{Category::Car, 0.8}, std::pair{Category::Pedestrian, 0.0}}) {
+    SCOPED_TRACE(std::string(category_name(c)));
+    // Every object is detected in every frame: the lag-1 correlation of its x errors.
+    std::map<int, std::vector<double>> dx;
+    for (std::size_t f = 0; f < s.num_frames(); ++f)
+      for (const GroundTruthObject& g : s.ground_truth[f])
+        for (const Detection& d : dets[f])
+          if (d.category == c && g.category == c &&
+              std::hypot(d.box.x - g.box.x, d.box.y - g.box.y) < 2.0)
+            dx[g.track_id].push_back(d.box.x - g.box.x);
+    double sab = 0, saa = 0;
+    std::vector<double> all;
+    for (const auto& [id, v] : dx) {
+      ASSERT_EQ(v.size(), 2000u);
+      for (std::size_t i = 1; i < v.size(); ++i) sab += v[i] * v[i - 1], saa += v[i - 1] * v[i - 1];
+      all.insert(all.end(), v.begin(), v.end());
+    }
+    EXPECT_NEAR(sab / saa, rho, 0.03);
+    EXPECT_NEAR(stddev(all), 0.3, 0.02);
+  }
+}
+
+TEST(SensorSimulation, FalseBoxesBesideDetectedObjectsAndScoreQuantiles) {
+  const Sequence s = still_scene(2000, 4);
+  SensorModel m;
+  for (Category c : kTrackedCategories) {
+    ClassSensorModel& k = *m.for_category(c);
+    k = true_only(0.5, 2);
+    k.position_sigma = {0, 0, 0};
+    k.true_score.quantiles = {0.5, 0.6, 0.9};  // half in [0.5, 0.6], half in [0.6, 0.9]
+    k.false_score = {0.1, 0, 0.1, 0.1};
+    k.false_positives.rate = 1.0;
+    k.false_positives.near_object_fraction = 1.0;
+    k.false_positives.near_object_distance = {0.5, 0.5};
+  }
+  m.car.false_positives.near_detected_fraction = 1.0;  // car: beside detected objects only
+  const PerFrame<Detection> dets = simulate_detections(s, m, 21);
+  std::map<Category, std::pair<std::size_t, std::size_t>> beside_seen;  // (seen, all)
+  std::vector<double> scores;
+  for (std::size_t f = 0; f < s.num_frames(); ++f)
+    for (const Detection& d : dets[f]) {
+      if (d.score > 0.2) {
+        scores.push_back(d.score);
+        continue;
+      }
+      // The object 0.5 m away (exactly, without noise) and whether it is detected.
+      for (const GroundTruthObject& g : s.ground_truth[f]) {
+        if (std::abs(std::hypot(d.box.x - g.box.x, d.box.y - g.box.y) - 0.5) > 1e-9) continue;
+        bool seen = false;
+        for (const Detection& t : dets[f])
+          seen |=
+              t.score > 0.2 && t.category == g.category && t.box.x == g.box.x && t.box.y == g.box.y;
+        beside_seen[d.category].first += seen;
+        ++beside_seen[d.category].second;
+      }
+    }
+  for (Category c : kTrackedCategories) ASSERT_GT(beside_seen[c].second, 1500u);
+  EXPECT_EQ(beside_seen[Category::Car].first, beside_seen[Category::Car].second);
+  // Off: beside any object, detected or not (p 0.5).
+  const auto& [seen, all] = beside_seen[Category::Pedestrian];
+  EXPECT_NEAR(double(seen) / double(all), 0.5, 0.04);
+  std::size_t low = 0;
+  for (double x : scores) {
+    EXPECT_GE(x, 0.5);
+    EXPECT_LE(x, 0.9);
+    low += x <= 0.6;
+  }
+  EXPECT_NEAR(double(low) / double(scores.size()), 0.5, 0.01);
+  EXPECT_NEAR(mean(scores), 0.5 * 0.55 + 0.5 * 0.75, 0.005);
+}
+
+TEST(SensorSimulation, OneClassesPerObjectTermsLeaveTheOtherClassesDetections) {
+  const Sequence s = still_scene(300, 4);
+  SensorModel a;
+  for (Category c : kTrackedCategories) *a.for_category(c) = true_only(0.5, 2);
+  SensorModel b = a;
+  b.car.detectability_sigma = 1.5;
+  b.car.position_error_correlation = 0.9;
+  b.car.false_positives.rate = 1;
+  b.car.false_positives.near_object_fraction = 1;
+  b.car.false_positives.near_detected_fraction = 1;
+  const PerFrame<Detection> da = simulate_detections(s, a, 4), db = simulate_detections(s, b, 4);
+  std::size_t cars_a = 0, cars_b = 0;
+  for (std::size_t f = 0; f < s.num_frames(); ++f) {
+    std::vector<std::pair<double, double>> ka, kb;
+    for (const Detection& d : da[f])
+      d.category == Category::Car ? void(++cars_a) : void(ka.emplace_back(d.box.x, d.score));
+    for (const Detection& d : db[f])
+      d.category == Category::Car ? void(++cars_b) : void(kb.emplace_back(d.box.x, d.score));
+    EXPECT_EQ(ka, kb) << "frame " << f;
+  }
+  EXPECT_GT(cars_b, cars_a);  // the false boxes
+}
+
 }  // namespace
 }  // namespace motbench::sim
