@@ -211,6 +211,15 @@ TEST(SensorFitCommand, FitsSmurfAndTheModelDrivesSimulate) {
     best_car = std::max(best_car, point[1].get<double>());
   EXPECT_GT(best_ped, 0.34);
   EXPECT_LT(best_car, 0.25);
+  // The per-object terms the SMURF pedestrians show (README, "Fidelity by tracking"): their
+  // tracks' recalls vary far more than independent frames give (17 tracks, variance 0.139 against
+  // 0.080), their centre errors last (lag-1 correlation 0.75), their near false boxes lie beside
+  // detected objects (0.74); the scores' quantiles at 0, 0.05, ..., 1.
+  EXPECT_GT(ped["detectability_sigma"].get<double>(), 0.5);
+  EXPECT_GT(ped["position_error_correlation"].get<double>(), 0.5);
+  EXPECT_GT(ped["false_positives"]["near_detected_fraction"].get<double>(), 0.5);
+  EXPECT_EQ(ped["true_score"]["quantiles"].size(), 21u);
+  EXPECT_EQ(ped["false_score"]["quantiles"].size(), 21u);
   const auto sim = run_motbench("simulate --sensor " + (dir / "smurf.json").string() +
                                 " --sequences 1 --frames 20 --out " + (dir / "sim").string());
   EXPECT_EQ(sim.exit_code, 0) << sim.err;
