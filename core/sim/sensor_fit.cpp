@@ -361,11 +361,7 @@ std::vector<double> score_quantiles(std::vector<double> scores) {
   std::sort(scores.begin(), scores.end());
   constexpr int kSteps = 20;
   std::vector<double> q;
-  for (int k = 0; k <= kSteps; ++k) {
-    const double x = double(k) / kSteps * double(scores.size() - 1);
-    const auto i = std::min(static_cast<std::size_t>(x), scores.size() - 2);
-    q.push_back(scores[i] + (x - double(i)) * (scores[i + 1] - scores[i]));
-  }
+  for (int k = 0; k <= kSteps; ++k) q.push_back(quantile_at(scores, double(k) / kSteps));
   return q;
 }
 
