@@ -35,10 +35,11 @@ double image_box_ioa(const ImageBox& a, const ImageBox& region);
 double euclidean_similarity(const double* a, const double* b, int n, double zero_distance);
 
 // gt.size() x tracks.size() similarities into `out`, and its cells that are not 0 (by row, then
-// column) into `nonzero`. Only pairs that can have a nonzero similarity are computed when the
-// frame is large (boxes that can overlap, centres within d0; found by a sweep along x), the
-// others are exactly the 0 that computing them gives. Image-box similarity needs the image box
-// of every object and throws std::invalid_argument naming the side that lacks one.
+// column) into `nonzero`. In a large frame only the pairs that can be nonzero are computed
+// (boxes that can overlap, centres within d0: tracker centres sorted by column and y, searched
+// around each gt); the others are exactly the 0 computing them gives. Image-box similarity
+// needs the image box of every object and throws std::invalid_argument naming the side that
+// lacks one.
 void fill_similarity(const EvalSimilarity& sim, const std::vector<const GroundTruthObject*>& gt,
                      const std::vector<const TrackedObject*>& tracks, ScoreMatrix& out,
                      std::vector<AssignedPair>& nonzero);

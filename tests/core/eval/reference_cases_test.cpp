@@ -86,7 +86,7 @@ TEST_P(ReferenceCaseTest, MatchesTrackEvalInEveryField) {
   EXPECT_EQ(compared, 3 * (1 + static_cast<int>(expected.at("sequences").size())) * per_block);
 }
 
-// Computing only the pairs that can be nonzero (the sweep of fill_similarity, from a frame's
+// Computing only the pairs that can be nonzero (the search of fill_similarity, from a frame's
 // first cell) and computing every pair give the same bytes on every case.
 TEST_P(ReferenceCaseTest, CandidatePairsAndEveryPairGiveTheSameResults) {
   const ReferenceCase& c = GetParam();

@@ -1,5 +1,5 @@
-// fill_similarity's candidate pairs (a sweep along x) against every pair computed: on random
-// dense scenes, with pairs exactly at the reach (centres d0 apart along x, footprints whose
+// fill_similarity's candidate pairs (a search by column and y) against every pair computed: on
+// random dense scenes, with pairs exactly at the reach (centres d0 apart along x, footprints whose
 // half diagonals just touch) and degenerate boxes, each similarity kind gives the same matrix,
 // bit for bit, and lists exactly its nonzero cells.
 #include <gtest/gtest.h>
