@@ -97,6 +97,13 @@ void mark_removed_tracks(FrameBuffers& buf, const EvalSettings& s) {
 // The kept rows and columns of buf.sim into `out`, with their nonzero cells (the maps from
 // candidate to kept index are monotone, so the cells stay by row, then column).
 void keep_nonzero(FrameBuffers& buf, ScoreMatrix& out, std::vector<AssignedPair>& nonzero) {
+  // Everything kept (most frames): the matrix and its cells as they are.
+  if (buf.keep_rows.size() == static_cast<std::size_t>(buf.sim.rows()) &&
+      buf.keep_cols.size() == static_cast<std::size_t>(buf.sim.cols())) {
+    out = buf.sim;
+    nonzero.insert(nonzero.end(), buf.nonzero.begin(), buf.nonzero.end());
+    return;
+  }
   const auto index = [](const std::vector<Eigen::Index>& keep, Eigen::Index n,
                         std::vector<int>& map) {
     map.assign(static_cast<std::size_t>(n), -1);
