@@ -109,23 +109,6 @@ int find_root(std::vector<int>& parent, int a) {
 
 }  // namespace
 
-long largest_component_cells(std::span<const AssignmentPair> pairs, int rows, int cols,
-                             AssignmentWorkspace& ws) {
-  // Union-find over rows [0, rows) and columns [rows, rows + cols), then rows and columns per root.
-  ws.parent.resize(static_cast<std::size_t>(rows + cols));
-  std::iota(ws.parent.begin(), ws.parent.end(), 0);
-  for (const AssignmentPair& p : pairs)
-    ws.parent[find_root(ws.parent, p.row)] = find_root(ws.parent, rows + p.col);
-  ws.row_index.assign(static_cast<std::size_t>(rows + cols), 0);  // rows per root
-  ws.col_index.assign(static_cast<std::size_t>(rows + cols), 0);  // columns per root
-  for (int v = 0; v < rows + cols; ++v)
-    (v < rows ? ws.row_index : ws.col_index)[find_root(ws.parent, v)] += 1;
-  long largest = 0;
-  for (int r = 0; r < rows + cols; ++r)
-    largest = std::max(largest, static_cast<long>(ws.row_index[r]) * ws.col_index[r]);
-  return largest;
-}
-
 namespace {
 
 // The connected components of the admissible pairs, each handed to `block(begin, end)` as the
@@ -361,8 +344,8 @@ void solve_gated_assignment(std::span<const AssignmentPair> pairs, int rows, int
 }
 
 bool solve_gated_assignment_if_unique(std::span<const AssignmentPair> pairs, int rows, int cols,
-                                      double max_cost, double margin, std::vector<int>& row_to_col,
-                                      AssignmentWorkspace& ws) {
+                                      double max_cost, double margin, long max_component_cells,
+                                      std::vector<int>& row_to_col, AssignmentWorkspace& ws) {
   row_to_col.assign(rows, -1);
   bool unique = true;
   for_each_component(pairs, rows, cols, max_cost, ws, [&](std::size_t begin, std::size_t end) {
@@ -373,6 +356,7 @@ bool solve_gated_assignment_if_unique(std::span<const AssignmentPair> pairs, int
       return unique;
     }
     const int nr = static_cast<int>(ws.rows.size()), nc = static_cast<int>(ws.cols.size());
+    if (static_cast<long>(nr) * nc > max_component_cells) return unique = false;
     solve_linear_assignment(ws.dense, nr, nc, ws.sub_assignment, ws);
     unique = optimum_is_unique(pairs, begin, end, max_cost, margin, ws);
     keep_listed(pairs, begin, end, ws.sub_assignment, row_to_col, ws);

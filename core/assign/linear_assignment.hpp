@@ -38,17 +38,14 @@ struct AssignmentPair {
 void solve_gated_assignment(std::span<const AssignmentPair> pairs, int rows, int cols,
                             double max_cost, std::vector<int>& row_to_col, AssignmentWorkspace& ws);
 
-// Rows x columns of the largest connected component of the pairs (rows and columns as nodes).
-long largest_component_cells(std::span<const AssignmentPair> pairs, int rows, int cols,
-                             AssignmentWorkspace& ws);
-
 // solve_gated_assignment, and whether its matching is shown to be the only one within `margin`
 // of the best total (by the solve's dual variables; a sufficient test, so false may also mean
 // "not shown"). Then every matching within `margin` of the best keeps exactly these pairs — in
 // particular the dense solve of the whole matrix (unlisted pairs at max_cost), whose rounding
-// stays far below `margin`, whatever its tie rule would choose among near-equal optima.
+// stays far below `margin`, whatever its tie rule would choose among near-equal optima. Also
+// false (given up) at a component of more than max_component_cells rows x columns.
 bool solve_gated_assignment_if_unique(std::span<const AssignmentPair> pairs, int rows, int cols,
-                                      double max_cost, double margin, std::vector<int>& row_to_col,
-                                      AssignmentWorkspace& ws);
+                                      double max_cost, double margin, long max_component_cells,
+                                      std::vector<int>& row_to_col, AssignmentWorkspace& ws);
 
 }  // namespace motbench

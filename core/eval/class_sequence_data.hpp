@@ -25,9 +25,9 @@ struct ClassSequenceData {
   long num_gt_dets = 0, num_tracker_dets = 0;
 
   std::size_t num_frames() const { return gt_ids.size(); }
+  std::size_t nonzero_begin(std::size_t t) const { return t == 0 ? 0 : nonzero_end[t - 1]; }
   std::span<const AssignedPair> nonzero(std::size_t t) const {
-    const std::size_t begin = t == 0 ? 0 : nonzero_end[t - 1];
-    return std::span(nonzero_cells).subspan(begin, nonzero_end[t] - begin);
+    return std::span(nonzero_cells).subspan(nonzero_begin(t), nonzero_end[t] - nonzero_begin(t));
   }
   // Appends the next frame's matrix and lists its nonzero cells (hand-made data, tests).
   void push_frame(ScoreMatrix sim);

@@ -73,7 +73,7 @@ CellAlignment cell_alignment(const ClassSequenceData& data) {
     if (!cells.empty()) {
       const Eigen::VectorXd col_sum = sim.colwise().sum().transpose();
       const Eigen::VectorXd row_sum = sim.rowwise().sum();
-      const std::size_t first = static_cast<std::size_t>(cells.data() - data.nonzero_cells.data());
+      const std::size_t first = data.nonzero_begin(t);
       for (std::size_t k = 0; k < cells.size(); ++k) {
         const auto [i, j] = cells[k];
         const double denom = col_sum[j] + row_sum[i] - sim(i, j);
@@ -233,11 +233,10 @@ Hota evaluate_hota(const ClassSequenceData& data) {
     const ScoreMatrix& sim = data.similarity[t];
     cost.setConstant(sim.rows(), sim.cols(), -0.0);  // -(alignment * 0)
     const std::span<const AssignedPair> cells = data.nonzero(t);
-    const double* cell_alignment =
-        alignment.of_cell.data() + (cells.data() - data.nonzero_cells.data());
+    const double* cell_alignment = alignment.of_cell.data() + data.nonzero_begin(t);
     for (std::size_t k = 0; k < cells.size(); ++k)
       cost(cells[k].row, cells[k].col) = -(cell_alignment[k] * sim(cells[k].row, cells[k].col));
-    const std::vector<AssignedPair>& pairs = solver.solve_nonzero(cost, data.nonzero(t));
+    const std::vector<AssignedPair>& pairs = solver.solve_nonzero(cost, cells);
     for (int a = 0; a < kNumAlphas; ++a) {
       double num_matches = 0, loc_sum = 0;
       for (const AssignedPair& m : pairs) {

@@ -94,7 +94,8 @@ void fill_every_pair(Eigen::Index ng, Eigen::Index nt, ScoreMatrix& out,
 }
 
 // Where a box sits for the search (a centre) and how far from it, along x and along y, the
-// other side's centres can lie and still give a nonzero similarity.
+// other side's centres can lie and still give a nonzero similarity (the gt side's reach; of a
+// tracker box only the centre is read, and whether it is finite).
 struct Reach {
   double x = 0, y = 0, reach_x = 0, reach_y = 0;
 };
@@ -235,7 +236,7 @@ void fill_similarity(const EvalSimilarity& sim, const std::vector<const GroundTr
                        : iou_3d(gt[i]->box, gf[i], tracks[j]->box, tf[j]);
           },
           [&](const auto& o, std::size_t i) { return at(o, gf[i].radius + widest); },
-          [&](const auto& o, std::size_t j) { return at(o, tf[j].radius); });
+          [&](const auto& o, std::size_t) { return at(o, 0); });
     }
   }
 }

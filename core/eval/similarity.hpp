@@ -19,7 +19,8 @@ struct EvalSimilarity {
   SimilarityKind kind = SimilarityKind::ImageIou;
   double zero_distance = 2.0;  // metres, centre distance only: similarity 0 at this distance
   // Frames of at least this many cells compute only the pairs that can be nonzero (same
-  // results; below it every pair is cheaper). 0: every frame; SIZE_MAX: none (tests).
+  // results; KITTI-sized frames keep every pair, which measured cheaper there: README "Dense
+  // scenes"). 0: every frame; SIZE_MAX: none (tests).
   std::size_t windowed_from_cells = 1024;
 };
 

@@ -27,12 +27,8 @@ std::optional<DopplerMeasurement::Linearisation> DopplerMeasurement::linearise(
   const double J[4] = {(vx - l.h * ux) / r, (vy - l.h * uy) / r, c * ux, c * uy};
   const int idx[4] = {layout_.px, layout_.py, layout_.vx, layout_.vy};
   // h' has four non-zero entries: P h'ᵀ is four columns of P, h' P h'ᵀ four entries of it.
-  l.jacobian.setZero();
   l.pht.setZero();
-  for (int k = 0; k < 4; ++k) {
-    l.jacobian(idx[k]) = J[k];
-    l.pht += J[k] * track.P.col(idx[k]);
-  }
+  for (int k = 0; k < 4; ++k) l.pht += J[k] * track.P.col(idx[k]);
   double hph = 0;
   for (int k = 0; k < 4; ++k) hph += J[k] * l.pht(idx[k]);
   l.variance = s_.variance + hph;

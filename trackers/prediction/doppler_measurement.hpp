@@ -61,10 +61,9 @@ class DopplerMeasurement {
 
  private:
   struct Linearisation {
-    double h = 0;          // h(x)
-    StateVector jacobian;  // h' (non-zero at px, py, vx, vy)
-    StateVector pht;       // P h'ᵀ
-    double variance = 0;   // h' P h'ᵀ + R
+    double h = 0;         // h(x)
+    StateVector pht;      // P h'ᵀ
+    double variance = 0;  // h' P h'ᵀ + R
   };
   // None at the sensor's position (no line of sight).
   std::optional<Linearisation> linearise(const Track& track) const;
