@@ -42,67 +42,54 @@ ClassTracker::ClassTracker(Category category, PipelineComponents components)
     throw std::invalid_argument("ClassTracker: secondary similarity and association go together");
 }
 
-void ClassTracker::collect_pairs(Similarity& similarity, std::size_t num_detections,
-                                 bool all_pairs) {
-  pairs_.clear();
-  const std::size_t n = track_ptrs_.size();
-  const double max_cost = similarity.max_cost();
-  if (all_pairs || !c_.gate) {
-    for (std::size_t t = 0; t < n; ++t)
-      for (std::size_t d = 0; d < num_detections; ++d) {
-        const double cost = all_pairs ? similarity.full_cost(t, d) : similarity.cost(t, d);
-        if (all_pairs || cost <= max_cost)
-          pairs_.push_back({static_cast<int>(t), static_cast<int>(d), cost});
-      }
-    return;
-  }
-  // Gate sweep: detections sorted by x; each track looks only at the x window its gate allows.
-  detection_order_.resize(num_detections);
-  for (std::size_t d = 0; d < num_detections; ++d) detection_order_[d] = static_cast<int>(d);
-  const auto& dets = detections_;
-  std::sort(detection_order_.begin(), detection_order_.end(), [&](int a, int b) {
-    return dets[a].box.x < dets[b].box.x || (dets[a].box.x == dets[b].box.x && a < b);
-  });
-  double max_detection_gate = 0;
-  for (std::size_t d = 0; d < num_detections; ++d)
-    max_detection_gate = std::max(max_detection_gate, similarity.detection_gate(d));
-  for (std::size_t t = 0; t < n; ++t) {
-    const Box& tb = track_ptrs_[t]->box;
-    const double tg = similarity.track_gate(t);
-    const double reach = tg + max_detection_gate;
-    auto first = detection_order_.begin(), last = detection_order_.end();
-    if (std::isfinite(reach)) {
-      first = std::lower_bound(first, last, tb.x - reach,
-                               [&](int d, double x) { return dets[d].box.x < x; });
-      last = std::upper_bound(first, last, tb.x + reach,
-                              [&](double x, int d) { return x < dets[d].box.x; });
-    }
-    for (auto it = first; it != last; ++it) {
-      const int d = *it;
-      const double r = tg + similarity.detection_gate(d);
-      const double dx = dets[d].box.x - tb.x, dy = dets[d].box.y - tb.y;
-      if (std::isfinite(r) && dx * dx + dy * dy > r * r) continue;
-      const double cost = similarity.cost(t, d);
-      if (cost <= max_cost) pairs_.push_back({static_cast<int>(t), d, cost});
-    }
-  }
-  std::sort(pairs_.begin(), pairs_.end(), [](const PairCost& a, const PairCost& b) {
-    return a.track < b.track || (a.track == b.track && a.detection < b.detection);
-  });
-}
-
 void ClassTracker::associate(std::span<const int> track_indices,
                              std::span<const Detection> detections, Similarity& similarity,
                              Assigner& assigner) {
   track_ptrs_.clear();
   for (int i : track_indices) track_ptrs_.push_back(&tracks_[i]);
-  detections_ = detections;
   matches_.clear();
   if (track_ptrs_.empty() || detections.empty()) return;
   similarity.prepare(track_ptrs_, detections, *c_.prediction);
-  collect_pairs(similarity, detections.size(), assigner.needs_all_pairs());
-  AssociationProblem problem{track_ptrs_, detections, pairs_, similarity.max_cost()};
-  assigner.assign(problem, matches_);
+  if (c_.gate && detections.size() >= kCheapestPairsFrom && assigner.takes_cheapest_first() &&
+      !assigner.needs_all_pairs() &&
+      candidates_.can_collect_cheapest(similarity, track_ptrs_, detections)) {
+    associate_on_cheapest_pairs(detections, similarity, assigner);
+    return;
+  }
+  candidates_.collect(similarity, track_ptrs_, detections, c_.gate, assigner.needs_all_pairs(),
+                      pairs_);
+  assigner.assign({track_ptrs_, detections, pairs_, similarity.max_cost()}, matches_);
+}
+
+// Each track starts with its few cheapest pairs; a track whose list was cut and that went
+// unmatched gets four times as many, until the greedy leaves no such track
+// (trackers/similarity/candidate_pairs.hpp says why the result is then the greedy's on all pairs).
+void ClassTracker::associate_on_cheapest_pairs(std::span<const Detection> detections,
+                                               Similarity& similarity, Assigner& assigner) {
+  const std::size_t n = track_ptrs_.size();
+  wanted_.assign(n, kFirstCheapestPairs);
+  pairs_.clear();
+  candidates_.index(detections);
+  candidates_.collect_cheapest(similarity, track_ptrs_, wanted_, pairs_, cut_);
+  for (;;) {
+    assigner.assign({track_ptrs_, detections, pairs_, similarity.max_cost()}, matches_);
+    matched_.assign(n, 0);
+    for (const Match& m : matches_) matched_[m.track] = 1;
+    widened_.assign(n, 0);
+    bool any = false;
+    for (std::size_t t = 0; t < n; ++t)
+      if (cut_[t] && !matched_[t]) {
+        wanted_[t] *= 4;
+        widened_[t] = wanted_[t];
+        any = true;
+      }
+    if (!any) return;
+    // A matched track keeps its list (and its cut mark: a later round may leave it unmatched).
+    std::erase_if(pairs_, [&](const PairCost& p) { return widened_[p.track] > 0; });
+    candidates_.collect_cheapest(similarity, track_ptrs_, widened_, pairs_, recut_);
+    for (std::size_t t = 0; t < n; ++t)
+      if (widened_[t] > 0) cut_[t] = recut_[t];
+  }
 }
 
 void ClassTracker::step(const FrameContext& context, FrameDetections& frame, IdSource& ids,

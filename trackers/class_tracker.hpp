@@ -14,6 +14,7 @@
 #include "trackers/life/life_cycle.hpp"
 #include "trackers/prediction/motion_model.hpp"
 #include "trackers/preprocessing/preprocessor.hpp"
+#include "trackers/similarity/candidate_pairs.hpp"
 #include "trackers/similarity/similarity.hpp"
 #include "trackers/track.hpp"
 #include "trackers/tracking_frame.hpp"
@@ -86,7 +87,13 @@ class ClassTracker {
   // indices into track_indices / detections.
   void associate(std::span<const int> track_indices, std::span<const Detection> detections,
                  Similarity& similarity, Assigner& assigner);
-  void collect_pairs(Similarity& similarity, std::size_t num_detections, bool all_pairs);
+  void associate_on_cheapest_pairs(std::span<const Detection> detections, Similarity& similarity,
+                                   Assigner& assigner);
+
+  // From this many detections, an assigner that takes the cheapest pairs first (global greedy)
+  // gets each track's cheapest pairs only: the grid costs more than it saves on smaller frames.
+  static constexpr std::size_t kCheapestPairsFrom = 64;
+  static constexpr int kFirstCheapestPairs = 4;
 
   Category category_;
   PipelineComponents c_;
@@ -94,10 +101,11 @@ class ClassTracker {
 
   // Work buffers, kept warm between frames.
   std::vector<const Track*> track_ptrs_;
-  std::span<const Detection> detections_;  // of the association under way
   std::vector<PairCost> pairs_;
   std::vector<Match> matches_;
-  std::vector<int> detection_order_;  // detections sorted by x, for the gate sweep
+  CandidatePairs candidates_;
+  std::vector<int> wanted_, widened_;        // per track: cheapest pairs wanted, and re-searched
+  std::vector<char> cut_, recut_, matched_;  // per track: its list was cut; matched
   std::vector<int> all_tracks_, unmatched_tracks_;
   std::vector<char> detection_matched_, track_matched_;
 };

@@ -40,6 +40,11 @@ class Assigner {
   // True when the solver must see every pair's true cost, admissible or not (AB3DMOT solves
   // the Hungarian on the full matrix and only then drops pairs beyond the threshold).
   virtual bool needs_all_pairs() const { return false; }
+  // True when pairs are taken by ascending (cost, detection, track), first come first served
+  // (the global greedy): then a matched track's pairs beyond its cheapest do not change the
+  // result, and the candidates can be each track's cheapest pairs
+  // (trackers/similarity/candidate_pairs.hpp).
+  virtual bool takes_cheapest_first() const { return false; }
 };
 
 }  // namespace motbench

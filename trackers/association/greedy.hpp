@@ -18,6 +18,7 @@ class GreedyAssigner : public Assigner {
   explicit GreedyAssigner(bool detection_order) : detection_order_(detection_order) {}
 
   void assign(const AssociationProblem& problem, std::vector<Match>& matches) override;
+  bool takes_cheapest_first() const override { return !detection_order_; }
 
  private:
   bool detection_order_;

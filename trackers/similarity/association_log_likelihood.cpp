@@ -44,6 +44,15 @@ double AssociationLogLikelihood::cost(std::size_t t, std::size_t d) const {
   return d2 + log_det + kGaussianConstant - 2 * log_pd_[d];
 }
 
+// d^2 >= (||dxy|| / gate_scale)^2, ln |S| and the Doppler term at least their lower bounds,
+// -2 ln P_D >= 0; less a margin for rounding.
+double AssociationLogLikelihood::cost_bound(std::size_t t, double distance) const {
+  const double d = distance / cache_.gate_scale(t);
+  const double bound =
+      d * d + cache_.log_det(t) + kGaussianConstant + std::min(0.0, cache_.doppler_log_term(t));
+  return bound - 1e-9 * (std::abs(bound) + 1);
+}
+
 namespace {
 
 DetectionProbability detection_probability_of(const ConfigNode& node) {

@@ -45,6 +45,8 @@ class AssociationLogLikelihood : public Similarity {
   double max_cost() const override { return threshold_; }
   double track_gate(std::size_t t) const override { return gates_[t]; }
   double detection_gate(std::size_t) const override { return 0; }
+  bool has_cost_bound() const override { return true; }
+  double cost_bound(std::size_t t, double distance) const override;
 
  private:
   double threshold_;

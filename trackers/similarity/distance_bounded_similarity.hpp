@@ -30,6 +30,10 @@ class DistanceBoundedSimilarity : public Similarity {
   double max_cost() const override { return inner_->max_cost(); }
   double track_gate(std::size_t t) const override;
   double detection_gate(std::size_t d) const override { return inner_->detection_gate(d); }
+  bool has_cost_bound() const override { return inner_->has_cost_bound(); }
+  double cost_bound(std::size_t t, double distance) const override {
+    return distance > max_distance_ ? kInfiniteCost : inner_->cost_bound(t, distance);
+  }
 
  private:
   bool beyond_bound(std::size_t t, std::size_t d) const;

@@ -34,6 +34,11 @@ class MahalanobisSimilarity : public Similarity {
   double max_cost() const override { return threshold_; }
   double track_gate(std::size_t t) const override { return threshold_ * cache_.gate_scale(t); }
   double detection_gate(std::size_t) const override { return 0; }
+  // d >= ||dxy|| / gate_scale, less a relative margin for the rounding of S^-1.
+  bool has_cost_bound() const override { return true; }
+  double cost_bound(std::size_t t, double distance) const override {
+    return distance / cache_.gate_scale(t) * (1 - 1e-9);
+  }
 
  private:
   double threshold_;

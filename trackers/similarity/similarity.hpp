@@ -36,6 +36,13 @@ class Similarity {
   // cost > max_cost(). Infinity disables the gate.
   virtual double track_gate(std::size_t t) const = 0;
   virtual double detection_gate(std::size_t d) const = 0;
+  // Whether cost_bound() gives a bound (then every detection gate is zero). It lets an
+  // assigner that needs only each track's cheapest pairs skip the rest
+  // (trackers/similarity/candidate_pairs.hpp).
+  virtual bool has_cost_bound() const { return false; }
+  // A lower bound on cost(t, d) for every detection whose BEV centre lies at least `distance`
+  // from track t's, nondecreasing in `distance`.
+  virtual double cost_bound(std::size_t, double) const { return -kInfiniteCost; }
 };
 
 }  // namespace motbench

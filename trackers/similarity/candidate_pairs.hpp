@@ -1,0 +1,65 @@
+#pragma once
+// CandidatePairs: which (track, detection) pairs an association computes a cost for — every
+// pair, the pairs inside the similarity's centre-distance gate (a sweep over detections sorted
+// by x), or each track's cheapest pairs only (nearest first, on a BEV grid), for an assigner
+// whose result they determine (Assigner::takes_cheapest_first, the global greedy).
+//
+// Why the cheapest pairs suffice: the global greedy takes pairs by ascending (cost, detection,
+// track). Give each track a list that holds every pair cheaper than some bound and none at or
+// above it. If every track whose list left pairs out is matched, the greedy on the lists and on
+// all pairs agree step for step: a left-out pair comes after its track's whole list, so its
+// track is already matched when the full greedy reaches it. A track whose list was cut and
+// that went unmatched gets a longer list, and the greedy runs again (ClassTracker::associate).
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "core/data/sequence.hpp"
+#include "trackers/association/assigner.hpp"
+#include "trackers/similarity/similarity.hpp"
+#include "trackers/track.hpp"
+
+namespace motbench {
+
+class CandidatePairs {
+ public:
+  // Every pair (with its full_cost when `all_pairs`, else only the admissible ones) or, with
+  // `gate`, the admissible pairs inside the gate; sorted by (track, detection).
+  void collect(const Similarity& similarity, std::span<const Track* const> tracks,
+               std::span<const Detection> detections, bool gate, bool all_pairs,
+               std::vector<PairCost>& out);
+
+  // Whether collect_cheapest can serve this association: the similarity bounds its costs by
+  // distance, has no detection gate, and every centre is finite.
+  bool can_collect_cheapest(const Similarity& similarity, std::span<const Track* const> tracks,
+                            std::span<const Detection> detections) const;
+
+  // Builds the BEV grid of the detections for the collect_cheapest calls that follow.
+  void index(std::span<const Detection> detections);
+
+  // Appends to `out`, for every track t with wanted[t] > 0, its admissible pairs cheaper than
+  // Similarity::cost_bound at the radius searched, the radius widened ring by ring of the grid
+  // until that holds at least wanted[t] pairs or every admissible pair; cut[t] = 1 when pairs
+  // may have been left out (0 for the tracks not searched). Needs index(detections) first.
+  void collect_cheapest(const Similarity& similarity, std::span<const Track* const> tracks,
+                        std::span<const int> wanted, std::vector<PairCost>& out,
+                        std::vector<char>& cut);
+
+ private:
+  // One track's search; appends its pairs and returns whether some may have been left out.
+  bool collect_track(const Similarity& similarity, int t, const Box& box, int wanted,
+                     std::vector<PairCost>& out);
+
+  // Gate sweep: detection indices sorted by x.
+  std::vector<int> by_x_;
+  // BEV grid: cells of side cell_ from (x0_, y0_), nx_ by ny_; the detections of cell c are
+  // cell_detections_[cell_start_[c] .. cell_start_[c + 1]).
+  std::span<const Detection> detections_;
+  double x0_ = 0, y0_ = 0, cell_ = 1;
+  long long nx_ = 0, ny_ = 0;
+  std::vector<int> cell_start_, cell_detections_;
+  std::vector<PairCost> found_;  // one track's admissible pairs so far
+};
+
+}  // namespace motbench
