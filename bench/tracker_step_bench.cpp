@@ -197,14 +197,14 @@ void register_tracker_step_benchmarks() {
   const bool kitti = kitti_available();
   for (const std::string& preset : preset_names()) {
     if (kitti) {
-      const bool tuned = params_json(kKittiParams, preset).has_value();
+      const bool tuned = has_params(kKittiParams, preset);
       benchmark::RegisterBenchmark(
           ("BM_TrackerStep/" + preset + "/kitti_" + kKittiSequence + "_car").c_str(),
           BM_TrackerStep, preset, tuned ? kKittiParams : "", "kitti", nlohmann::json())
           ->Unit(benchmark::kMicrosecond)
           ->Apply(counted<32>);
     }
-    const bool synthetic_tuned = params_json(kSyntheticParams, preset).has_value();
+    const bool synthetic_tuned = has_params(kSyntheticParams, preset);
     for (int objects : kSyntheticObjects) {
       benchmark::RegisterBenchmark(
           ("BM_TrackerStep/" + preset + "/synthetic_" + std::to_string(objects)).c_str(),

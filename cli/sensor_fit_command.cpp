@@ -2,6 +2,7 @@
 // writes it as a sensor-model JSON, with the check that the model reproduces what it was fitted
 // on, beside the radar and lidar presets on the same ground truth.
 #include <fmt/core.h>
+#include <algorithm>
 
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -81,8 +82,10 @@ void print_fidelity(const FidelityTable& table, const EvalSettings& evaluation) 
       "truth ({} protocol, {}; simulated: mean ± sd of {} seed(s) from seed {}; diff = "
       "simulated - real):\n",
       evaluation.protocol.name, similarity_label(evaluation.similarity), table.seeds, table.seed);
-  std::string classes = fmt::format("{:<12}", "");
-  std::string columns = fmt::format("{:<12}", "preset");
+  std::size_t width = 12;
+  for (const FidelityRow& r : table.rows) width = std::max(width, r.preset.size());
+  std::string classes = fmt::format("{:<{}}", "", width);
+  std::string columns = fmt::format("{:<{}}", "preset", width);
   for (Category c : kTrackedCategories) {
     classes += fmt::format(" | {:<26}", category_name(c));
     columns += fmt::format(" | {:>5} {:>13} {:>6}", "real", "simulated", "diff");
@@ -90,7 +93,7 @@ void print_fidelity(const FidelityTable& table, const EvalSettings& evaluation) 
   classes.erase(classes.find_last_not_of(' ') + 1);
   fmt::print("{}\n{}\n", classes, columns);
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
-    if (i % std::size(kTrackedCategories) == 0) fmt::print("{:<12}", table.rows[i].preset);
+    if (i % std::size(kTrackedCategories) == 0) fmt::print("{:<{}}", table.rows[i].preset, width);
     const FidelityRow& r = table.rows[i];
     fmt::print(" | {:>5.1f} {:>6.1f} ± {:<4.1f} {:>+6.1f}", 100 * r.real, 100 * r.simulated_mean,
                100 * r.simulated_sd, 100 * r.difference());

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
@@ -39,12 +40,15 @@ struct TrackOptions {
 
 void list_presets() {
   const std::vector<std::string> sets = params_names();
+  std::size_t width = 12;
+  for (const std::string& name : preset_names()) width = std::max(width, name.size());
   for (const std::string& name : preset_names()) {
     const auto json = nlohmann::json::parse(*preset_json(name));
     std::vector<std::string> with;
     for (const std::string& set : sets)
-      if (params_json(set, name)) with.push_back(set);
-    fmt::print("{:<14}{}\n{:<14}params: {}\n", name, json.value("description", ""), "",
+      if (has_params(set, name)) with.push_back(set);
+    fmt::print("{:<{}}{}\n{:<{}}params: {}\n", name, width + 2, json.value("description", ""), "",
+               width + 2,
                with.empty() ? std::string("none") : fmt::format("{}", fmt::join(with, ", ")));
   }
 }

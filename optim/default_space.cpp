@@ -2,6 +2,7 @@
 
 #include "core/io/input_error.hpp"
 #include "core/io/json_document.hpp"
+#include "trackers/config/preset_catalog.hpp"
 
 namespace motbench {
 
@@ -27,12 +28,16 @@ ParameterSpace embedded_space(const std::string& path) {
 }
 
 std::optional<ParameterSpace> default_space(const std::string& preset, const std::string& params) {
-  if (!params.empty()) {
-    const std::string specific = params + "/" + preset + ".json";
-    if (const auto text = find(specific)) return parse_embedded(specific, *text);
+  // A preset that extends another and ships no space of its own tunes the same numbers.
+  std::optional<std::string> name = preset;
+  for (int depth = 0; name && depth < 8; ++depth, name = extended_preset(*name)) {
+    if (!params.empty()) {
+      const std::string specific = params + "/" + *name + ".json";
+      if (const auto text = find(specific)) return parse_embedded(specific, *text);
+    }
+    const std::string own = *name + ".json";
+    if (const auto text = find(own)) return parse_embedded(own, *text);
   }
-  const std::string own = preset + ".json";
-  if (const auto text = find(own)) return parse_embedded(own, *text);
   return std::nullopt;
 }
 

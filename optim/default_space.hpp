@@ -21,7 +21,8 @@ namespace motbench {
 std::span<const EmbeddedFile> embedded_space_files();
 
 // The space for `preset` with parameter set `params` (catalogue names; empty or a file path:
-// the preset's own space). Nothing when the preset ships none (a preset given as a file).
+// the preset's own space); for a preset that extends another and ships none, the other's.
+// Nothing when the preset ships none (a preset given as a file).
 std::optional<ParameterSpace> default_space(const std::string& preset,
                                             const std::string& params = "");
 

@@ -20,7 +20,7 @@
 namespace motbench {
 
 std::string params_for(const std::string& preset, const SourceProfile& source) {
-  if (source.params.empty() || params_json(source.params, preset)) return source.params;
+  if (source.params.empty() || has_params(source.params, preset)) return source.params;
   // A preset file or an external tracker has no parameter sets: its thresholds are its own.
   if (!preset_json(preset)) return "";
   throw InputError(

@@ -286,9 +286,12 @@ TEST(SensorFitCommand, PrintsEveryPresetsHotaOnRealAndSimulatedDetections) {
                        "mean ± sd of 2 seed(s) from seed 1"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("preset       |  real     simulated   diff |"), std::string::npos) << r.out;
-  const std::vector<std::string> presets{"ab3dmot",  "ab3dmot-mh",  "ab3dmot-all",
-                                         "castrack", "simpletrack", "centerpoint"};
+  // The preset column is as wide as the longest name.
+  EXPECT_NE(r.out.find("preset             |  real     simulated   diff |"), std::string::npos)
+      << r.out;
+  const std::vector<std::string> presets{"ab3dmot",           "ab3dmot-mh",  "ab3dmot-all",
+                                         "castrack",          "simpletrack", "centerpoint",
+                                         "ab3dmot-mh-doppler"};
   std::size_t preset_lines = 0;
   for (const auto& row : rows_of(r.out))
     if (row.size() == 1 + 3 * 6 && row[1] == "|") {
@@ -302,7 +305,7 @@ TEST(SensorFitCommand, PrintsEveryPresetsHotaOnRealAndSimulatedDetections) {
   EXPECT_EQ(j["params"], "vod-smurf");
   EXPECT_EQ(j["zero_distance"], 4.0);
   EXPECT_EQ(j["sequences"], (std::vector<std::string>{"0008", "0018"}));
-  ASSERT_EQ(j["rows"].size(), 18u);
+  ASSERT_EQ(j["rows"].size(), 21u);
   // The real column is the leaderboard's vod / smurf board.
   const auto lb = run_motbench("leaderboard --datasets vod --threads 2 --data " + test::data_dir() +
                                " --out " + (dir / "lb").string());
@@ -319,7 +322,7 @@ TEST(SensorFitCommand, PrintsEveryPresetsHotaOnRealAndSimulatedDetections) {
                 << row;
             ++compared;
           }
-  EXPECT_EQ(compared, 18u);
+  EXPECT_EQ(compared, 21u);
   for (const auto& row : j["rows"]) {
     ASSERT_EQ(row["simulated"].size(), 2u);
     EXPECT_NEAR(row["simulated_mean"].get<double>(),

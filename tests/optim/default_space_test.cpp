@@ -159,7 +159,8 @@ TEST(DefaultSpace, EveryPresetShipsOneThatValidatesAgainstItsConfiguration) {
   for (const std::string& preset : preset_names()) {
     const auto space = default_space(preset);
     ASSERT_TRUE(space.has_value()) << "no optim/spaces/" << preset << ".json";
-    EXPECT_EQ(space->preset(), preset);
+    // A preset that extends another tunes the other's space.
+    EXPECT_EQ(space->preset(), extended_preset(preset).value_or(preset));
     expect_valid(*space, load_tracker_config(preset), preset);
   }
 }
@@ -167,7 +168,7 @@ TEST(DefaultSpace, EveryPresetShipsOneThatValidatesAgainstItsConfiguration) {
 TEST(DefaultSpace, TheSpaceChosenForEveryParameterSetValidates) {
   for (const std::string& params : params_names())
     for (const std::string& preset : preset_names()) {
-      if (!params_json(params, preset)) continue;
+      if (!has_params(params, preset)) continue;
       const auto space = default_space(preset, params);
       ASSERT_TRUE(space.has_value()) << preset;
       expect_valid(*space, load_tracker_config(preset, params), params + "/" + preset);
@@ -209,12 +210,20 @@ TEST(DefaultSpace, TheSpaceChosenForEveryParameterSetIsInItsDetectorsScoreUnits)
   // the parameter set's units.
   for (const std::string& params : params_names())
     for (const std::string& preset : preset_names()) {
-      if (!params_json(params, preset)) continue;
+      if (!has_params(params, preset)) continue;
       const auto space = default_space(preset, params);
       ASSERT_TRUE(space.has_value()) << params << "/" << preset;
       expect_thresholds(*space, load_tracker_config(preset, params), units_of(params, preset),
                         params + "/" + preset + " -> " + space->source());
     }
+}
+
+TEST(DefaultSpace, APresetThatExtendsAnotherAndShipsNoSpaceTunesTheOthers) {
+  for (const std::string params : {"", "kitti-pointrcnn", "vod-smurf"}) {
+    const auto space = default_space("ab3dmot-mh-doppler", params);
+    ASSERT_TRUE(space.has_value()) << params;
+    EXPECT_EQ(space->source(), default_space("ab3dmot-mh", params)->source()) << params;
+  }
 }
 
 TEST(DefaultSpace, AParameterSetWithoutItsOwnSpaceUsesThePresets) {
@@ -264,7 +273,7 @@ void expect_absent_changes_nothing(const std::string& params, const Dataset& dat
                                    const std::string& source) {
   std::size_t rows = 0;
   for (const std::string& preset : preset_names()) {
-    if (!params.empty() && !params_json(params, preset)) continue;
+    if (!params.empty() && !has_params(params, preset)) continue;
     const TrackerConfig config = load_tracker_config(preset, params);
     const auto space = default_space(preset, params);
     ASSERT_TRUE(space.has_value()) << preset;

@@ -47,10 +47,11 @@ FidelityTable measure(const FidelityRequest& request, int threads) {
 TEST(SensorFidelity, APerfectSensorForTheLabelsScoresAsTheLabels) {
   const std::vector<Sequence> sequences = labelled_sequences();
   const FidelityTable t = measure(request_of(sequences, "perfect", 2), 2);
-  ASSERT_EQ(t.rows.size(), 6u * 3u);
+  ASSERT_EQ(t.rows.size(), 7u * 3u);
   EXPECT_EQ(t.seeds, 2u);
-  const std::vector<std::string> order{"ab3dmot",  "ab3dmot-mh",  "ab3dmot-all",
-                                       "castrack", "simpletrack", "centerpoint"};
+  const std::vector<std::string> order{"ab3dmot",           "ab3dmot-mh",  "ab3dmot-all",
+                                       "castrack",          "simpletrack", "centerpoint",
+                                       "ab3dmot-mh-doppler"};
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     const FidelityRow& r = t.rows[i];
     EXPECT_EQ(r.preset, order[i / 3]);
@@ -100,7 +101,7 @@ TEST(SensorFidelity, ASeedsSimulationDoesNotDependOnHowManyRun) {
   const nlohmann::ordered_json j = fidelity_to_json(pair);
   EXPECT_EQ(j["seeds"], 2);
   EXPECT_EQ(j["seed"], 7);
-  ASSERT_EQ(j["rows"].size(), 18u);
+  ASSERT_EQ(j["rows"].size(), 21u);
   EXPECT_EQ(j["rows"][4]["preset"], "ab3dmot-mh");
   EXPECT_EQ(j["rows"][4]["class"], "pedestrian");
   EXPECT_EQ(j["rows"][4]["real"].get<double>(), pair.rows[4].real);

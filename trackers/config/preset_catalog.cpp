@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <nlohmann/json.hpp>
+
 #include "trackers/config/embedded_files.hpp"
 
 namespace motbench {
@@ -53,6 +55,22 @@ std::optional<std::string_view> preset_json(std::string_view preset) {
 std::optional<std::string_view> params_json(std::string_view params, std::string_view preset) {
   return find(std::string(kParams) + std::string(params) + "/" + std::string(preset) +
               std::string(kJson));
+}
+
+std::optional<std::string> extended_preset(std::string_view preset) {
+  const auto text = preset_json(preset);
+  if (!text) return std::nullopt;
+  const nlohmann::json j = nlohmann::json::parse(*text);
+  if (!j.contains("extends") || !j["extends"].is_string()) return std::nullopt;
+  return j["extends"].get<std::string>();
+}
+
+bool has_params(std::string_view params, std::string_view preset) {
+  std::optional<std::string> name(preset);
+  // The catalogue's presets extend at most a few levels; the bound only stops a cycle.
+  for (int depth = 0; name && depth < 8; ++depth, name = extended_preset(*name))
+    if (params_json(params, *name)) return true;
+  return false;
 }
 
 }  // namespace motbench

@@ -12,8 +12,13 @@ namespace motbench {
 
 std::vector<std::string> preset_names();
 std::vector<std::string> params_names();
-// The JSON text of a preset, or of a parameter set's values for a preset.
+// The JSON text of a preset, or of a parameter set's own values for a preset.
 std::optional<std::string_view> preset_json(std::string_view preset);
 std::optional<std::string_view> params_json(std::string_view params, std::string_view preset);
+// The preset a catalogue preset extends ("extends": its base's configuration with its own on
+// top), or nullopt.
+std::optional<std::string> extended_preset(std::string_view preset);
+// Whether the parameter set holds values for the preset or for a preset it extends.
+bool has_params(std::string_view params, std::string_view preset);
 
 }  // namespace motbench

@@ -19,7 +19,7 @@ void check_layer(const ConfigLayer& layer) {
   if (!v.is_object())
     throw InputError(layer.origin, "/", "", "a tracker configuration must be a JSON object");
   for (const auto& [key, value] : v.items()) {
-    if (key == "name" || key == "description") {
+    if (key == "name" || key == "description" || key == "extends") {
       if (!value.is_string()) throw InputError(layer.origin, "/" + key, key, "must be a string");
     } else if (key == "pipeline") {
       if (!value.is_object())
@@ -37,7 +37,7 @@ void check_layer(const ConfigLayer& layer) {
       }
     } else {
       throw InputError(layer.origin, "/" + key, key,
-                       "unknown key (expected name, description, pipeline, classes)");
+                       "unknown key (expected name, description, extends, pipeline, classes)");
     }
   }
 }
@@ -157,36 +157,61 @@ ConfigLayer read_config_layer(const std::string& path) {
   return parse_layer(path, read_text_file(path));
 }
 
+namespace {
+
+ConfigLayer catalogue_preset_layer(const std::string& preset) {
+  const auto text = preset_json(preset);
+  if (!text)
+    throw InputError("", "", "preset",
+                     "unknown preset \"" + preset + "\" (known: " + joined(preset_names()) + ")");
+  return parse_layer("preset " + preset, *text);
+}
+
+// A preset's layers: first, when it "extends" a catalogue preset, that preset's (with the
+// parameter set's values for it), then its own, then the parameter set's values for it.
+// Returns how many parameter-set layers were added.
+int push_preset_layers(const ConfigLayer& layer, const std::string& name, const std::string& set,
+                       std::vector<ConfigLayer>& layers, int depth = 0) {
+  int found = 0;
+  if (layer.value.is_object() && layer.value.contains("extends") &&
+      layer.value["extends"].is_string()) {
+    if (depth >= 8)
+      throw InputError(layer.origin, "/extends", "extends",
+                       "presets that extend each other in a cycle");
+    const std::string base = layer.value["extends"].get<std::string>();
+    found += push_preset_layers(catalogue_preset_layer(base), base, set, layers, depth + 1);
+  }
+  layers.push_back(layer);
+  if (!set.empty())
+    if (const auto text = params_json(set, name)) {
+      layers.push_back(parse_layer("params " + set + "/" + name, *text));
+      ++found;
+    }
+  return found;
+}
+
+}  // namespace
+
 std::vector<ConfigLayer> tracker_config_layers(const std::string& preset, const std::string& params,
                                                const std::string& config_file) {
   std::vector<ConfigLayer> layers;
-  std::string preset_name = preset;
-  if (is_file_name(preset)) {
-    layers.push_back(read_config_layer(preset));
-    preset_name = std::filesystem::path(preset).stem().string();
-  } else {
-    const auto text = preset_json(preset);
-    if (!text)
-      throw InputError("", "", "preset",
-                       "unknown preset \"" + preset + "\" (known: " + joined(preset_names()) + ")");
-    layers.push_back(parse_layer("preset " + preset, *text));
+  const bool preset_file = is_file_name(preset);
+  const std::string preset_name =
+      preset_file ? std::filesystem::path(preset).stem().string() : preset;
+  const ConfigLayer own = preset_file ? read_config_layer(preset) : catalogue_preset_layer(preset);
+  std::string set;
+  if (!params.empty() && !is_file_name(params)) {
+    const auto names = params_names();
+    if (std::find(names.begin(), names.end(), params) == names.end())
+      throw InputError("", "", "params",
+                       "unknown parameter set \"" + params + "\" (known: " + joined(names) + ")");
+    set = params;
   }
-  if (!params.empty()) {
-    if (is_file_name(params)) {
-      layers.push_back(read_config_layer(params));
-    } else {
-      const auto names = params_names();
-      if (std::find(names.begin(), names.end(), params) == names.end())
-        throw InputError("", "", "params",
-                         "unknown parameter set \"" + params + "\" (known: " + joined(names) + ")");
-      const auto text = params_json(params, preset_name);
-      if (!text)
-        throw InputError(
-            "", "", "params",
-            "parameter set \"" + params + "\" has no values for preset \"" + preset_name + "\"");
-      layers.push_back(parse_layer("params " + params + "/" + preset_name, *text));
-    }
-  }
+  if (push_preset_layers(own, preset_name, set, layers) == 0 && !set.empty())
+    throw InputError(
+        "", "", "params",
+        "parameter set \"" + params + "\" has no values for preset \"" + preset_name + "\"");
+  if (!params.empty() && set.empty()) layers.push_back(read_config_layer(params));
   if (!config_file.empty()) layers.push_back(read_config_layer(config_file));
   return layers;
 }
