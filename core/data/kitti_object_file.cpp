@@ -15,6 +15,7 @@ KittiTrackingReadOptions row_options(const KittiObjectRules& rules) {
   o.require_score = rules.require_score;
   o.require_sorted_frames = rules.ascending_frames;
   o.allow_nonpositive_size = rules.allow_nonpositive_size;
+  o.allow_radar = rules.radar_columns;
   return o;
 }
 

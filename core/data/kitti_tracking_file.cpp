@@ -18,9 +18,40 @@ bool is_dontcare(std::string_view type) {
   return parse_category(type) == Category::DontCare;
 }
 
-constexpr std::string_view kColumns[] = {"frame", "id", "type", "truncated", "occluded",   "alpha",
-                                         "x1",    "y1", "x2",   "y2",        "h",          "w",
-                                         "l",     "x",  "y",    "z",         "rotation_y", "score"};
+constexpr std::string_view kColumns[] = {"frame",
+                                         "id",
+                                         "type",
+                                         "truncated",
+                                         "occluded",
+                                         "alpha",
+                                         "x1",
+                                         "y1",
+                                         "x2",
+                                         "y2",
+                                         "h",
+                                         "w",
+                                         "l",
+                                         "x",
+                                         "y",
+                                         "z",
+                                         "rotation_y",
+                                         "score",
+                                         "radar_points",
+                                         "radial_velocity",
+                                         "rcs",
+                                         "relative_radial_velocity"};
+
+// Columns 19-21 (22) of a detections row, checked.
+RadarColumns radar_columns(const TextTable& t) {
+  RadarColumns r;
+  const long points = t.integer(18, "radar_points");
+  if (points < 1 || points > INT_MAX) t.fail("radar_points", "must be a positive count");
+  r.points = static_cast<int>(points);
+  r.radial_velocity = t.number(19, "radial_velocity");
+  r.rcs = t.number(20, "rcs");
+  if (t.columns() == 22) r.relative_radial_velocity = t.number(21, "relative_radial_velocity");
+  return r;
+}
 
 int to_int(const TextTable& t, std::size_t col, std::string_view name) {
   const long v = t.integer(col, name);
@@ -54,7 +85,11 @@ template <class Row>
 void for_each_row(TextTable& t, const KittiTrackingReadOptions& options, Row&& row) {
   int last_frame = -1;
   while (t.next()) {
-    t.expect_columns(options.require_score ? 18 : 17, 18, kColumns);
+    t.expect_columns(options.require_score ? 18 : 17, options.allow_radar ? 22 : 18, kColumns);
+    if (t.columns() == 19 || t.columns() == 20)
+      t.fail("column 19",
+             "unexpected extra column (a detections row may end with three or four radar "
+             "columns: points, radial velocity, RCS, relative radial velocity)");
     KittiTrackingRow r;
     r.line = t.line_number();
     r.frame = to_int(t, 0, "frame");
@@ -72,7 +107,8 @@ void for_each_row(TextTable& t, const KittiTrackingReadOptions& options, Row&& r
     r.alpha = v[0];
     r.image_box = ImageBox{v[1], v[2], v[3], v[4]};
     r.h = v[5], r.w = v[6], r.l = v[7], r.x = v[8], r.y = v[9], r.z = v[10], r.rot = v[11];
-    if (t.columns() == 18) r.score = t.number(17, "score");
+    if (t.columns() >= 18) r.score = t.number(17, "score");
+    if (t.columns() >= 21) r.radar = radar_columns(t);
     const bool positive_size = r.h > 0 && r.w > 0 && r.l > 0;
     if (!positive_size && !(options.allow_nonpositive_size && is_dontcare(r.type))) {
       if (!(r.h > 0)) t.fail("h", "box height is not positive");
@@ -115,6 +151,17 @@ std::vector<KittiTrackingRow> read_kitti_tracking_file(const std::string& path,
   return parse_kitti_tracking(path, content, options);
 }
 
+namespace {
+
+std::string format_radar(const RadarColumns& r, fmt::string_view number) {
+  const auto num = [&](double v) { return fmt::vformat(number, fmt::make_format_args(v)); };
+  std::string s = fmt::format(" {} {} {}", r.points, num(r.radial_velocity), num(r.rcs));
+  if (r.relative_radial_velocity) s += " " + num(*r.relative_radial_velocity);
+  return s;
+}
+
+}  // namespace
+
 std::string format_kitti_tracking_row(const KittiTrackingRow& r, NumberFormat format) {
   if (format == NumberFormat::Shortest) {
     std::string s =
@@ -122,6 +169,7 @@ std::string format_kitti_tracking_row(const KittiTrackingRow& r, NumberFormat fo
                     r.type, r.truncation, r.occlusion, r.alpha, r.image_box.x1, r.image_box.y1,
                     r.image_box.x2, r.image_box.y2, r.h, r.w, r.l, r.x, r.y, r.z, r.rot);
     if (r.score) s += fmt::format(" {}", *r.score);
+    if (r.score && r.radar) s += format_radar(*r.radar, "{}");
     s += '\n';
     return s;
   }
@@ -131,6 +179,7 @@ std::string format_kitti_tracking_row(const KittiTrackingRow& r, NumberFormat fo
       r.frame, r.track_id, r.type, r.truncation, r.occlusion, r.alpha, r.image_box.x1,
       r.image_box.y1, r.image_box.x2, r.image_box.y2, r.h, r.w, r.l, r.x, r.y, r.z, r.rot);
   if (r.score) s += fmt::format(" {:.6f}", *r.score);
+  if (r.score && r.radar) s += format_radar(*r.radar, "{:.6f}");
   s += '\n';
   return s;
 }

@@ -35,7 +35,7 @@ void write_tracking_results_file(const std::string& path, const PerFrame<Tracked
 namespace {
 
 // Results files: the score column, frames in order inside the sequence; tracks also follow the
-// track-id rules, detections have no ids to check.
+// track-id rules, detections have no ids to check and may carry radar columns.
 KittiObjectRules results_rules(std::size_t num_frames, FileConvention convention, bool tracks) {
   KittiObjectRules rules;
   rules.convention = convention;
@@ -45,6 +45,7 @@ KittiObjectRules results_rules(std::size_t num_frames, FileConvention convention
   rules.allow_nonpositive_size = false;
   rules.ids_nonnegative = tracks;
   rules.check_ids = tracks;
+  rules.radar_columns = !tracks;
   return rules;
 }
 

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "core/io/input_error.hpp"
+#include "core/sim/ground_truth_motion.hpp"
 #include "core/sim/random.hpp"
 #include "core/sim/sample_statistics.hpp"
 #include "core/sim/sensor_simulation.hpp"
@@ -86,6 +87,9 @@ struct Samples {
   std::size_t false_near_seen = 0;  // of them, beside a detected object
   std::array<double, 3> false_size_sum{0, 0, 0};
   double max_range = 0, max_azimuth = 0;  // degrees
+  // Matched detections with radar points: the error of their mean radial velocity against the
+  // ground truth's, their point counts and mean RCS.
+  std::vector<double> doppler_error, radar_points, radar_rcs;
 };
 
 class Collector {
@@ -94,6 +98,9 @@ class Collector {
 
   void add(const Sequence& seq, const PerFrame<Detection>& dets) {
     const bool posed = seq.ego_poses.size() == seq.num_frames();
+    static const std::vector<Eigen::Matrix4d> kNoPoses;
+    const GroundTruthMotion over_ground(seq, posed ? seq.ego_poses : kNoPoses);
+    const GroundTruthMotion relative(seq, kNoPoses);
     // Which objects of each frame are detected (any class), for the false boxes beside them.
     std::vector<std::vector<char>> seen(seq.num_frames());
     for (std::size_t f = 0; f < seq.num_frames(); ++f) {
@@ -116,7 +123,11 @@ class Collector {
           if (gts[i].category != c) continue;
           const bool hit = gt_to_det_[i] >= 0;
           add_object(s, history, f, gts[i], hit ? &ds[gt_to_det_[i]] : nullptr);
-          if (hit) add_match(s, gts[i], ds[gt_to_det_[i]]);
+          if (hit) {
+            add_match(s, gts[i], ds[gt_to_det_[i]]);
+            add_radar(s, ds[gt_to_det_[i]], over_ground.velocity(f, gts[i]),
+                      relative.velocity(f, gts[i]));
+          }
         }
         auto& current_false = s.false_positions.emplace_back();
         for (std::size_t j = 0; j < ds.size(); ++j) {
@@ -201,6 +212,20 @@ class Collector {
     s.yaw_flips += flipped;
     s.yaw_error.push_back(flipped ? wrap_angle(dyaw + kPi) : dyaw);
     s.true_scores.push_back(d.score);
+  }
+
+  // The relative radial velocity against the ground truth's in the moving frame when the radar
+  // gives it (it needs no poses); else the compensated one against the velocity over ground.
+  static void add_radar(Samples& s, const Detection& d, const Eigen::Vector2d& over_ground,
+                        const Eigen::Vector2d& relative) {
+    if (!d.radar || d.radar->num_points < 1) return;
+    const RadarSummary& r = *d.radar;
+    s.doppler_error.push_back(
+        r.mean_relative_radial_velocity
+            ? *r.mean_relative_radial_velocity - radial_velocity(relative, d.box.x, d.box.y)
+            : r.mean_radial_velocity - radial_velocity(over_ground, d.box.x, d.box.y));
+    s.radar_points.push_back(r.num_points);
+    s.radar_rcs.push_back(r.mean_rcs);
   }
 
   void add_false(Samples& s, const std::vector<GroundTruthObject>& gts,
@@ -365,6 +390,22 @@ std::vector<double> score_quantiles(std::vector<double> scores) {
   return q;
 }
 
+// Doppler from the matched detections that hold radar points: the spread of the bulk of their
+// radial-velocity errors (robust, as the box errors: a few matches are another object), their
+// mean point count and the median and spread of their mean RCS. None below kMinRadarMatches.
+std::optional<DopplerModel> fit_doppler(const Samples& s) {
+  constexpr std::size_t kMinRadarMatches = 10;
+  if (s.doppler_error.size() < kMinRadarMatches) return std::nullopt;
+  DopplerModel m;
+  m.sigma = std::max(1e-3, robust_sigma(s.doppler_error));
+  double points = 0;
+  for (double p : s.radar_points) points += p;
+  m.mean_points = std::max(1.0, points / double(s.radar_points.size()));
+  m.mean_rcs = quantile(s.radar_rcs, 0.5);
+  m.rcs_sigma = robust_sigma(s.radar_rcs);
+  return m;
+}
+
 ClassSensorModel fit_class(const Samples& s, const SensorFitOptions& o) {
   ClassSensorModel c;
   c.detection_probability = fit_detection_probability(s, o);
@@ -380,6 +421,7 @@ ClassSensorModel fit_class(const Samples& s, const SensorFitOptions& o) {
     c.yaw_sigma = robust_sigma(s.yaw_error);
     c.yaw_flip_probability = double(s.yaw_flips) / double(s.yaw_error.size());
   }
+  c.doppler = fit_doppler(s);
   c.true_score = fit_score(s.true_scores);
   c.false_score = fit_score(s.false_scores);
   // The measured score distributions themselves: on SMURF the cut normal with the measured mean

@@ -5,6 +5,7 @@
 #include <map>
 #include <numbers>
 
+#include "core/sim/ground_truth_motion.hpp"
 #include "core/sim/random.hpp"
 #include "core/sim/scenario.hpp"
 
@@ -13,6 +14,7 @@ namespace motbench::sim {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+const std::vector<Eigen::Matrix4d> kNoPoses;
 
 // A score from the measured quantiles when the model has them; else from the normal cut to
 // [min, max]. While most draws land inside (the presets), by
@@ -41,58 +43,23 @@ Eigen::Vector2d to_ego(const Eigen::Matrix4d& pose, const Eigen::Vector2d& world
   return pose.block<2, 2>(0, 0).transpose() * (world - pose.block<2, 1>(0, 3));
 }
 
-// Over-ground velocity of every ground-truth object, in the axes of its frame's ego frame, by
-// central (or, at a track's ends, one-sided) differences.
-class GroundTruthMotion {
- public:
-  GroundTruthMotion(const Sequence& seq, const std::vector<Eigen::Matrix4d>& poses)
-      : seq_(seq), poses_(poses) {}
-
-  Eigen::Vector2d velocity(std::size_t frame, const GroundTruthObject& o) const {
-    const std::size_t prev = frame > 0 && find(frame - 1, o.track_id) ? frame - 1 : frame;
-    const std::size_t next =
-        frame + 1 < seq_.num_frames() && find(frame + 1, o.track_id) ? frame + 1 : frame;
-    if (prev == next) return Eigen::Vector2d::Zero();
-    const double dt = seq_.timestamps[next] - seq_.timestamps[prev];
-    if (!(dt > 0)) return Eigen::Vector2d::Zero();
-    const Eigen::Vector2d v =
-        (world(next, *find(next, o.track_id)) - world(prev, *find(prev, o.track_id))) / dt;
-    return rotation(frame).transpose() * v;
-  }
-
- private:
-  const GroundTruthObject* find(std::size_t frame, int track_id) const {
-    for (const GroundTruthObject& g : seq_.ground_truth[frame])
-      if (g.track_id == track_id) return &g;
-    return nullptr;
-  }
-  Eigen::Matrix2d rotation(std::size_t frame) const {
-    return poses_.empty() ? Eigen::Matrix2d::Identity()
-                          : Eigen::Matrix2d(poses_[frame].block<2, 2>(0, 0));
-  }
-  Eigen::Vector2d world(std::size_t frame, const GroundTruthObject& g) const {
-    return poses_.empty() ? Eigen::Vector2d(g.box.x, g.box.y)
-                          : to_world(poses_[frame], g.box.x, g.box.y);
-  }
-
-  const Sequence& seq_;
-  const std::vector<Eigen::Matrix4d>& poses_;
-};
-
-// Velocity / Doppler fields of a detection of an object moving at `velocity` (ego axes).
+// Velocity / Doppler fields of a detection of an object moving at `velocity` (over ground) and
+// `relative` (in the moving ego frame), both in ego axes. The radar's relative radial velocity
+// differs from the compensated one by the ego's own motion only: it carries the same noise, and
+// takes no draw of its own (so the draws stay those of the models without it).
 void add_motion(Detection& d, const ClassSensorModel& m, const Eigen::Vector2d& velocity,
-                Rng& rng) {
+                const Eigen::Vector2d& relative, Rng& rng) {
   if (m.velocity_sigma)
     d.velocity = std::array<double, 2>{rng.normal(velocity.x(), *m.velocity_sigma),
                                        rng.normal(velocity.y(), *m.velocity_sigma)};
   if (m.doppler) {
-    const double range = std::hypot(d.box.x, d.box.y);
-    const double radial =
-        range > 0 ? (velocity.x() * d.box.x + velocity.y() * d.box.y) / range : 0.0;
+    const double radial = radial_velocity(velocity, d.box.x, d.box.y);
     RadarSummary r;
     r.num_points = 1 + rng.poisson(m.doppler->mean_points - 1);
     r.mean_radial_velocity = rng.normal(radial, m.doppler->sigma);
     r.mean_rcs = rng.normal(m.doppler->mean_rcs, m.doppler->rcs_sigma);
+    r.mean_relative_radial_velocity =
+        r.mean_radial_velocity + radial_velocity(relative, d.box.x, d.box.y) - radial;
     d.radar = r;
   }
 }
@@ -145,7 +112,12 @@ class Simulation {
  public:
   Simulation(const Sequence& seq, const SensorModel& model, std::uint64_t seed,
              const std::vector<Eigen::Matrix4d>& poses)
-      : seq_(seq), model_(model), seed_(seed), poses_(poses), motion_(seq, poses) {}
+      : seq_(seq),
+        model_(model),
+        seed_(seed),
+        poses_(poses),
+        motion_(seq, poses),
+        relative_motion_(seq, kNoPoses) {}
 
   PerFrame<Detection> run() {
     PerFrame<Detection> out(seq_.num_frames());
@@ -220,7 +192,7 @@ class Simulation {
         d.box.z = g.box.z + m.position_sigma[2] * t.error[2];
       }
       d.alpha = observation_angle(d.box);
-      add_motion(d, m, motion_.velocity(f, g), t.rng);
+      add_motion(d, m, motion_.velocity(f, g), relative_motion_.velocity(f, g), t.rng);
       out.push_back(std::move(d));
     }
   }
@@ -294,11 +266,22 @@ class Simulation {
       d.box.z = rng.normal(g.box.z, m.position_sigma[2]);
       d.score = draw_score(m.false_score, rng);
       d.alpha = observation_angle(d.box);
-      add_motion(d, m, Eigen::Vector2d::Zero(), rng);  // clutter stands still over ground
+      // Clutter stands still over ground, and so moves in the ego frame as the ego does.
+      add_motion(d, m, Eigen::Vector2d::Zero(), ego_frame_velocity(f, g.world), rng);
       out.push_back(std::move(d));
       --g.frames_left;
     }
     std::erase_if(ghosts, [](const Ghost& g) { return g.frames_left <= 0; });
+  }
+
+  // Velocity in the moving ego frame of a point fixed in the world (zero without poses): the
+  // same differences of ego-frame positions as the relative GroundTruthMotion takes.
+  Eigen::Vector2d ego_frame_velocity(std::size_t f, const Eigen::Vector2d& world) const {
+    if (poses_.empty()) return Eigen::Vector2d::Zero();
+    const std::size_t prev = f > 0 ? f - 1 : f, next = f + 1 < seq_.num_frames() ? f + 1 : f;
+    const double dt = seq_.timestamps[next] - seq_.timestamps[prev];
+    if (prev == next || !(dt > 0)) return Eigen::Vector2d::Zero();
+    return (to_ego(poses_[next], world) - to_ego(poses_[prev], world)) / dt;
   }
 
   // Height of the ground under the objects of the frame, for boxes placed in empty space.
@@ -315,7 +298,8 @@ class Simulation {
   const SensorModel& model_;
   std::uint64_t seed_;
   const std::vector<Eigen::Matrix4d>& poses_;
-  GroundTruthMotion motion_;
+  GroundTruthMotion motion_;           // over ground (with poses)
+  GroundTruthMotion relative_motion_;  // in the moving ego frame
   std::map<std::pair<int, int>, TrackState> tracks_;
   std::map<int, Rng> clutter_;
   std::map<int, std::vector<Ghost>> ghosts_;
@@ -342,9 +326,8 @@ PerFrame<Detection> simulate_detections(const Sequence& sequence, const SensorMo
                                         std::uint64_t seed,
                                         const std::vector<Eigen::Matrix4d>& ego_poses) {
   // Poses that do not cover every frame cannot place the world; the ego frame is used instead.
-  static const std::vector<Eigen::Matrix4d> kNone;
   const bool usable = ego_poses.size() == sequence.num_frames();
-  return Simulation(sequence, model, seed, usable ? ego_poses : kNone).run();
+  return Simulation(sequence, model, seed, usable ? ego_poses : kNoPoses).run();
 }
 
 PerFrame<Detection> simulate_detections(const Sequence& sequence, const SensorModel& model,

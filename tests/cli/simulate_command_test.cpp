@@ -62,10 +62,15 @@ TEST(SimulateCommand, WritesKittiLayoutThatReadsBack) {
     ASSERT_EQ(row.size(), 17u);
   const auto detections = rows_of(read_whole_file(a / "detections/radar/0001.txt"));
   ASSERT_FALSE(detections.empty());
+  // The radar preset has Doppler: every row ends with its radar columns (points, compensated
+  // and relative radial velocity, RCS); the lidar's rows end with the score.
   for (const auto& row : detections) {
-    ASSERT_EQ(row.size(), 18u);
+    ASSERT_EQ(row.size(), 22u);
     EXPECT_EQ(row[1], "-1");
+    EXPECT_GE(std::stoi(row[18]), 1);
   }
+  for (const auto& row : rows_of(read_whole_file(a / "detections/lidar/0001.txt")))
+    ASSERT_EQ(row.size(), 18u);
   const auto poses = rows_of(read_whole_file(a / "poses/0002.txt"));
   ASSERT_EQ(poses.size(), 50u);
   EXPECT_EQ(poses[0].size(), 12u);

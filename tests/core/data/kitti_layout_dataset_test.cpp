@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
@@ -285,7 +286,50 @@ TEST(TrackingResultsFile, WrittenInEachConventionAndReadBackAsDetections) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "r");
     EXPECT_EQ(e.where(), "1");
-    EXPECT_NE(std::string(e.what()).find("18 columns"), std::string::npos) << e.what();
+    // A detections file may add radar columns (RadarColumns) after the score.
+    EXPECT_NE(std::string(e.what()).find("expected 18 to 22 columns, found 17"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(TrackingResultsFile, DetectionsCarryRadarColumnsAfterTheScore) {
+  const std::string rows =
+      "0 -1 Car 0 0 -1 1 2 3 4 1.5 1.6 3.9 2 1 10 0 0.9 7 -1.25 -12.5\n"
+      "0 -1 Car 0 0 -1 1 2 3 4 1.5 1.6 3.9 2 1 20 0 0.8 3 0.5 -4 -2.75\n"
+      "1 -1 Car 0 0 -1 1 2 3 4 1.5 1.6 3.9 2 1 10 0 0.7\n";
+  const auto d = parse_tracking_results_as_detections("r", rows, 2, FileConvention::KittiCamera);
+  ASSERT_EQ(d[0].size(), 2u);
+  ASSERT_TRUE(d[0][0].radar.has_value());
+  EXPECT_EQ(d[0][0].radar->num_points, 7);
+  EXPECT_EQ(d[0][0].radar->mean_radial_velocity, -1.25);
+  EXPECT_EQ(d[0][0].radar->mean_rcs, -12.5);
+  EXPECT_FALSE(d[0][0].radar->mean_relative_radial_velocity.has_value());
+  EXPECT_EQ(d[0][1].radar->mean_relative_radial_velocity, std::optional<double>(-2.75));
+  EXPECT_FALSE(d[1][0].radar.has_value());
+  // Written back as read.
+  KittiTrackingRow r;
+  r.type = "Car";
+  r.h = r.w = r.l = 1;
+  r.score = 0.5;
+  r.radar = RadarColumns{3, 0.5, -4, -2.75};
+  EXPECT_EQ(format_kitti_tracking_row(r, NumberFormat::Shortest),
+            "0 -1 Car 0 0 -10 0 0 0 0 1 1 1 0 0 0 0 0.5 3 0.5 -4 -2.75\n");
+  // Tracks carry none; a detection's point count is at least one; three or four columns.
+  const test::TempFolder dir("radar_columns");
+  const std::string tracks = (dir.path() / "tracks.txt").string();
+  std::ofstream(tracks) << "0 1 Car 0 0 -1 1 2 3 4 1.5 1.6 3.9 2 1 10 0 0.9 7 -1.25 -12.5\n";
+  EXPECT_THROW(read_tracking_results(tracks, 1, FileConvention::KittiCamera), InputError);
+  for (const auto& [row, field] :
+       {std::pair{"0 -1 Car 0 0 -1 1 2 3 4 1 1 1 2 1 10 0 0.9 0 1 1\n", "radar_points"},
+        std::pair{"0 -1 Car 0 0 -1 1 2 3 4 1 1 1 2 1 10 0 0.9 2.5 1 1\n", "radar_points"},
+        std::pair{"0 -1 Car 0 0 -1 1 2 3 4 1 1 1 2 1 10 0 0.9 2 1\n", "column 19"},
+        std::pair{"0 -1 Car 0 0 -1 1 2 3 4 1 1 1 2 1 10 0 0.9 2 1 nan\n", "rcs"}}) {
+    try {
+      parse_tracking_results_as_detections("r", row, 1, FileConvention::KittiCamera);
+      ADD_FAILURE() << "accepted: " << row;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), field) << e.what();
+    }
   }
 }
 

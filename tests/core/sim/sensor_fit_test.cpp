@@ -35,8 +35,10 @@ TEST(SensorFit, RecoversAKnownModel) {
   c.true_score = {0.6, 0.15, 0.1, 1.0};
   c.false_score = {0.25, 0.1, 0.1, 1.0};
   c.false_positives = {1.2, 3.0, 0.0, {1, 5}, {4.0, 1.8, 1.6}};
+  c.doppler = DopplerModel{0.3, 6, -8, 3};
   truth.pedestrian = truth.car;
   truth.pedestrian.false_positives.rate = 0.3;
+  truth.pedestrian.doppler.reset();
   // Cyclists: the per-object terms, which the car lacks.
   truth.cyclist = truth.car;
   truth.cyclist.detectability_sigma = 1.0;
@@ -76,6 +78,13 @@ TEST(SensorFit, RecoversAKnownModel) {
   EXPECT_NEAR(k.detectability_sigma, 1.0, 0.35);
   EXPECT_NEAR(k.position_error_correlation, 0.6, 0.1);
   EXPECT_NEAR(k.false_positives.near_detected_fraction, 0.6, 0.15);
+  // Doppler, from the matched detections' radar summaries; none where the sensor gives none.
+  ASSERT_TRUE(f.doppler.has_value());
+  EXPECT_NEAR(f.doppler->sigma, 0.3, 0.02);
+  EXPECT_NEAR(f.doppler->mean_points, 6, 0.1);
+  EXPECT_NEAR(f.doppler->mean_rcs, -8, 0.2);
+  EXPECT_NEAR(f.doppler->rcs_sigma, 3, 0.15);
+  EXPECT_FALSE(fit.model.pedestrian.doppler.has_value());
 }
 
 TEST(SensorFit, FittedRadarReproducesRecallAndFalsePositiveRate) {

@@ -279,6 +279,41 @@ TEST(SensorSimulation, DopplerAndVelocityOfAMovingObject) {
   EXPECT_NEAR(mean(points), 5.0, 0.35);
 }
 
+TEST(SensorSimulation, TheRelativeDopplerAddsTheEgosOwnMotion) {
+  // A car standing still at world (30, 4) while the ego drives along +x at 10 m/s: over ground
+  // its radial velocity is 0, relative to the ego -10 x cos(bearing); both carry the same noise.
+  Sequence s;
+  s.ground_truth.assign(200, {});
+  std::vector<Eigen::Matrix4d> poses;
+  for (std::size_t f = 0; f < 200; ++f) {
+    s.timestamps.push_back(0.1 * double(f));
+    Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+    pose(0, 3) = 1.0 * double(f) - 100;  // from (-100, 0) to (99, 0)
+    poses.push_back(pose);
+    GroundTruthObject g;
+    g.track_id = 1;
+    g.category = Category::Car;
+    g.box = Box{30 - pose(0, 3), 4.0, 0.8, 4, 1.8, 1.6, 0};
+    s.ground_truth[f].push_back(g);
+  }
+  SensorModel m;
+  m.car.doppler = DopplerModel{0.2, 5, 10, 2};
+  const PerFrame<Detection> dets = simulate_detections(s, m, 5, poses);
+  std::vector<double> compensated, offset_error;
+  for (std::size_t f = 1; f + 1 < 200; ++f) {
+    ASSERT_EQ(dets[f].size(), 1u);
+    const RadarSummary& r = *dets[f][0].radar;
+    ASSERT_TRUE(r.mean_relative_radial_velocity.has_value());
+    const Box& d = dets[f][0].box;
+    compensated.push_back(r.mean_radial_velocity);
+    const double ego_radial = -10.0 * d.x / std::hypot(d.x, d.y);
+    offset_error.push_back(*r.mean_relative_radial_velocity - r.mean_radial_velocity - ego_radial);
+  }
+  EXPECT_NEAR(mean(compensated), 0.0, 0.05);
+  EXPECT_NEAR(stddev(compensated), 0.2, 0.025);
+  for (double e : offset_error) EXPECT_NEAR(e, 0.0, 1e-9);
+}
+
 TEST(SensorSimulation, ClutterStaysPutInTheWorldWhileTheEgoMoves) {
   // No objects; the ego drives along +x at 1 m per frame; a persistent ghost must appear to
   // move backwards by 1 m per frame in the ego frame.
