@@ -26,7 +26,27 @@ struct DenseScene {
   int clutter = 30;                   // false detections per frame
   std::array<double, 2> clutter_score{0, 0.5};
   bool velocities = false;  // detections carry their velocity with noise (CenterPoint's input)
+  // Detections carry a radar summary: 1-8 points with a spread, the radial velocity seen from the
+  // origin with noise (clutter: standing still), both as compensated and as relative (equal: the
+  // sensor stands still).
+  bool radar = false;
 };
+
+// A radar summary for `d` of an object moving at `velocity`; `uniform` draws from [0, 1).
+template <class Uniform>
+void add_radar(Detection& d, const std::array<double, 2>& velocity, Uniform& uniform) {
+  RadarSummary r;
+  r.num_points = 1 + static_cast<int>(uniform() * 8);
+  const double range = std::hypot(d.box.x, d.box.y);
+  const double radial = range > 0 ? (velocity[0] * d.box.x + velocity[1] * d.box.y) / range : 0;
+  r.mean_radial_velocity = radial + (uniform() - 0.5) * 0.6;
+  r.mean_relative_radial_velocity = r.mean_radial_velocity;
+  r.mean_rcs = uniform() * 20 - 10;
+  if (r.num_points >= 2)
+    r.point_covariance_xy =
+        std::array<double, 3>{0.05 + uniform() * 0.3, 0, 0.05 + uniform() * 0.3};
+  d.radar = r;
+}
 
 // The scene's detections. A fixed 64-bit generator and our own conversion to [0, 1) keep it the
 // same on every platform.
@@ -66,6 +86,7 @@ inline PerFrame<Detection> dense_scene(const DenseScene& s) {
       else
         d.velocity.reset();
       d.score = between(s.score);
+      if (s.radar) add_radar(d, *o.velocity, uniform);
       frame.push_back(d);
     }
     for (int i = 0; i < s.clutter; ++i) {
@@ -77,6 +98,7 @@ inline PerFrame<Detection> dense_scene(const DenseScene& s) {
       if (s.velocities)
         d.velocity = std::array<double, 2>{uniform() * 20 - 10, uniform() * 20 - 10};
       d.score = between(s.clutter_score);
+      if (s.radar) add_radar(d, {0, 0}, uniform);
       frame.push_back(d);
     }
   }

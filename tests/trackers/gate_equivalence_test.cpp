@@ -113,6 +113,34 @@ TEST(GateEquivalence, SameResultsWithAndWithoutTheGateOnKittiPointRcnn) {
   }
 }
 
+TEST(GateEquivalence, SameResultsWithAndWithoutTheGateWithDopplerAndPerDetectionNoise) {
+  // The probabilistic similarities' other paths (the joint 8-dimensional residual; a covariance
+  // per detection) on a dense radar scene: 300 objects, radar summaries on every detection.
+  test::DenseScene scene;
+  scene.objects = 300;
+  scene.frames = 12;
+  scene.radar = true;
+  const PerFrame<Detection> detections = test::dense_scene(scene);
+  const Sequence seq = test::dense_sequence(scene);
+  const json doppler{{"prediction", {{"doppler", json::object()}}}};
+  const json noise{{"detection_noise", {{"from", "points_and_score"}}}};
+  std::vector<std::pair<std::string, json>> cases{
+      {"ab3dmot-mh", doppler},
+      {"ab3dmot-all", doppler},
+      {"ab3dmot-mh", {{"similarity", noise}}},
+      {"ab3dmot-all", {{"similarity", noise}, {"prediction", {{"doppler", json::object()}}}}}};
+  for (const auto& [preset, pipeline] : cases) {
+    json gated = pipeline, ungated = pipeline;
+    gated["gate"] = true;
+    ungated["gate"] = false;
+    MultiClassTracker a = test::tracker_with(preset, json{{"pipeline", gated}});
+    MultiClassTracker b = test::tracker_with(preset, json{{"pipeline", ungated}});
+    const auto out = a.run(seq, detections);
+    EXPECT_EQ(difference(out, b.run(seq, detections)), "") << preset << " " << pipeline.dump();
+    EXPECT_GT(rows_of(out), 1000u) << preset << " " << pipeline.dump();
+  }
+}
+
 TEST(GateEquivalence, SameResultsWithAndWithoutTheGateOnADenseScene) {
   // 400 objects on a 120 m square, scores in PointRCNN's logit range, 40 clutter boxes a frame.
   test::DenseScene scene;

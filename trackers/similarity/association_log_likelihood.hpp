@@ -47,6 +47,7 @@ class AssociationLogLikelihood : public Similarity {
   double detection_gate(std::size_t) const override { return 0; }
   bool has_cost_bound() const override { return true; }
   double cost_bound(std::size_t t, double distance) const override;
+  double pair_cost_bound(std::size_t t, double dx, double dy) const override;
 
  private:
   double threshold_;
@@ -54,6 +55,9 @@ class AssociationLogLikelihood : public Similarity {
   std::optional<DetectionNoise> noise_;
   InnovationCache cache_;
   std::vector<double> gates_, log_pd_;
+
+  // cost >= this for a pair whose d^2 is at least d2.
+  double bound_from_squared_distance(std::size_t t, double d2) const;
 };
 
 std::unique_ptr<Similarity> make_association_log_likelihood(const ConfigNode& node,

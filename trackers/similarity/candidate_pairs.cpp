@@ -124,7 +124,7 @@ bool CandidatePairs::collect_track(const Similarity& similarity, int t, const Bo
   const double gate = similarity.track_gate(t);
   const long long cx = cell_coordinate(box.x, x0_, cell_);
   const long long cy = cell_coordinate(box.y, y0_, cell_);
-  found_.clear();
+  seen_.clear();
   const auto visit = [&](long long i, long long j) {
     if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return;
     const std::size_t c = static_cast<std::size_t>(j * nx_ + i);
@@ -132,9 +132,14 @@ bool CandidatePairs::collect_track(const Similarity& similarity, int t, const Bo
       const int d = cell_detections_[k];
       const double dx = detections_[d].box.x - box.x, dy = detections_[d].box.y - box.y;
       if (std::isfinite(gate) && dx * dx + dy * dy > gate * gate) continue;
-      const double cost = similarity.cost(t, d);
-      if (cost <= max_cost) found_.push_back({t, d, cost});
+      const double least = similarity.pair_cost_bound(t, dx, dy);
+      if (least <= max_cost) seen_.push_back({d, least, 0, false});
     }
+  };
+  // A pair's cost is computed only once some bound needs it.
+  const auto cost_of = [&](Seen& p) {
+    if (!p.known) p.cost = similarity.cost(t, p.detection), p.known = true;
+    return p.cost;
   };
   // Rings of cells at Chebyshev distance r around the track's cell; before the first ring that
   // meets the grid there is nothing, after the last one everything has been seen.
@@ -157,15 +162,17 @@ bool CandidatePairs::collect_track(const Similarity& similarity, int t, const Bo
     if (radius > gate) break;
     const double bound = similarity.cost_bound(t, std::max(0.0, radius));
     if (bound > max_cost) break;
-    const auto cheaper = std::count_if(found_.begin(), found_.end(),
-                                       [&](const PairCost& p) { return p.cost < bound; });
+    // A pair whose own bound reaches `bound` costs at least that: it needs no cost.
+    const auto cheaper = std::count_if(
+        seen_.begin(), seen_.end(), [&](Seen& p) { return p.least < bound && cost_of(p) < bound; });
     if (cheaper >= wanted) {
-      for (const PairCost& p : found_)
-        if (p.cost < bound) out.push_back(p);
+      for (const Seen& p : seen_)
+        if (p.least < bound && p.cost < bound) out.push_back({t, p.detection, p.cost});
       return true;
     }
   }
-  out.insert(out.end(), found_.begin(), found_.end());
+  for (Seen& p : seen_)
+    if (cost_of(p) <= max_cost) out.push_back({t, p.detection, p.cost});
   return false;
 }
 

@@ -59,7 +59,14 @@ class CandidatePairs {
   double x0_ = 0, y0_ = 0, cell_ = 1;
   long long nx_ = 0, ny_ = 0;
   std::vector<int> cell_start_, cell_detections_;
-  std::vector<PairCost> found_;  // one track's admissible pairs so far
+  // One track's detections seen so far: the lower bound on the pair's cost from its offset
+  // (Similarity::pair_cost_bound) and, once computed, its cost.
+  struct Seen {
+    int detection = 0;
+    double least = 0, cost = 0;
+    bool known = false;
+  };
+  std::vector<Seen> seen_;
 };
 
 }  // namespace motbench

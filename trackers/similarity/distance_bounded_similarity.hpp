@@ -34,6 +34,9 @@ class DistanceBoundedSimilarity : public Similarity {
   double cost_bound(std::size_t t, double distance) const override {
     return distance > max_distance_ ? kInfiniteCost : inner_->cost_bound(t, distance);
   }
+  double pair_cost_bound(std::size_t t, double dx, double dy) const override {
+    return inner_->pair_cost_bound(t, dx, dy);
+  }
 
  private:
   bool beyond_bound(std::size_t t, std::size_t d) const;

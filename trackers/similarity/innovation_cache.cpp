@@ -22,6 +22,14 @@ double largest_xy_eigenvalue(const MeasurementCovariance& m) {
   return (a + c) / 2 + std::sqrt((a - c) * (a - c) / 4 + b * b);
 }
 
+// The inverse of S's (x, y) block widened by `extra` on its diagonal, as (xx, xy, yy).
+std::array<double, 3> xy_information(const MeasurementCovariance& m, double extra) {
+  const double a = m(0, 0) + extra, b = m(0, 1), c = m(1, 1) + extra;
+  const double det = a * c - b * b;
+  if (!(det > 0)) return {0, 0, 0};  // no bound rather than a wrong one
+  return {c / det, -b / det, a / det};
+}
+
 double log_determinant(const Eigen::LLT<MeasurementCovariance>& llt) {
   return 2 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
 }
@@ -42,6 +50,7 @@ void InnovationCache::fill_entry(const MeasurementCovariance& S,
   e.s_inverse = llt.solve(MeasurementCovariance::Identity());
   e.log_det = log_determinant(llt);
   e.gate_scale = std::sqrt(largest_xy_eigenvalue(S));
+  e.xy_information = xy_information(S, 0);
   de.reset();
   if (doppler) {
     DopplerEntry& d = de.emplace(DopplerEntry{});
@@ -106,36 +115,37 @@ void InnovationCache::prepare_per_detection(std::span<const Track* const> tracks
     lowest.diagonal() += (s_min - 1) * r;
     fill_entry(lowest, inn.doppler, e, doppler_entries_[t]);
     e.gate_scale = std::sqrt(largest_xy_eigenvalue(inn.S) + widest);
+    e.xy_information = xy_information(inn.S, widest);
   }
 }
 
-double InnovationCache::box_squared_distance(std::size_t t, std::size_t d) const {
-  const Entry& e = entries_[t];
-  MeasurementVector y = measurements_[d] - e.predicted;
+MeasurementVector InnovationCache::residual(std::size_t t, std::size_t d) const {
+  MeasurementVector y = measurements_[d] - entries_[t].predicted;
   y(3) = fold_half_turn(y(3));
-  return y.dot(e.s_inverse * y);
+  return y;
+}
+
+double InnovationCache::box_squared_distance(std::size_t t, std::size_t d) const {
+  const MeasurementVector y = residual(t, d);
+  return y.dot(entries_[t].s_inverse * y);
 }
 
 double InnovationCache::joint_squared_distance(std::size_t t, std::size_t d,
                                                double* log_det) const {
   if (per_detection_) return pair_squared_distance(t, d, log_det);
-  // The box part through box_squared_distance: one copy of its quadratic form, which the
-  // compiler then inlines in the hot path.
-  const double d2 = box_squared_distance(t, d);
   const Entry& e = entries_[t];
+  const MeasurementVector y = residual(t, d);
+  const double d2 = y.dot(e.s_inverse * y);
   if (log_det) *log_det = e.log_det;
   const std::optional<DopplerEntry>& de = doppler_entries_[t];
   if (!de || !dopplers_[d]) return d2;
-  MeasurementVector y = measurements_[d] - e.predicted;
-  y(3) = fold_half_turn(y(3));
   const double r = *dopplers_[d] - de->predicted - de->s_inverse_cross.dot(y);
   if (log_det) *log_det += de->log_term;
   return d2 + r * r / de->conditional_variance;
 }
 
 double InnovationCache::pair_squared_distance(std::size_t t, std::size_t d, double* log_det) const {
-  MeasurementVector y = measurements_[d] - entries_[t].predicted;
-  y(3) = fold_half_turn(y(3));
+  const MeasurementVector y = residual(t, d);
   const Eigen::LLT<MeasurementCovariance> llt(track_covariances_[t] + extra_noise_[d]);
   double d2 = y.dot(llt.solve(y));
   if (log_det) *log_det = log_determinant(llt);

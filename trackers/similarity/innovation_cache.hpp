@@ -8,6 +8,7 @@
 // S = H P H^T + R_d: a 7 x 7 Cholesky factorisation per pair, and the per-track gate values
 // become bounds over the frame's detections.
 
+#include <array>
 #include <optional>
 #include <span>
 #include <vector>
@@ -54,6 +55,13 @@ class InnovationCache {
   // sqrt of the largest eigenvalue of S's (x, y) block: ||dxy|| <= d * gate_scale (with
   // per-detection R: of every pair's S).
   double gate_scale(std::size_t t) const { return entries_[t].gate_scale; }
+  // A lower bound on d^2 of every pair of track t whose BEV centre offset (detection - track)
+  // is (dx, dy): the (x, y) part of the residual alone, dxy^T S_xy^-1 dxy (with per-detection R:
+  // of the widest S_xy), less a relative margin for rounding.
+  double xy_squared_distance_bound(std::size_t t, double dx, double dy) const {
+    const auto& m = entries_[t].xy_information;
+    return (m[0] * dx * dx + 2 * m[1] * dx * dy + m[2] * dy * dy) * (1 - 1e-9);
+  }
   const MeasurementVector& measurement(std::size_t d) const { return measurements_[d]; }
 
  private:
@@ -70,9 +78,12 @@ class InnovationCache {
     MeasurementCovariance s_inverse;
     double log_det = 0;
     double gate_scale = 0;
+    std::array<double, 3> xy_information{0, 0, 0};  // (S_xy + widest I)^-1: xx, xy, yy
   };
   void fill_entry(const MeasurementCovariance& S, const std::optional<DopplerInnovation>& doppler,
                   Entry& e, std::optional<DopplerEntry>& de);
+  // y = z - H x, its heading entry folded.
+  MeasurementVector residual(std::size_t t, std::size_t d) const;
   // y^T S^-1 y alone: the whole cost when no track measures Doppler (the hot path).
   double box_squared_distance(std::size_t t, std::size_t d) const;
   double joint_squared_distance(std::size_t t, std::size_t d, double* log_det) const;

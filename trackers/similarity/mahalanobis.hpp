@@ -39,6 +39,9 @@ class MahalanobisSimilarity : public Similarity {
   double cost_bound(std::size_t t, double distance) const override {
     return distance / cache_.gate_scale(t) * (1 - 1e-9);
   }
+  double pair_cost_bound(std::size_t t, double dx, double dy) const override {
+    return std::sqrt(cache_.xy_squared_distance_bound(t, dx, dy));
+  }
 
  private:
   double threshold_;

@@ -4,6 +4,7 @@
 // distance gate that the similarity derives from its own threshold, so the gate never removes
 // a pair the threshold would accept.
 
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <span>
@@ -43,6 +44,12 @@ class Similarity {
   // A lower bound on cost(t, d) for every detection whose BEV centre lies at least `distance`
   // from track t's, nondecreasing in `distance`.
   virtual double cost_bound(std::size_t, double) const { return -kInfiniteCost; }
+  // A lower bound on cost(t, d) for a detection at BEV offset (dx, dy) from track t (detection
+  // minus track), at least cost_bound(t, hypot(dx, dy)): what a pair can cost at most is known
+  // before its cost is computed.
+  virtual double pair_cost_bound(std::size_t t, double dx, double dy) const {
+    return cost_bound(t, std::hypot(dx, dy));
+  }
 };
 
 }  // namespace motbench
