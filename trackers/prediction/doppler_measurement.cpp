@@ -42,8 +42,15 @@ void DopplerMeasurement::update(Track& track, const Detection& detection) const 
   if (!l) return;
   track.x += l->pht * ((*vr - l->h) / l->variance);
   // A scalar measurement with the optimal gain K = P h'ᵀ / s: the Joseph form reduces to the
-  // symmetric rank-one P − (P h'ᵀ)(P h'ᵀ)ᵀ / s, which touches only the entries Doppler links.
-  track.P.noalias() -= l->pht * (l->pht.transpose() / l->variance);
+  // symmetric rank-one P − (P h'ᵀ)(P h'ᵀ)ᵀ / s, which touches only the entries Doppler links —
+  // the rows and columns where P h'ᵀ is not zero (the (x, y, vx, vy) block of a CV filter).
+  int rows[kMaxStateDim], n = 0;
+  for (int i = 0; i < kMaxStateDim; ++i)
+    if (l->pht(i) != 0) rows[n++] = i;
+  double scaled[kMaxStateDim];
+  for (int b = 0; b < n; ++b) scaled[b] = l->pht(rows[b]) / l->variance;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) track.P(rows[a], rows[b]) -= l->pht(rows[a]) * scaled[b];
 }
 
 void DopplerMeasurement::init_velocity(Track& track, const Detection& detection) const {
