@@ -556,13 +556,14 @@ TEST(PipelineSpaceCombinations, TheEmbeddedCataloguesCountAsByHand) {
   std::vector<RejectedCombination> rejected;
   EXPECT_EQ(PipelineSpace::embedded("kitti-pointrcnn").combinations("car", &rejected).size(), 819u);
   EXPECT_EQ(rejected.size(), 1944u - 819);
-  // vod-smurf adds center_distance_bev and the finite_difference prediction (which also serves
-  // velocity_distance): 3 x 4 x 9 x 3 x 3 x 3 = 2916; per life 5 x 4 + 2 + 2 + 2 = 26 pairs,
-  // confidence_distance 4: (5 x 26 + 2 x 4) x 9 = 1242.
+  // vod-smurf adds center_distance_bev, the finite_difference prediction (which also serves
+  // velocity_distance) and cv_doppler (a Kalman filter for mahalanobis and a_ll too):
+  // 3 x 5 x 9 x 3 x 3 x 3 = 3645; per life 5 x 5 + 3 + 3 + 2 = 33 pairs, confidence_distance 5:
+  // (5 x 33 + 2 x 5) x 9 = 1575.
   rejected.clear();
   EXPECT_EQ(PipelineSpace::embedded("vod-smurf").combinations("pedestrian", &rejected).size(),
-            1242u);
-  EXPECT_EQ(rejected.size(), 2916u - 1242);
+            1575u);
+  EXPECT_EQ(rejected.size(), 3645u - 1575);
   test::expect_named_error([] { (void)PipelineSpace::embedded("nuscenes"); }, "", "", "params",
                            "no pipeline space for parameter set 'nuscenes'");
 }

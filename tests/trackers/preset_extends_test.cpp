@@ -53,10 +53,8 @@ TEST(PresetExtends, ChainsOfExtensionsApplyInOrderAndABadBaseIsAnError) {
             {{"extends", "ab3dmot-mh-doppler"},
              {"pipeline", {{"prediction", {{"doppler", {{"variance", 1}}}}}}}});
   json expected = classes_of(load_tracker_config("ab3dmot-mh", "vod-smurf"));
-  for (auto& [cls, pipeline] : expected.items()) {
-    pipeline["prediction"]["doppler"] = {{"variance", 1}};
-    pipeline["ego_motion"] = true;
-  }
+  for (auto& [cls, pipeline] : expected.items())
+    pipeline["prediction"]["doppler"] = {{"velocity", "relative"}, {"variance", 1}};
   EXPECT_EQ(classes_of(load_tracker_config(file, "vod-smurf")), expected);
 
   const std::string self = write(dir, "loop.json", {{"extends", "loop"}});
@@ -80,13 +78,11 @@ TEST(PresetExtends, ParameterSetsFallBackToTheExtendedPreset) {
   EXPECT_FALSE(has_params("vod-smurf", "no-such-preset"));
 }
 
-TEST(PresetExtends, TheDopplerPresetIsAb3dmotMhWithDopplerAndEgoMotion) {
+TEST(PresetExtends, TheDopplerPresetIsAb3dmotMhWithTheRelativeDoppler) {
   for (const std::string set : {"", "kitti-pointrcnn", "vod-smurf"}) {
     json expected = classes_of(load_tracker_config("ab3dmot-mh", set));
-    for (auto& [cls, pipeline] : expected.items()) {
-      pipeline["prediction"]["doppler"] = json::object();
-      pipeline["ego_motion"] = true;
-    }
+    for (auto& [cls, pipeline] : expected.items())
+      pipeline["prediction"]["doppler"] = {{"velocity", "relative"}};
     const TrackerConfig doppler = load_tracker_config("ab3dmot-mh-doppler", set);
     EXPECT_EQ(classes_of(doppler), expected) << set;
     EXPECT_EQ(doppler.name(), "ab3dmot-mh-doppler");
