@@ -192,13 +192,15 @@ void keep_listed(std::span<const AssignmentPair> pairs, std::size_t begin, std::
 
 // The strongly connected components of the graph near_begin / near_to over n nodes (iterative
 // Tarjan): ws.scc[node], numbered in the order they complete — every component reachable from
-// a component completes before it.
+// a component completes before it — and the nodes in that order, component by component
+// (ws.order_of).
 int strong_components(int n, AssignmentWorkspace& ws) {
   ws.scc.assign(n, -1);
   ws.low.assign(n, 0);
   ws.index.assign(n, -1);
   ws.stack.clear();
   ws.call.clear();
+  ws.order_of.clear();
   int next_index = 0, components = 0;
   for (int root = 0; root < n; ++root) {
     if (ws.index[root] >= 0) continue;
@@ -227,6 +229,7 @@ int strong_components(int n, AssignmentWorkspace& ws) {
           x = ws.stack.back();
           ws.stack.pop_back();
           ws.scc[x] = components;
+          ws.order_of.push_back(x);
         }
         ++components;
       }
@@ -235,67 +238,18 @@ int strong_components(int n, AssignmentWorkspace& ws) {
   return components;
 }
 
-// Whether the component's optimum (ws.sub_assignment, with the duals ws.u, ws.v its solve left)
-// is the only matching of its listed pairs within `margin` of the best. Seen from the assigned
-// side (rows, or on the transpose columns) with reduced costs r = cost - u - v (>= 0, 0 on
-// the assignment; v <= 0, and 0 on partners left free): another complete assignment is a set
-// of moves "the owner of partner p takes partner q", closed into cycles or into paths that end
-// at a free partner and free their first one, and costs more by the sum of r over the cells
-// taken minus v of the partner freed. Within `margin` only cells of r <= margin and first
-// partners of -v <= margin can take part. The optimum is shown unique when no matched pair is
-// worth margin or less and no such near-tight move that changes the listed pairs (takes a listed
-// cell, or gives one up) lies on a near-tight cycle or on a near-tight path from a possible
-// first partner to a free one. Sufficient, not necessary; about the block's size in work.
-bool optimum_is_unique(std::span<const AssignmentPair> pairs, std::size_t begin, std::size_t end,
-                       double max_cost, double margin, AssignmentWorkspace& ws) {
-  const int nr = static_cast<int>(ws.rows.size()), nc = static_cast<int>(ws.cols.size());
-  const bool wide = nr <= nc;  // else the solve assigned the columns, on the transpose
-  const int partners = wide ? nc : nr;
-  const auto cell = [&](int owner, int partner) {
-    return wide ? static_cast<std::size_t>(owner) * nc + partner
-                : static_cast<std::size_t>(partner) * nc + owner;
-  };
-  ws.listed.assign(static_cast<std::size_t>(nr) * nc, 0);
-  for (std::size_t k = begin; k < end; ++k) {
-    const AssignmentPair& p = pairs[ws.order[k]];
-    const int i = ws.row_index[p.row], j = ws.col_index[p.col];
-    ws.listed[static_cast<std::size_t>(i) * nc + j] = 1;
-    if (ws.sub_assignment[i] == j &&
-        max_cost - ws.dense[static_cast<std::size_t>(i) * nc + j] <= margin)
-      return false;  // leaving it out would be within margin
-  }
-  // The owner of each partner (-1: free), and the near-tight moves out of each partner.
-  ws.owner.assign(partners, -1);
-  for (int i = 0; i < nr; ++i) {
-    const int j = ws.sub_assignment[i];
-    if (j >= 0) ws.owner[wide ? j : i] = wide ? i : j;
-  }
-  ws.near_begin.assign(partners + 1, 0);
-  ws.near_to.clear();
-  ws.near_changes.clear();
-  for (int p = 0; p < partners; ++p) {
-    const int o = ws.owner[p];
-    if (o >= 0)
-      for (int q = 0; q < partners; ++q) {
-        if (q == p) continue;
-        const double reduced = ws.dense[cell(o, q)] - ws.u[o] - ws.v[q];
-        if (reduced > margin) continue;
-        ws.near_to.push_back(q);
-        ws.near_changes.push_back(ws.listed[cell(o, q)] || ws.listed[cell(o, p)]);
-      }
-    ws.near_begin[p + 1] = static_cast<int>(ws.near_to.size());
-  }
+// Whether no near-tight move that changes the listed pairs (ws.near_begin / near_to /
+// near_changes over `partners`, each partner's owner in ws.owner, -1 when free) lies on a
+// near-tight cycle or on a near-tight path from a possible first partner (owned, -v <= margin)
+// to a free one: then no other assignment is within margin and changes the listed pairs.
+bool no_near_tight_change(int partners, double margin, AssignmentWorkspace& ws) {
   const int components = strong_components(partners, ws);
   // Which components reach a free partner (successors complete first), which partners a
   // possible first partner reaches.
   ws.reaches_free.assign(components, 0);
-  ws.order_of.assign(partners, 0);
   for (int p = 0; p < partners; ++p)
     if (ws.owner[p] < 0) ws.reaches_free[ws.scc[p]] = 1;
-  // Nodes by component, in completion order, so successors are settled first.
-  std::iota(ws.order_of.begin(), ws.order_of.end(), 0);
-  std::sort(ws.order_of.begin(), ws.order_of.end(),
-            [&](int a, int b) { return ws.scc[a] < ws.scc[b]; });
+  // ws.order_of: nodes by component, in completion order, so successors are settled first.
   for (int k = 0; k < partners;) {
     const int c = ws.scc[ws.order_of[k]];
     int e = k;
@@ -343,26 +297,148 @@ void solve_gated_assignment(std::span<const AssignmentPair> pairs, int rows, int
   });
 }
 
-bool solve_gated_assignment_if_unique(std::span<const AssignmentPair> pairs, int rows, int cols,
-                                      double max_cost, double margin, long max_component_cells,
-                                      std::vector<int>& row_to_col, AssignmentWorkspace& ws) {
-  row_to_col.assign(rows, -1);
-  bool unique = true;
-  for_each_component(pairs, rows, cols, max_cost, ws, [&](std::size_t begin, std::size_t end) {
-    if (end - begin == 1) {
-      const AssignmentPair& p = pairs[ws.order[begin]];
-      row_to_col[p.row] = p.col;
-      unique = max_cost - std::min(p.cost, max_cost) > margin;  // else leaving it out ties
-      return unique;
+namespace {
+
+// The listed pairs as lists by row (ws.adj_begin, adj_to, adj_cost), each row's last entry its
+// own partner cols + row, "unmatched", at max_cost: every row can be assigned, and another
+// matching of the listed pairs is another assignment of the rows.
+void list_by_row(std::span<const AssignmentPair> pairs, int rows, int cols, double max_cost,
+                 AssignmentWorkspace& ws) {
+  ws.adj_begin.assign(rows + 1, 0);
+  for (const AssignmentPair& p : pairs) ++ws.adj_begin[p.row + 1];
+  for (int r = 0; r < rows; ++r) ws.adj_begin[r + 1] += ws.adj_begin[r] + 1;
+  const std::size_t entries = pairs.size() + static_cast<std::size_t>(rows);
+  ws.adj_to.resize(entries);
+  ws.adj_cost.resize(entries);
+  ws.adj_fill.assign(ws.adj_begin.begin(), ws.adj_begin.end() - 1);
+  for (const AssignmentPair& p : pairs) {
+    const int e = ws.adj_fill[p.row]++;
+    ws.adj_to[e] = p.col, ws.adj_cost[e] = std::min(p.cost, max_cost);
+  }
+  for (int r = 0; r < rows; ++r)
+    ws.adj_to[ws.adj_fill[r]] = cols + r, ws.adj_cost[ws.adj_fill[r]] = max_cost;
+}
+
+// Takes the nearest partner of ws.frontier (reached, not yet settled) out of it; -1 when none.
+// A linear scan: the frontier of a frame's search holds a few partners, where a heap costs more.
+int nearest_unsettled(AssignmentWorkspace& ws, double& distance) {
+  if (ws.frontier.empty()) return -1;
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < ws.frontier.size(); ++k)
+    if (ws.shortest[ws.frontier[k]] < ws.shortest[ws.frontier[best]]) best = k;
+  const int j = ws.frontier[best];
+  ws.frontier[best] = ws.frontier.back();
+  ws.frontier.pop_back();
+  distance = ws.shortest[j];
+  return j;
+}
+
+// augmenting_path over the listed pairs only (Dijkstra on the reduced costs): the work grows
+// with the pairs it reaches, not with the columns. Also lists the rows and partners it settled
+// (ws.rows, ws.cols) and those it reached (ws.remaining), so that resetting them is as cheap.
+int sparse_augmenting_path(AssignmentWorkspace& ws, int i, double& min_val) {
+  min_val = 0;
+  ws.frontier.clear(), ws.rows.clear(), ws.cols.clear(), ws.remaining.clear();
+  for (;;) {
+    ws.row_seen[i] = 1;
+    ws.rows.push_back(i);
+    for (int e = ws.adj_begin[i]; e < ws.adj_begin[i + 1]; ++e) {
+      const int j = ws.adj_to[e];
+      if (ws.col_seen[j]) continue;
+      const double r = min_val + ws.adj_cost[e] - ws.u[i] - ws.v[j];
+      if (!(r < ws.shortest[j])) continue;
+      if (ws.shortest[j] == kInf) ws.remaining.push_back(j), ws.frontier.push_back(j);
+      ws.path[j] = i;
+      ws.shortest[j] = r;
     }
-    const int nr = static_cast<int>(ws.rows.size()), nc = static_cast<int>(ws.cols.size());
-    if (static_cast<long>(nr) * nc > max_component_cells) return unique = false;
-    solve_linear_assignment(ws.dense, nr, nc, ws.sub_assignment, ws);
-    unique = optimum_is_unique(pairs, begin, end, max_cost, margin, ws);
-    keep_listed(pairs, begin, end, ws.sub_assignment, row_to_col, ws);
-    return unique;
-  });
-  return unique;
+    const int j = nearest_unsettled(ws, min_val);
+    if (j < 0) return -1;
+    ws.col_seen[j] = 1;
+    ws.cols.push_back(j);
+    if (ws.row4col[j] == -1) return j;
+    i = ws.row4col[j];
+  }
+}
+
+// solve_wide's duals and augmentations over the settled rows and partners only.
+void sparse_augment(AssignmentWorkspace& ws, int cur, int sink, double min_val) {
+  ws.u[cur] += min_val;
+  for (int i : ws.rows)
+    if (i != cur) ws.u[i] += min_val - ws.shortest[ws.col4row[i]];
+  for (int j : ws.cols) ws.v[j] -= min_val - ws.shortest[j];
+  for (int j = sink;;) {
+    const int i = ws.path[j];
+    ws.row4col[j] = i;
+    std::swap(ws.col4row[i], j);
+    if (i == cur) break;
+  }
+  for (int i : ws.rows) ws.row_seen[i] = 0;
+  for (int j : ws.cols) ws.col_seen[j] = 0;
+  for (int j : ws.remaining) ws.shortest[j] = kInf;
+}
+
+// Whether the optimum of the rows over their lists (ws.col4row, duals ws.u, ws.v) is the only
+// matching of the listed pairs within `margin` of the best. With reduced costs
+// r = cost - u - v (>= 0, 0 on the assignment; v <= 0, and 0 on free partners), another
+// assignment is a set of moves "the owner of partner p takes partner q", closed into cycles
+// or into paths that end at a free partner and free their first one, and costs more by the sum
+// of r over the entries taken minus v of the partner freed. Within `margin` only entries of
+// r <= margin and first partners of -v <= margin can take part (no_near_tight_change). Each
+// row's "unmatched" partner is its own, so every move changes the listed pairs.
+bool sparse_optimum_is_unique(int rows, int cols, double max_cost, double margin,
+                              AssignmentWorkspace& ws) {
+  const int partners = cols + rows;
+  for (int r = 0; r < rows; ++r)
+    for (int e = ws.adj_begin[r]; e < ws.adj_begin[r + 1]; ++e)
+      if (ws.adj_to[e] == ws.col4row[r] && ws.adj_to[e] < cols &&
+          max_cost - ws.adj_cost[e] <= margin)
+        return false;  // leaving the pair out would be within margin
+  ws.owner.assign(ws.row4col.begin(), ws.row4col.end());
+  ws.near_begin.assign(partners + 1, 0);
+  ws.near_to.clear();
+  for (int p = 0; p < partners; ++p) {
+    const int o = ws.owner[p];
+    for (int e = o < 0 ? 0 : ws.adj_begin[o]; o >= 0 && e < ws.adj_begin[o + 1]; ++e) {
+      const int q = ws.adj_to[e];
+      if (q != p && ws.adj_cost[e] - ws.u[o] - ws.v[q] <= margin) ws.near_to.push_back(q);
+    }
+    ws.near_begin[p + 1] = static_cast<int>(ws.near_to.size());
+  }
+  ws.near_changes.assign(ws.near_to.size(), 1);
+  return no_near_tight_change(partners, margin, ws);
+}
+
+}  // namespace
+
+void solve_gated_assignment_sparse(std::span<const AssignmentPair> pairs, int rows, int cols,
+                                   double max_cost, std::vector<int>& row_to_col,
+                                   AssignmentWorkspace& ws) {
+  list_by_row(pairs, rows, cols, max_cost, ws);
+  const int partners = cols + rows;
+  ws.u.assign(rows, 0);
+  ws.v.assign(partners, 0);
+  ws.shortest.assign(partners, kInf);
+  ws.path.assign(partners, -1);
+  ws.col4row.assign(rows, -1);
+  ws.row4col.assign(partners, -1);
+  ws.row_seen.assign(rows, 0);
+  ws.col_seen.assign(partners, 0);
+  for (int cur = 0; cur < rows; ++cur) {
+    double min_val = 0;
+    // Always found: the row's own "unmatched" partner is free until it takes it.
+    const int sink = sparse_augmenting_path(ws, cur, min_val);
+    sparse_augment(ws, cur, sink, min_val);
+  }
+  row_to_col.assign(rows, -1);
+  for (int r = 0; r < rows; ++r)
+    if (ws.col4row[r] < cols) row_to_col[r] = ws.col4row[r];
+}
+
+bool solve_gated_assignment_if_unique(std::span<const AssignmentPair> pairs, int rows, int cols,
+                                      double max_cost, double margin, std::vector<int>& row_to_col,
+                                      AssignmentWorkspace& ws) {
+  solve_gated_assignment_sparse(pairs, rows, cols, max_cost, row_to_col, ws);
+  return sparse_optimum_is_unique(rows, cols, max_cost, margin, ws);
 }
 
 }  // namespace motbench

@@ -15,9 +15,11 @@ struct AssignmentWorkspace {
   std::vector<double> u, v, shortest, transposed, dense;
   std::vector<int> path, col4row, row4col, remaining;
   std::vector<int> parent, order, root, rows, cols, row_index, col_index, sub_assignment;
-  std::vector<char> row_seen, col_seen, listed, near_changes, reaches_free, reached;
+  std::vector<char> row_seen, col_seen, near_changes, reaches_free, reached;
   std::vector<int> owner, near_begin, near_to, scc, low, index, stack, order_of;
   std::vector<std::pair<int, int>> call;
+  std::vector<int> adj_begin, adj_to, adj_fill, frontier;  // the sparse solve's
+  std::vector<double> adj_cost;
 };
 
 // Minimises sum cost[r * cols + c] over a complete assignment of the smaller side. Writes
@@ -38,14 +40,21 @@ struct AssignmentPair {
 void solve_gated_assignment(std::span<const AssignmentPair> pairs, int rows, int cols,
                             double max_cost, std::vector<int>& row_to_col, AssignmentWorkspace& ws);
 
-// solve_gated_assignment, and whether its matching is shown to be the only one within `margin`
-// of the best total (by the solve's dual variables; a sufficient test, so false may also mean
-// "not shown"). Then every matching within `margin` of the best keeps exactly these pairs — in
-// particular the dense solve of the whole matrix (unlisted pairs at max_cost), whose rounding
-// stays far below `margin`, whatever its tie rule would choose among near-equal optima. Also
-// false (given up) at a component of more than max_component_cells rows x columns.
+// solve_gated_assignment's optimum by shortest augmenting paths over the listed pairs alone,
+// each row free to stay unmatched at max_cost: work grows with the pairs, not with the rows x
+// columns of a component, however far the pairs connect. Among several optima it may choose
+// another (its own tie rule).
+void solve_gated_assignment_sparse(std::span<const AssignmentPair> pairs, int rows, int cols,
+                                   double max_cost, std::vector<int>& row_to_col,
+                                   AssignmentWorkspace& ws);
+
+// solve_gated_assignment_sparse, and whether its matching is shown to be the only one within
+// `margin` of the best total (by the solve's dual variables; a sufficient test, so false may
+// also mean "not shown"). Then every matching within `margin` of the best keeps exactly these
+// pairs — in particular the dense solve of the whole matrix (unlisted pairs at max_cost), whose
+// rounding stays far below `margin`, whatever its tie rule would choose among near-equal optima.
 bool solve_gated_assignment_if_unique(std::span<const AssignmentPair> pairs, int rows, int cols,
-                                      double max_cost, double margin, long max_component_cells,
-                                      std::vector<int>& row_to_col, AssignmentWorkspace& ws);
+                                      double max_cost, double margin, std::vector<int>& row_to_col,
+                                      AssignmentWorkspace& ws);
 
 }  // namespace motbench

@@ -50,54 +50,23 @@ std::vector<Overlap> overlaps(const ClassSequenceData& data, double threshold,
   return out;
 }
 
-int root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
 // The largest total overlap of a one-to-one pairing of gt and tracker ids. TrackEval solves
 // this as one (ng + nt)^2 assignment with dummy rows and columns; its minimum is
 // sum(gt) + sum(tracker) - 2 * (this maximum), so IDTP, IDFN and IDFP follow from the maximum
-// alone, whichever optimal pairing is taken. The maximum is found per connected group of
-// overlapping ids, each a small assignment: ids that never overlap (most false tracks) cost
-// nothing.
-double max_total_overlap(std::vector<Overlap> edges, int ng, int nt) {
-  std::vector<int> parent(static_cast<std::size_t>(ng + nt));
-  for (std::size_t v = 0; v < parent.size(); ++v) parent[v] = static_cast<int>(v);
-  for (const Overlap& e : edges) parent[root(parent, e.gt)] = root(parent, ng + e.tracker);
-  std::vector<int> group(edges.size());
-  for (std::size_t k = 0; k < edges.size(); ++k) group[k] = root(parent, edges[k].gt);
-  std::vector<std::size_t> order(edges.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return group[a] < group[b]; });
+// alone, whichever optimal pairing is taken. The maximum is found by shortest augmenting paths
+// over the overlapping pairs alone (ids that never overlap, most false tracks, cost nothing;
+// a dense matrix of a dense scene's ids would grow with their square); frame counts are whole
+// numbers, so its sums are exact.
+double max_total_overlap(const std::vector<Overlap>& edges, int ng, int nt) {
+  std::vector<AssignmentPair> pairs;
+  pairs.reserve(edges.size());
+  for (const Overlap& e : edges) pairs.push_back({e.gt, e.tracker, -e.frames});
+  std::vector<int> gt_to_tracker;
+  AssignmentWorkspace ws;
+  solve_gated_assignment_sparse(pairs, ng, nt, 0.0, gt_to_tracker, ws);
   double total = 0;
-  MinCostMatching matching;
-  ScoreMatrix cost;
-  std::vector<int> rows, cols;
-  for (std::size_t begin = 0; begin < order.size();) {
-    std::size_t end = begin;
-    rows.clear(), cols.clear();
-    for (; end < order.size() && group[order[end]] == group[order[begin]]; ++end) {
-      rows.push_back(edges[order[end]].gt);
-      cols.push_back(edges[order[end]].tracker);
-    }
-    for (std::vector<int>* ids : {&rows, &cols}) {
-      std::sort(ids->begin(), ids->end());
-      ids->erase(std::unique(ids->begin(), ids->end()), ids->end());
-    }
-    auto index_of = [](const std::vector<int>& ids, int id) {
-      return static_cast<Eigen::Index>(std::lower_bound(ids.begin(), ids.end(), id) - ids.begin());
-    };
-    cost = ScoreMatrix::Zero(static_cast<Eigen::Index>(rows.size()),
-                             static_cast<Eigen::Index>(cols.size()));
-    for (std::size_t k = begin; k < end; ++k) {
-      const Overlap& e = edges[order[k]];
-      cost(index_of(rows, e.gt), index_of(cols, e.tracker)) = -e.frames;
-    }
-    for (const AssignedPair& m : matching.solve_nonzero(cost)) total -= cost(m.row, m.col);
-    begin = end;
-  }
+  for (const Overlap& e : edges)
+    if (gt_to_tracker[static_cast<std::size_t>(e.gt)] == e.tracker) total += e.frames;
   return total;
 }
 
@@ -138,8 +107,8 @@ Identity evaluate_identity(const ClassSequenceData& data, double threshold) {
   const int ng = data.num_gt_ids, nt = data.num_tracker_ids;
   std::vector<double> gt_count(static_cast<std::size_t>(ng), 0);
   std::vector<double> tracker_count(static_cast<std::size_t>(nt), 0);
-  std::vector<Overlap> edges = overlaps(data, threshold, gt_count, tracker_count);
-  const double idtp = max_total_overlap(std::move(edges), ng, nt);
+  const std::vector<Overlap> edges = overlaps(data, threshold, gt_count, tracker_count);
+  const double idtp = max_total_overlap(edges, ng, nt);
   double total_gt = 0, total_tracker = 0;
   for (double c : gt_count) total_gt += c;
   for (double c : tracker_count) total_tracker += c;

@@ -59,11 +59,9 @@ bool MinCostMatching::solve_by_component(const ScoreMatrix& cost, double largest
   // The dense solve's rounding: about one unit in the last place of the largest cost per
   // step of its augmenting paths, at most rows + cols steps; the margin is 10^4 times that.
   const double margin = 1e-12 * largest * static_cast<double>(rows + cols);
-  // A group spanning over 1/16 of the matrix (dense scenes percolate) gains less than its
-  // test costs: then the whole matrix.
-  if (!solve_gated_assignment_if_unique(
-          negative_cells_, static_cast<int>(rows), static_cast<int>(cols), 0.0, margin,
-          static_cast<long>(rows * cols / 16), row_to_col_, workspace_))
+  if (!solve_gated_assignment_if_unique(negative_cells_, static_cast<int>(rows),
+                                        static_cast<int>(cols), 0.0, margin, row_to_col_,
+                                        workspace_))
     return false;
   pairs_.clear();
   for (int r = 0; r < static_cast<int>(rows); ++r)
