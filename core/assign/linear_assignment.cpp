@@ -190,94 +190,6 @@ void keep_listed(std::span<const AssignmentPair> pairs, std::size_t begin, std::
   }
 }
 
-// The strongly connected components of the graph near_begin / near_to over n nodes (iterative
-// Tarjan): ws.scc[node], numbered in the order they complete — every component reachable from
-// a component completes before it — and the nodes in that order, component by component
-// (ws.order_of).
-int strong_components(int n, AssignmentWorkspace& ws) {
-  ws.scc.assign(n, -1);
-  ws.low.assign(n, 0);
-  ws.index.assign(n, -1);
-  ws.stack.clear();
-  ws.call.clear();
-  ws.order_of.clear();
-  int next_index = 0, components = 0;
-  for (int root = 0; root < n; ++root) {
-    if (ws.index[root] >= 0) continue;
-    ws.call.push_back({root, ws.near_begin[root]});
-    ws.index[root] = ws.low[root] = next_index++;
-    ws.stack.push_back(root);
-    while (!ws.call.empty()) {
-      auto& [node, edge] = ws.call.back();
-      if (edge < ws.near_begin[node + 1]) {
-        const int to = ws.near_to[edge++];
-        if (ws.index[to] < 0) {
-          ws.index[to] = ws.low[to] = next_index++;
-          ws.stack.push_back(to);
-          ws.call.push_back({to, ws.near_begin[to]});
-        } else if (ws.scc[to] < 0) {
-          ws.low[node] = std::min(ws.low[node], ws.index[to]);
-        }
-        continue;
-      }
-      const int done = node;
-      ws.call.pop_back();
-      if (!ws.call.empty())
-        ws.low[ws.call.back().first] = std::min(ws.low[ws.call.back().first], ws.low[done]);
-      if (ws.low[done] == ws.index[done]) {
-        for (int x = -1; x != done;) {
-          x = ws.stack.back();
-          ws.stack.pop_back();
-          ws.scc[x] = components;
-          ws.order_of.push_back(x);
-        }
-        ++components;
-      }
-    }
-  }
-  return components;
-}
-
-// Whether no near-tight move that changes the listed pairs (ws.near_begin / near_to /
-// near_changes over `partners`, each partner's owner in ws.owner, -1 when free) lies on a
-// near-tight cycle or on a near-tight path from a possible first partner (owned, -v <= margin)
-// to a free one: then no other assignment is within margin and changes the listed pairs.
-bool no_near_tight_change(int partners, double margin, AssignmentWorkspace& ws) {
-  const int components = strong_components(partners, ws);
-  // Which components reach a free partner (successors complete first), which partners a
-  // possible first partner reaches.
-  ws.reaches_free.assign(components, 0);
-  for (int p = 0; p < partners; ++p)
-    if (ws.owner[p] < 0) ws.reaches_free[ws.scc[p]] = 1;
-  // ws.order_of: nodes by component, in completion order, so successors are settled first.
-  for (int k = 0; k < partners;) {
-    const int c = ws.scc[ws.order_of[k]];
-    int e = k;
-    for (; e < partners && ws.scc[ws.order_of[e]] == c; ++e)
-      for (int x = ws.near_begin[ws.order_of[e]]; x < ws.near_begin[ws.order_of[e] + 1]; ++x)
-        if (ws.reaches_free[ws.scc[ws.near_to[x]]]) ws.reaches_free[c] = 1;
-    k = e;
-  }
-  ws.reached.assign(partners, 0);
-  ws.stack.clear();
-  for (int p = 0; p < partners; ++p)
-    if (ws.owner[p] >= 0 && -ws.v[p] <= margin) ws.reached[p] = 1, ws.stack.push_back(p);
-  while (!ws.stack.empty()) {
-    const int p = ws.stack.back();
-    ws.stack.pop_back();
-    for (int x = ws.near_begin[p]; x < ws.near_begin[p + 1]; ++x)
-      if (!ws.reached[ws.near_to[x]])
-        ws.reached[ws.near_to[x]] = 1, ws.stack.push_back(ws.near_to[x]);
-  }
-  for (int p = 0; p < partners; ++p)
-    for (int x = ws.near_begin[p]; x < ws.near_begin[p + 1]; ++x) {
-      if (!ws.near_changes[x]) continue;
-      const int q = ws.near_to[x];
-      if (ws.scc[p] == ws.scc[q] || (ws.reached[p] && ws.reaches_free[ws.scc[q]])) return false;
-    }
-  return true;
-}
-
 }  // namespace
 
 void solve_gated_assignment(std::span<const AssignmentPair> pairs, int rows, int cols,
@@ -377,35 +289,78 @@ void sparse_augment(AssignmentWorkspace& ws, int cur, int sink, double min_val) 
   for (int j : ws.remaining) ws.shortest[j] = kInf;
 }
 
+// The near-tight moves out of each row (ws.near_begin / near_to, rows + 1 entries): row o,
+// leaving its partner, takes partner q at reduced cost <= margin, which displaces q's owner
+// (near_to: that row, or -1 when q is free). False when a listed pair it holds is worth
+// margin or less (leaving it out would be within margin).
+bool list_near_tight_moves(int rows, int cols, double max_cost, double margin,
+                           AssignmentWorkspace& ws) {
+  ws.near_begin.assign(rows + 1, 0);
+  ws.near_to.clear();
+  for (int o = 0; o < rows; ++o) {
+    const int p = ws.col4row[o];
+    for (int e = ws.adj_begin[o]; e < ws.adj_begin[o + 1]; ++e) {
+      const int q = ws.adj_to[e];
+      if (q == p) {
+        if (q < cols && max_cost - ws.adj_cost[e] <= margin) return false;
+      } else if (ws.adj_cost[e] - ws.u[o] - ws.v[q] <= margin) {
+        ws.near_to.push_back(ws.row4col[q]);
+      }
+    }
+    ws.near_begin[o + 1] = static_cast<int>(ws.near_to.size());
+  }
+  return true;
+}
+
+// Whether the near-tight moves close no cycle, and whether each row's moves lead on to a free
+// partner (ws.reaches_free), by one depth-first pass (ws.scc: 0 unseen, 1 on the path, 2 done).
+bool near_tight_moves_are_acyclic(int rows, AssignmentWorkspace& ws) {
+  ws.scc.assign(rows, 0);
+  ws.reaches_free.assign(rows, 0);
+  for (int root = 0; root < rows; ++root) {
+    if (ws.scc[root] != 0 || ws.near_begin[root] == ws.near_begin[root + 1]) continue;
+    ws.call.assign(1, {root, ws.near_begin[root]});
+    ws.scc[root] = 1;
+    while (!ws.call.empty()) {
+      auto& [o, edge] = ws.call.back();
+      if (edge == ws.near_begin[o + 1]) {
+        ws.scc[o] = 2;
+        ws.call.pop_back();
+        if (!ws.call.empty() && ws.reaches_free[o]) ws.reaches_free[ws.call.back().first] = 1;
+        continue;
+      }
+      const int next = ws.near_to[edge++];
+      if (next < 0 || (ws.scc[next] == 2 && ws.reaches_free[next])) {
+        ws.reaches_free[o] = 1;
+      } else if (ws.scc[next] == 1) {
+        return false;  // a cycle of near-tight moves
+      } else if (ws.scc[next] == 0) {
+        ws.scc[next] = 1;
+        ws.call.push_back({next, ws.near_begin[next]});
+      }
+    }
+  }
+  return true;
+}
+
 // Whether the optimum of the rows over their lists (ws.col4row, duals ws.u, ws.v) is the only
 // matching of the listed pairs within `margin` of the best. With reduced costs
 // r = cost - u - v (>= 0, 0 on the assignment; v <= 0, and 0 on free partners), another
 // assignment is a set of moves "the owner of partner p takes partner q", closed into cycles
 // or into paths that end at a free partner and free their first one, and costs more by the sum
-// of r over the entries taken minus v of the partner freed. Within `margin` only entries of
-// r <= margin and first partners of -v <= margin can take part (no_near_tight_change). Each
-// row's "unmatched" partner is its own, so every move changes the listed pairs.
+// of r over the entries taken minus v of the partner freed. Within `margin` only moves of
+// r <= margin and first partners of -v <= margin can take part: the optimum is shown unique
+// when those moves close no cycle and none from a row whose partner can be freed leads to a
+// free partner. Each row's "unmatched" partner is its own, so every move changes the listed
+// pairs. Sufficient, not necessary; about the lists' size in work.
 bool sparse_optimum_is_unique(int rows, int cols, double max_cost, double margin,
                               AssignmentWorkspace& ws) {
-  const int partners = cols + rows;
-  for (int r = 0; r < rows; ++r)
-    for (int e = ws.adj_begin[r]; e < ws.adj_begin[r + 1]; ++e)
-      if (ws.adj_to[e] == ws.col4row[r] && ws.adj_to[e] < cols &&
-          max_cost - ws.adj_cost[e] <= margin)
-        return false;  // leaving the pair out would be within margin
-  ws.owner.assign(ws.row4col.begin(), ws.row4col.end());
-  ws.near_begin.assign(partners + 1, 0);
-  ws.near_to.clear();
-  for (int p = 0; p < partners; ++p) {
-    const int o = ws.owner[p];
-    for (int e = o < 0 ? 0 : ws.adj_begin[o]; o >= 0 && e < ws.adj_begin[o + 1]; ++e) {
-      const int q = ws.adj_to[e];
-      if (q != p && ws.adj_cost[e] - ws.u[o] - ws.v[q] <= margin) ws.near_to.push_back(q);
-    }
-    ws.near_begin[p + 1] = static_cast<int>(ws.near_to.size());
-  }
-  ws.near_changes.assign(ws.near_to.size(), 1);
-  return no_near_tight_change(partners, margin, ws);
+  if (!list_near_tight_moves(rows, cols, max_cost, margin, ws)) return false;
+  if (ws.near_to.empty()) return true;
+  if (!near_tight_moves_are_acyclic(rows, ws)) return false;
+  for (int o = 0; o < rows; ++o)
+    if (-ws.v[ws.col4row[o]] <= margin && ws.reaches_free[o]) return false;
+  return true;
 }
 
 }  // namespace
@@ -424,6 +379,12 @@ void solve_gated_assignment_sparse(std::span<const AssignmentPair> pairs, int ro
   ws.row_seen.assign(rows, 0);
   ws.col_seen.assign(partners, 0);
   for (int cur = 0; cur < rows; ++cur) {
+    // A row without listed pairs takes its own partner, as its search would (no other row
+    // can reach that partner).
+    if (ws.adj_begin[cur + 1] - ws.adj_begin[cur] == 1) {
+      ws.u[cur] = max_cost, ws.col4row[cur] = cols + cur, ws.row4col[cols + cur] = cur;
+      continue;
+    }
     double min_val = 0;
     // Always found: the row's own "unmatched" partner is free until it takes it.
     const int sink = sparse_augmenting_path(ws, cur, min_val);

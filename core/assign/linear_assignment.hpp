@@ -15,8 +15,8 @@ struct AssignmentWorkspace {
   std::vector<double> u, v, shortest, transposed, dense;
   std::vector<int> path, col4row, row4col, remaining;
   std::vector<int> parent, order, root, rows, cols, row_index, col_index, sub_assignment;
-  std::vector<char> row_seen, col_seen, near_changes, reaches_free, reached;
-  std::vector<int> owner, near_begin, near_to, scc, low, index, stack, order_of;
+  std::vector<char> row_seen, col_seen, reaches_free;
+  std::vector<int> near_begin, near_to, scc;
   std::vector<std::pair<int, int>> call;
   std::vector<int> adj_begin, adj_to, adj_fill, frontier;  // the sparse solve's
   std::vector<double> adj_cost;

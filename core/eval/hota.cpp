@@ -41,6 +41,17 @@ struct PairMatch {
   double similarity = 0;
 };
 
+// `items` stably sorted by `key` (values 0 ... keys - 1).
+template <class T>
+std::vector<T> stable_counting_sort(const std::vector<T>& items, std::size_t keys, int T::*key) {
+  std::vector<std::size_t> start(keys + 1, 0);
+  for (const T& x : items) ++start[static_cast<std::size_t>(x.*key) + 1];
+  for (std::size_t k = 0; k < keys; ++k) start[k + 1] += start[k];
+  std::vector<T> out(items.size());
+  for (const T& x : items) out[start[static_cast<std::size_t>(x.*key)]++] = x;
+  return out;
+}
+
 // HOTA's global alignment score of each (gt id, tracker id) pair — the pair's summed
 // similarity, each frame's normalised like an IoU over its row and column sums (the
 // "potential"), over the frames either id is in minus it — for every nonzero cell of every
@@ -103,9 +114,10 @@ CellAlignment cell_alignment(const ClassSequenceData& data) {
           potential[static_cast<std::size_t>(c.gt) * nt + static_cast<std::size_t>(c.tracker)]);
     return a;
   }
-  std::sort(parts.begin(), parts.end(), [](const Contribution& x, const Contribution& y) {
-    return std::tie(x.gt, x.tracker, x.cell) < std::tie(y.gt, y.tracker, y.cell);
-  });
+  // By id pair, cells in order: two stable counting sorts (by tracker id, then by gt id), linear
+  // in the cells where a comparison sort was a fifth of a dense scene's HOTA.
+  parts = stable_counting_sort(stable_counting_sort(parts, nt, &Contribution::tracker), ng,
+                               &Contribution::gt);
   for (std::size_t begin = 0; begin < parts.size();) {
     const int g = parts[begin].gt, t = parts[begin].tracker;
     double potential = 0;
