@@ -1,8 +1,8 @@
 // Identity against TrackEval's own formulation: one (ng + nt)^2 assignment with a dummy row
 // per tracker id and a dummy column per gt id, its IDFN and IDFP summed over the chosen cells.
-// evaluate_identity solves the problem per group of overlapping ids instead; on random
-// sequences (many ids that never overlap, ties, similarities exactly at the threshold) both
-// must give the same counts.
+// evaluate_identity solves it over the overlapping id pairs alone instead; on random
+// sequences (many ids that never overlap, ties, similarities exactly at the threshold; few ids,
+// and many whose overlaps connect most of them) both must give the same counts.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -80,8 +80,10 @@ ClassSequenceData random_sequence(std::mt19937& rng, int ng, int nt, int frames)
 
 TEST(Identity, PerGroupMaximumEqualsTheDenseAssignmentOnRandomSequences) {
   std::mt19937 rng(5);
-  for (int trial = 0; trial < 300; ++trial) {
-    const int ng = 1 + static_cast<int>(rng() % 12), nt = 1 + static_cast<int>(rng() % 30);
+  for (int trial = 0; trial < 330; ++trial) {
+    const int many = trial < 300 ? 1 : 4;
+    const int ng = 1 + static_cast<int>(rng() % (12 * many)),
+              nt = 1 + static_cast<int>(rng() % (30 * many));
     const ClassSequenceData d = random_sequence(rng, ng, nt, 1 + static_cast<int>(rng() % 25));
     const Identity expected = dense_identity(d, 0.5);
     const Identity got = evaluate_identity(d, 0.5);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -91,6 +92,40 @@ TEST(MinCostMatching, GroupsOfCompetingCellsGiveTheFullSolvesPairs) {
     else
       EXPECT_LT(reused.dense_solves(), trials / 20);
     EXPECT_EQ(reused.dense_solves(), scanning.dense_solves());
+  }
+}
+
+// Frames of a dense field of view: gt and tracker points in a small square, a cell for every
+// pair closer than the reach, costing -(1 - d / reach) — competing cells that connect nearly
+// the whole frame into one group. Solved over the cells alone, the frame gives the full solve's
+// pairs; with distinct costs nearly every frame without the full solve, with costs rounded to
+// tenths (ties) whenever the uniqueness test lets it.
+TEST(MinCostMatching, FramesWhoseGroupsPercolateGiveTheFullSolvesPairs) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> coordinate(0.0, 20.0);
+  for (const bool ties : {false, true}) {
+    MinCostMatching reused;
+    const int trials = 200;
+    for (int trial = 0; trial < trials; ++trial) {
+      const int rows = 32 + static_cast<int>(rng() % 50), cols = 32 + static_cast<int>(rng() % 50);
+      std::vector<double> x(static_cast<std::size_t>(rows + cols)), y(x.size());
+      for (std::size_t k = 0; k < x.size(); ++k) x[k] = coordinate(rng), y[k] = coordinate(rng);
+      ScoreMatrix cost = ScoreMatrix::Zero(rows, cols);
+      for (int i = 0; i < rows; ++i)
+        for (int j = 0; j < cols; ++j) {
+          const std::size_t a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(rows + j);
+          const double d = std::sqrt((x[a] - x[b]) * (x[a] - x[b]) + (y[a] - y[b]) * (y[a] - y[b]));
+          const double s = std::max(0.0, 1.0 - d / 4.0);
+          cost(i, j) = -(ties ? std::round(s * 10) / 10 : s);
+        }
+      EXPECT_EQ(pairs_of(reused.solve_nonzero(cost, nonzero_cells_of(cost))),
+                nonzero_pairs_of_full_solve(cost))
+          << "trial " << trial;
+    }
+    if (ties)
+      EXPECT_GT(reused.dense_solves(), 0);
+    else
+      EXPECT_LT(reused.dense_solves(), trials / 20);
   }
 }
 
