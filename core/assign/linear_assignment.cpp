@@ -235,40 +235,48 @@ void list_by_row(std::span<const AssignmentPair> pairs, int rows, int cols, doub
 // A linear scan: the frontier of a frame's search holds a few partners, where a heap costs more.
 int nearest_unsettled(AssignmentWorkspace& ws, double& distance) {
   if (ws.frontier.empty()) return -1;
+  const int* frontier = ws.frontier.data();
+  const double* shortest = ws.shortest.data();
   std::size_t best = 0;
   for (std::size_t k = 1; k < ws.frontier.size(); ++k)
-    if (ws.shortest[ws.frontier[k]] < ws.shortest[ws.frontier[best]]) best = k;
-  const int j = ws.frontier[best];
+    if (shortest[frontier[k]] < shortest[frontier[best]]) best = k;
+  const int j = frontier[best];
   ws.frontier[best] = ws.frontier.back();
   ws.frontier.pop_back();
-  distance = ws.shortest[j];
+  distance = shortest[j];
   return j;
 }
 
 // augmenting_path over the listed pairs only (Dijkstra on the reduced costs): the work grows
 // with the pairs it reaches, not with the columns. Also lists the rows and partners it settled
 // (ws.rows, ws.cols) and those it reached (ws.remaining), so that resetting them is as cheap.
+// The arrays are read through local pointers: the lists it appends to could otherwise alias
+// them, and every access would reload them.
 int sparse_augmenting_path(AssignmentWorkspace& ws, int i, double& min_val) {
   min_val = 0;
   ws.frontier.clear(), ws.rows.clear(), ws.cols.clear(), ws.remaining.clear();
+  const int *begin = ws.adj_begin.data(), *to = ws.adj_to.data(), *row4col = ws.row4col.data();
+  const double *cost = ws.adj_cost.data(), *u = ws.u.data(), *v = ws.v.data();
+  double* shortest = ws.shortest.data();
+  int* path = ws.path.data();
+  char* col_seen = ws.col_seen.data();
   for (;;) {
-    ws.row_seen[i] = 1;
     ws.rows.push_back(i);
-    for (int e = ws.adj_begin[i]; e < ws.adj_begin[i + 1]; ++e) {
-      const int j = ws.adj_to[e];
-      if (ws.col_seen[j]) continue;
-      const double r = min_val + ws.adj_cost[e] - ws.u[i] - ws.v[j];
-      if (!(r < ws.shortest[j])) continue;
-      if (ws.shortest[j] == kInf) ws.remaining.push_back(j), ws.frontier.push_back(j);
-      ws.path[j] = i;
-      ws.shortest[j] = r;
+    for (int e = begin[i]; e < begin[i + 1]; ++e) {
+      const int j = to[e];
+      if (col_seen[j]) continue;
+      const double r = min_val + cost[e] - u[i] - v[j];
+      if (!(r < shortest[j])) continue;
+      if (shortest[j] == kInf) ws.remaining.push_back(j), ws.frontier.push_back(j);
+      path[j] = i;
+      shortest[j] = r;
     }
     const int j = nearest_unsettled(ws, min_val);
     if (j < 0) return -1;
-    ws.col_seen[j] = 1;
+    col_seen[j] = 1;
     ws.cols.push_back(j);
-    if (ws.row4col[j] == -1) return j;
-    i = ws.row4col[j];
+    if (row4col[j] == -1) return j;
+    i = row4col[j];
   }
 }
 
@@ -284,7 +292,6 @@ void sparse_augment(AssignmentWorkspace& ws, int cur, int sink, double min_val) 
     std::swap(ws.col4row[i], j);
     if (i == cur) break;
   }
-  for (int i : ws.rows) ws.row_seen[i] = 0;
   for (int j : ws.cols) ws.col_seen[j] = 0;
   for (int j : ws.remaining) ws.shortest[j] = kInf;
 }
@@ -376,7 +383,6 @@ void solve_gated_assignment_sparse(std::span<const AssignmentPair> pairs, int ro
   ws.path.assign(partners, -1);
   ws.col4row.assign(rows, -1);
   ws.row4col.assign(partners, -1);
-  ws.row_seen.assign(rows, 0);
   ws.col_seen.assign(partners, 0);
   for (int cur = 0; cur < rows; ++cur) {
     // A row without listed pairs takes its own partner, as its search would (no other row
