@@ -94,14 +94,16 @@ void mark_removed_tracks(FrameBuffers& buf, const EvalSettings& s) {
   }
 }
 
-// The kept rows and columns of buf.sim into `out`, with their nonzero cells (the maps from
-// candidate to kept index are monotone, so the cells stay by row, then column).
-void keep_nonzero(FrameBuffers& buf, ScoreMatrix& out, std::vector<AssignedPair>& nonzero) {
-  // Everything kept (most frames): the matrix and its cells as they are.
+// The nonzero cells of buf.sim in the kept rows and columns, renumbered, and their values (the
+// maps from candidate to kept index are monotone, so the cells stay by row, then column).
+void keep_nonzero(FrameBuffers& buf, ClassSequenceData& data) {
+  // Everything kept (most frames): the cells as they are.
   if (buf.keep_rows.size() == static_cast<std::size_t>(buf.sim.rows()) &&
       buf.keep_cols.size() == static_cast<std::size_t>(buf.sim.cols())) {
-    out = buf.sim;
-    nonzero.insert(nonzero.end(), buf.nonzero.begin(), buf.nonzero.end());
+    for (const AssignedPair& c : buf.nonzero) {
+      data.nonzero_cells.push_back(c);
+      data.nonzero_values.push_back(buf.sim(c.row, c.col));
+    }
     return;
   }
   const auto index = [](const std::vector<Eigen::Index>& keep, Eigen::Index n,
@@ -112,14 +114,12 @@ void keep_nonzero(FrameBuffers& buf, ScoreMatrix& out, std::vector<AssignedPair>
   };
   index(buf.keep_rows, buf.sim.rows(), buf.kept_row);
   index(buf.keep_cols, buf.sim.cols(), buf.kept_col);
-  out.setZero(static_cast<Eigen::Index>(buf.keep_rows.size()),
-              static_cast<Eigen::Index>(buf.keep_cols.size()));
   for (const AssignedPair& c : buf.nonzero) {
     const int i = buf.kept_row[static_cast<std::size_t>(c.row)],
               j = buf.kept_col[static_cast<std::size_t>(c.col)];
     if (i < 0 || j < 0) continue;
-    out(i, j) = buf.sim(c.row, c.col);
-    nonzero.push_back({i, j});
+    data.nonzero_cells.push_back({i, j});
+    data.nonzero_values.push_back(buf.sim(c.row, c.col));
   }
 }
 
@@ -194,11 +194,30 @@ void record_sources(const SequenceView& seq, std::size_t t, FrameBuffers& buf) {
 
 }  // namespace
 
-void ClassSequenceData::push_frame(ScoreMatrix sim) {
-  const std::vector<AssignedPair> cells = nonzero_cells_of(sim);
-  nonzero_cells.insert(nonzero_cells.end(), cells.begin(), cells.end());
+void ClassSequenceData::similarity(std::size_t t, ScoreMatrix& out) const {
+  out.setZero(static_cast<Eigen::Index>(gt_ids[t].size()),
+              static_cast<Eigen::Index>(tracker_ids[t].size()));
+  const std::span<const AssignedPair> cells = nonzero(t);
+  const std::span<const double> values = nonzero_value(t);
+  for (std::size_t k = 0; k < cells.size(); ++k) out(cells[k].row, cells[k].col) = values[k];
+}
+
+double ClassSequenceData::similarity_at(std::size_t t, int row, int col) const {
+  const std::span<const AssignedPair> cells = nonzero(t);
+  const auto it = std::lower_bound(cells.begin(), cells.end(), AssignedPair{row, col},
+                                   [](const AssignedPair& a, const AssignedPair& b) {
+                                     return a.row != b.row ? a.row < b.row : a.col < b.col;
+                                   });
+  if (it == cells.end() || it->row != row || it->col != col) return 0.0;
+  return nonzero_value(t)[static_cast<std::size_t>(it - cells.begin())];
+}
+
+void ClassSequenceData::push_frame(const ScoreMatrix& sim) {
+  for (const AssignedPair& c : nonzero_cells_of(sim)) {
+    nonzero_cells.push_back(c);
+    nonzero_values.push_back(sim(c.row, c.col));
+  }
   nonzero_end.push_back(nonzero_cells.size());
-  similarity.push_back(std::move(sim));
 }
 
 ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSettings& s,
@@ -208,7 +227,6 @@ ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSe
   ClassSequenceData data;
   data.gt_ids.resize(num_frames);
   data.tracker_ids.resize(num_frames);
-  data.similarity.resize(num_frames);
   data.nonzero_end.reserve(num_frames);
   FrameBuffers buf;
   if (kept) kept->gt.assign(num_frames, {}), kept->tracker.assign(num_frames, {});
@@ -249,7 +267,7 @@ ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSe
         data.tracker_ids[t].push_back(buf.tracks[j]->track_id);
         if (kept) kept->tracker[t].push_back(buf.track_index[j]);
       }
-    keep_nonzero(buf, data.similarity[t], data.nonzero_cells);
+    keep_nonzero(buf, data);
     data.nonzero_end.push_back(data.nonzero_cells.size());
     check_unique(data.tracker_ids[t], buf.sorted_ids, seq.name, t, "tracker");
     check_unique(data.gt_ids[t], buf.sorted_ids, seq.name, t, "ground-truth");

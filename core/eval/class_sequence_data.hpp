@@ -16,10 +16,12 @@ namespace motbench {
 
 struct ClassSequenceData {
   std::vector<std::vector<int>> gt_ids, tracker_ids;  // one entry per frame
-  std::vector<ScoreMatrix> similarity;                // gt x tracker, one per frame
-  // The cells of similarity[t] that are not 0, by row then column: the pairs a metric can
-  // match (dense scenes hold far fewer of them than cells). All frames' in one array.
+  // Frame t's gt x tracker similarities are its cells that are not 0, by row then column, and
+  // their values; the others are 0. Only these are stored: the pairs a metric can match, far
+  // fewer than a dense scene's cells (its dense matrices were most of the evaluation's memory
+  // traffic). All frames' in one array.
   std::vector<AssignedPair> nonzero_cells;
+  std::vector<double> nonzero_values;    // one per cell
   std::vector<std::size_t> nonzero_end;  // frame t's cells end here (start: frame t - 1's end)
   int num_gt_ids = 0, num_tracker_ids = 0;
   long num_gt_dets = 0, num_tracker_dets = 0;
@@ -29,8 +31,17 @@ struct ClassSequenceData {
   std::span<const AssignedPair> nonzero(std::size_t t) const {
     return std::span(nonzero_cells).subspan(nonzero_begin(t), nonzero_end[t] - nonzero_begin(t));
   }
-  // Appends the next frame's matrix and lists its nonzero cells (hand-made data, tests).
-  void push_frame(ScoreMatrix sim);
+  std::span<const double> nonzero_value(std::size_t t) const {
+    return std::span(nonzero_values).subspan(nonzero_begin(t), nonzero_end[t] - nonzero_begin(t));
+  }
+  // The similarity of frame t's cell (row, col): its value when listed, else 0 (a search of the
+  // frame's cells, which are ordered).
+  double similarity_at(std::size_t t, int row, int col) const;
+  // Frame t's whole gt x tracker matrix into `out` (reused by the metrics that read every cell
+  // or need its layout, such as HOTA's row and column sums).
+  void similarity(std::size_t t, ScoreMatrix& out) const;
+  // Appends the next frame's matrix as its nonzero cells (hand-made data, tests).
+  void push_frame(const ScoreMatrix& sim);
 };
 
 // One sequence's inputs for the evaluator, without copies: per frame the ground truth and the

@@ -90,21 +90,26 @@ const std::vector<ClearMatch>& ClearMatcher::match(std::size_t t) {
   const auto& gids = data_.gt_ids[t];
   const auto& tids = data_.tracker_ids[t];
   if (gids.empty() || tids.empty()) return matches_;
-  const ScoreMatrix& sim = data_.similarity[t];
-  const auto cost = [&](Eigen::Index i, Eigen::Index j) {
+  const auto rows = static_cast<Eigen::Index>(gids.size()),
+             cols = static_cast<Eigen::Index>(tids.size());
+  const auto cost = [&](Eigen::Index i, Eigen::Index j, double sim) {
     const double continues = tids[j] == previous_frame_tracker_[gids[i]] ? 1.0 : 0.0;
-    return -(sim(i, j) < threshold_ - kEps ? 0.0 : 1000 * continues + sim(i, j));
+    return -(sim < threshold_ - kEps ? 0.0 : 1000 * continues + sim);
   };
   // A pair below the threshold costs 0: with a positive threshold only the nonzero cells can
   // cost anything.
   const bool sparse = threshold_ - kEps > 0;
   if (sparse) {
-    cost_.setConstant(sim.rows(), sim.cols(), -0.0);
-    for (const auto [i, j] : data_.nonzero(t)) cost_(i, j) = cost(i, j);
+    cost_.setConstant(rows, cols, -0.0);
+    const std::span<const AssignedPair> cells = data_.nonzero(t);
+    const std::span<const double> values = data_.nonzero_value(t);
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      cost_(cells[k].row, cells[k].col) = cost(cells[k].row, cells[k].col, values[k]);
   } else {
-    cost_.resize(sim.rows(), sim.cols());
-    for (Eigen::Index i = 0; i < sim.rows(); ++i)
-      for (Eigen::Index j = 0; j < sim.cols(); ++j) cost_(i, j) = cost(i, j);
+    data_.similarity(t, sim_);
+    cost_.resize(rows, cols);
+    for (Eigen::Index i = 0; i < rows; ++i)
+      for (Eigen::Index j = 0; j < cols; ++j) cost_(i, j) = cost(i, j, sim_(i, j));
   }
   // Each gt row is matched once: its memory is updated as its match is found.
   std::fill(previous_frame_tracker_.begin(), previous_frame_tracker_.end(), kNone);
@@ -114,7 +119,8 @@ const std::vector<ClearMatch>& ClearMatcher::match(std::size_t t) {
     if (!(-cost_(m.row, m.col) > 0 + kEps)) continue;
     int& last = last_tracker_[gids[m.row]];
     const int tracker = tids[m.col];
-    matches_.push_back({m.row, m.col, sim(m.row, m.col), last != kNone && last != tracker});
+    matches_.push_back(
+        {m.row, m.col, data_.similarity_at(t, m.row, m.col), last != kNone && last != tracker});
     last = tracker;
     previous_frame_tracker_[gids[m.row]] = tracker;
   }

@@ -44,7 +44,7 @@ class ClearMatcher {
   double threshold_;
   std::vector<int> last_tracker_, previous_frame_tracker_;
   MinCostMatching solver_;
-  ScoreMatrix cost_;
+  ScoreMatrix sim_, cost_;  // the frame's, reused (sim_: a threshold of 0 reads every cell)
   std::vector<ClearMatch> matches_;
 };
 

@@ -76,19 +76,21 @@ CellAlignment cell_alignment(const ClassSequenceData& data) {
   };
   std::vector<Contribution> parts;
   parts.reserve(data.nonzero_cells.size());
+  ScoreMatrix sim;  // a frame's matrix: its sums taken as over the dense matrix, bit for bit
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
     const auto& gids = data.gt_ids[t];
     const auto& tids = data.tracker_ids[t];
-    const ScoreMatrix& sim = data.similarity[t];
     const std::span<const AssignedPair> cells = data.nonzero(t);
+    const std::span<const double> values = data.nonzero_value(t);
     if (!cells.empty()) {
+      data.similarity(t, sim);
       const Eigen::VectorXd col_sum = sim.colwise().sum().transpose();
       const Eigen::VectorXd row_sum = sim.rowwise().sum();
       const std::size_t first = data.nonzero_begin(t);
       for (std::size_t k = 0; k < cells.size(); ++k) {
         const auto [i, j] = cells[k];
-        const double denom = col_sum[j] + row_sum[i] - sim(i, j);
-        parts.push_back({gids[i], tids[j], first + k, denom > 0 + kEps ? sim(i, j) / denom : 0.0});
+        const double denom = col_sum[j] + row_sum[i] - values[k];
+        parts.push_back({gids[i], tids[j], first + k, denom > 0 + kEps ? values[k] / denom : 0.0});
       }
     }
     for (int g : gids) a.gt_count[static_cast<std::size_t>(g)] += 1;
@@ -234,6 +236,7 @@ Hota evaluate_hota(const ClassSequenceData& data) {
   std::vector<PairMatch> matched;
   MinCostMatching solver;
   ScoreMatrix cost;
+  std::vector<double> similarity;  // of each matched pair
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
     const auto& gids = data.gt_ids[t];
     const auto& tids = data.tracker_ids[t];
@@ -242,17 +245,20 @@ Hota evaluate_hota(const ClassSequenceData& data) {
       for (int a = 0; a < kNumAlphas; ++a) r.fp[a] += n_tr, r.fn[a] += n_gt;
       continue;
     }
-    const ScoreMatrix& sim = data.similarity[t];
-    cost.setConstant(sim.rows(), sim.cols(), -0.0);  // -(alignment * 0)
+    cost.setConstant(static_cast<Eigen::Index>(gids.size()), static_cast<Eigen::Index>(tids.size()),
+                     -0.0);  // -(alignment * 0)
     const std::span<const AssignedPair> cells = data.nonzero(t);
+    const std::span<const double> values = data.nonzero_value(t);
     const double* cell_alignment = alignment.of_cell.data() + data.nonzero_begin(t);
     for (std::size_t k = 0; k < cells.size(); ++k)
-      cost(cells[k].row, cells[k].col) = -(cell_alignment[k] * sim(cells[k].row, cells[k].col));
+      cost(cells[k].row, cells[k].col) = -(cell_alignment[k] * values[k]);
     const std::vector<AssignedPair>& pairs = solver.solve_nonzero(cost, cells);
+    similarity.clear();
+    for (const AssignedPair& m : pairs) similarity.push_back(data.similarity_at(t, m.row, m.col));
     for (int a = 0; a < kNumAlphas; ++a) {
       double num_matches = 0, loc_sum = 0;
       for (const AssignedPair& m : pairs) {
-        const double s = sim(m.row, m.col);
+        const double s = similarity[&m - pairs.data()];
         if (!(s >= kAlphaThresholds[a])) continue;
         num_matches += 1;
         loc_sum += s;

@@ -25,14 +25,17 @@ struct Overlap {
 std::vector<Overlap> overlaps(const ClassSequenceData& data, double threshold,
                               std::vector<double>& gt_count, std::vector<double>& tracker_count) {
   std::vector<std::pair<int, int>> hits;
+  ScoreMatrix sim;
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
     const auto& gids = data.gt_ids[t];
     const auto& tids = data.tracker_ids[t];
-    const ScoreMatrix& sim = data.similarity[t];
     if (threshold > 0) {  // only nonzero cells can reach it
-      for (const auto [i, j] : data.nonzero(t))
-        if (sim(i, j) >= threshold) hits.emplace_back(gids[i], tids[j]);
+      const std::span<const AssignedPair> cells = data.nonzero(t);
+      const std::span<const double> values = data.nonzero_value(t);
+      for (std::size_t k = 0; k < cells.size(); ++k)
+        if (values[k] >= threshold) hits.emplace_back(gids[cells[k].row], tids[cells[k].col]);
     } else {
+      data.similarity(t, sim);
       for (Eigen::Index i = 0; i < sim.rows(); ++i)
         for (Eigen::Index j = 0; j < sim.cols(); ++j)
           if (sim(i, j) >= threshold) hits.emplace_back(gids[i], tids[j]);

@@ -14,8 +14,9 @@ std::vector<AssignedPair> nonzero_cells_of(const ScoreMatrix& m) {
 
 namespace {
 
-// Smaller matrices are solved whole: cheaper than finding and checking their groups.
-constexpr Eigen::Index kGroupsFromCells = 1024;
+// Smaller matrices are solved whole: cheaper than the sparse solve and its uniqueness test
+// (measured on KITTI's frames and on the 80-object dense scene, README "Dense scenes").
+constexpr Eigen::Index kSparseFromCells = 1024;
 
 }  // namespace
 
@@ -44,9 +45,9 @@ const std::vector<AssignedPair>& MinCostMatching::solve_nonzero(
     pairs_.push_back(cell);
   }
   if (one_per_line) return pairs_;
-  // The cells compete: each group on its own when that is exact, else the whole matrix, and the
-  // nonzero pairs of the optimum.
-  if (positive || cost.size() < kGroupsFromCells || !solve_by_component(cost, largest)) {
+  // The cells compete: solved over the cells alone when that is exact, else the whole matrix,
+  // and the nonzero pairs of the optimum.
+  if (positive || cost.size() < kSparseFromCells || !solve_over_cells(cost, largest)) {
     ++dense_solves_;
     solve(cost);
     std::erase_if(pairs_, [&](const AssignedPair& m) { return cost(m.row, m.col) == 0; });
@@ -54,7 +55,7 @@ const std::vector<AssignedPair>& MinCostMatching::solve_nonzero(
   return pairs_;
 }
 
-bool MinCostMatching::solve_by_component(const ScoreMatrix& cost, double largest) {
+bool MinCostMatching::solve_over_cells(const ScoreMatrix& cost, double largest) {
   const Eigen::Index rows = cost.rows(), cols = cost.cols();
   // The dense solve's rounding: about one unit in the last place of the largest cost per
   // step of its augmenting paths, at most rows + cols steps; the margin is 10^4 times that.

@@ -32,18 +32,20 @@ class MinCostMatching {
   // count. Costs must be finite. When no cost is positive and each row and each column holds
   // at most one negative cost (most frames: every object overlaps one box at most), every
   // optimal assignment takes exactly those cells, so they are the answer without a solve.
-  // Otherwise, in a matrix of 1,024 cells or more with no positive cost, each group of
-  // competing cells (a connected component of the negative cells) is solved on its own — when
-  // its optimum is the only one within a margin far above rounding, it is the one the dense
-  // solve would find, whatever its tie rule; else (a smaller matrix, ties, a positive cost, a
-  // group spanning over 1/16 of the matrix) the whole matrix is solved densely, as scipy does.
+  // Otherwise, in a matrix of 1,024 cells or more with no positive cost, the negative cells are
+  // matched by shortest augmenting paths over those cells alone (solve_gated_assignment_if_unique,
+  // whose work grows with the cells however far they connect) — when that optimum is the only
+  // one within a margin far above rounding, it is the one the dense solve would find, whatever
+  // its tie rule; else (a smaller matrix, ties, a positive cost) the whole matrix is solved
+  // densely, as scipy does.
   const std::vector<AssignedPair>& solve_nonzero(const ScoreMatrix& cost);
   // The same, reading only the candidate cells for the nonzero costs: they must hold every
   // cell whose cost is not 0, by row then column (zeros among them are skipped).
   const std::vector<AssignedPair>& solve_nonzero(const ScoreMatrix& cost,
                                                  std::span<const AssignedPair> candidates);
 
-  // How many matrices solve_nonzero solved whole (every case but "one per line" and groups).
+  // How many matrices solve_nonzero solved whole (every case but "one per line" and the
+  // sparse solve).
   long dense_solves() const { return dense_solves_; }
 
   // Minimises the total cost over min(rows, cols) pairs, listed by row. Costs must be finite.
@@ -70,7 +72,7 @@ class MinCostMatching {
   std::vector<AssignedPair> scanned_;
 
   // negative_cells_ (every nonzero cost, none positive; `largest` the largest |cost|, >= 1).
-  bool solve_by_component(const ScoreMatrix& cost, double largest);
+  bool solve_over_cells(const ScoreMatrix& cost, double largest);
 };
 
 }  // namespace motbench

@@ -17,8 +17,9 @@ Identity dense_identity(const ClassSequenceData& data, double threshold) {
   const int ng = data.num_gt_ids, nt = data.num_tracker_ids, n = ng + nt;
   Eigen::MatrixXd potential = Eigen::MatrixXd::Zero(ng, nt);
   std::vector<double> gt_count(ng, 0), tracker_count(nt, 0);
+  ScoreMatrix sim;
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
-    const ScoreMatrix& sim = data.similarity[t];
+    data.similarity(t, sim);
     for (Eigen::Index i = 0; i < sim.rows(); ++i)
       for (Eigen::Index j = 0; j < sim.cols(); ++j)
         if (sim(i, j) >= threshold) potential(data.gt_ids[t][i], data.tracker_ids[t][j]) += 1;
@@ -65,7 +66,7 @@ ClassSequenceData random_sequence(std::mt19937& rng, int ng, int nt, int frames)
     d.num_tracker_dets += static_cast<long>(tids.size());
     d.gt_ids.push_back(std::move(gids));
     d.tracker_ids.push_back(std::move(tids));
-    d.push_frame(std::move(sim));
+    d.push_frame(sim);
   }
   // Ids relabelled 0 … n-1 must all occur; make the last frame hold every id, unmatched.
   std::vector<int> all_gt(ng), all_tr(nt);
