@@ -41,6 +41,17 @@ struct PairMatch {
   double similarity = 0;
 };
 
+// `items` stably sorted by `key` (values 0 ... keys - 1).
+template <class T>
+std::vector<T> stable_counting_sort(const std::vector<T>& items, std::size_t keys, int T::*key) {
+  std::vector<std::size_t> start(keys + 1, 0);
+  for (const T& x : items) ++start[static_cast<std::size_t>(x.*key) + 1];
+  for (std::size_t k = 0; k < keys; ++k) start[k + 1] += start[k];
+  std::vector<T> out(items.size());
+  for (const T& x : items) out[start[static_cast<std::size_t>(x.*key)]++] = x;
+  return out;
+}
+
 // HOTA's global alignment score of each (gt id, tracker id) pair — the pair's summed
 // similarity, each frame's normalised like an IoU over its row and column sums (the
 // "potential"), over the frames either id is in minus it — for every nonzero cell of every
@@ -65,19 +76,21 @@ CellAlignment cell_alignment(const ClassSequenceData& data) {
   };
   std::vector<Contribution> parts;
   parts.reserve(data.nonzero_cells.size());
+  ScoreMatrix sim;  // a frame's matrix: its sums taken as over the dense matrix, bit for bit
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
     const auto& gids = data.gt_ids[t];
     const auto& tids = data.tracker_ids[t];
-    const ScoreMatrix& sim = data.similarity[t];
     const std::span<const AssignedPair> cells = data.nonzero(t);
+    const std::span<const double> values = data.nonzero_value(t);
     if (!cells.empty()) {
+      data.similarity(t, sim);
       const Eigen::VectorXd col_sum = sim.colwise().sum().transpose();
       const Eigen::VectorXd row_sum = sim.rowwise().sum();
       const std::size_t first = data.nonzero_begin(t);
       for (std::size_t k = 0; k < cells.size(); ++k) {
         const auto [i, j] = cells[k];
-        const double denom = col_sum[j] + row_sum[i] - sim(i, j);
-        parts.push_back({gids[i], tids[j], first + k, denom > 0 + kEps ? sim(i, j) / denom : 0.0});
+        const double denom = col_sum[j] + row_sum[i] - values[k];
+        parts.push_back({gids[i], tids[j], first + k, denom > 0 + kEps ? values[k] / denom : 0.0});
       }
     }
     for (int g : gids) a.gt_count[static_cast<std::size_t>(g)] += 1;
@@ -103,9 +116,10 @@ CellAlignment cell_alignment(const ClassSequenceData& data) {
           potential[static_cast<std::size_t>(c.gt) * nt + static_cast<std::size_t>(c.tracker)]);
     return a;
   }
-  std::sort(parts.begin(), parts.end(), [](const Contribution& x, const Contribution& y) {
-    return std::tie(x.gt, x.tracker, x.cell) < std::tie(y.gt, y.tracker, y.cell);
-  });
+  // By id pair, cells in order: two stable counting sorts (by tracker id, then by gt id), linear
+  // in the cells where a comparison sort was a fifth of a dense scene's HOTA.
+  parts = stable_counting_sort(stable_counting_sort(parts, nt, &Contribution::tracker), ng,
+                               &Contribution::gt);
   for (std::size_t begin = 0; begin < parts.size();) {
     const int g = parts[begin].gt, t = parts[begin].tracker;
     double potential = 0;
@@ -222,6 +236,7 @@ Hota evaluate_hota(const ClassSequenceData& data) {
   std::vector<PairMatch> matched;
   MinCostMatching solver;
   ScoreMatrix cost;
+  std::vector<double> similarity;  // of each matched pair
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
     const auto& gids = data.gt_ids[t];
     const auto& tids = data.tracker_ids[t];
@@ -230,17 +245,20 @@ Hota evaluate_hota(const ClassSequenceData& data) {
       for (int a = 0; a < kNumAlphas; ++a) r.fp[a] += n_tr, r.fn[a] += n_gt;
       continue;
     }
-    const ScoreMatrix& sim = data.similarity[t];
-    cost.setConstant(sim.rows(), sim.cols(), -0.0);  // -(alignment * 0)
+    cost.setConstant(static_cast<Eigen::Index>(gids.size()), static_cast<Eigen::Index>(tids.size()),
+                     -0.0);  // -(alignment * 0)
     const std::span<const AssignedPair> cells = data.nonzero(t);
+    const std::span<const double> values = data.nonzero_value(t);
     const double* cell_alignment = alignment.of_cell.data() + data.nonzero_begin(t);
     for (std::size_t k = 0; k < cells.size(); ++k)
-      cost(cells[k].row, cells[k].col) = -(cell_alignment[k] * sim(cells[k].row, cells[k].col));
+      cost(cells[k].row, cells[k].col) = -(cell_alignment[k] * values[k]);
     const std::vector<AssignedPair>& pairs = solver.solve_nonzero(cost, cells);
+    similarity.clear();
+    for (const AssignedPair& m : pairs) similarity.push_back(data.similarity_at(t, m.row, m.col));
     for (int a = 0; a < kNumAlphas; ++a) {
       double num_matches = 0, loc_sum = 0;
       for (const AssignedPair& m : pairs) {
-        const double s = sim(m.row, m.col);
+        const double s = similarity[&m - pairs.data()];
         if (!(s >= kAlphaThresholds[a])) continue;
         num_matches += 1;
         loc_sum += s;

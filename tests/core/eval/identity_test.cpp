@@ -1,8 +1,8 @@
 // Identity against TrackEval's own formulation: one (ng + nt)^2 assignment with a dummy row
 // per tracker id and a dummy column per gt id, its IDFN and IDFP summed over the chosen cells.
-// evaluate_identity solves the problem per group of overlapping ids instead; on random
-// sequences (many ids that never overlap, ties, similarities exactly at the threshold) both
-// must give the same counts.
+// evaluate_identity solves it over the overlapping id pairs alone instead; on random
+// sequences (many ids that never overlap, ties, similarities exactly at the threshold; few ids,
+// and many whose overlaps connect most of them) both must give the same counts.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -17,8 +17,9 @@ Identity dense_identity(const ClassSequenceData& data, double threshold) {
   const int ng = data.num_gt_ids, nt = data.num_tracker_ids, n = ng + nt;
   Eigen::MatrixXd potential = Eigen::MatrixXd::Zero(ng, nt);
   std::vector<double> gt_count(ng, 0), tracker_count(nt, 0);
+  ScoreMatrix sim;
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
-    const ScoreMatrix& sim = data.similarity[t];
+    data.similarity(t, sim);
     for (Eigen::Index i = 0; i < sim.rows(); ++i)
       for (Eigen::Index j = 0; j < sim.cols(); ++j)
         if (sim(i, j) >= threshold) potential(data.gt_ids[t][i], data.tracker_ids[t][j]) += 1;
@@ -65,7 +66,7 @@ ClassSequenceData random_sequence(std::mt19937& rng, int ng, int nt, int frames)
     d.num_tracker_dets += static_cast<long>(tids.size());
     d.gt_ids.push_back(std::move(gids));
     d.tracker_ids.push_back(std::move(tids));
-    d.push_frame(std::move(sim));
+    d.push_frame(sim);
   }
   // Ids relabelled 0 … n-1 must all occur; make the last frame hold every id, unmatched.
   std::vector<int> all_gt(ng), all_tr(nt);
@@ -80,8 +81,10 @@ ClassSequenceData random_sequence(std::mt19937& rng, int ng, int nt, int frames)
 
 TEST(Identity, PerGroupMaximumEqualsTheDenseAssignmentOnRandomSequences) {
   std::mt19937 rng(5);
-  for (int trial = 0; trial < 300; ++trial) {
-    const int ng = 1 + static_cast<int>(rng() % 12), nt = 1 + static_cast<int>(rng() % 30);
+  for (int trial = 0; trial < 330; ++trial) {
+    const int many = trial < 300 ? 1 : 4;
+    const int ng = 1 + static_cast<int>(rng() % (12 * many)),
+              nt = 1 + static_cast<int>(rng() % (30 * many));
     const ClassSequenceData d = random_sequence(rng, ng, nt, 1 + static_cast<int>(rng() % 25));
     const Identity expected = dense_identity(d, 0.5);
     const Identity got = evaluate_identity(d, 0.5);
