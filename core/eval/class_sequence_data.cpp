@@ -31,7 +31,8 @@ struct FrameBuffers {
   std::vector<AssignedPair> nonzero;    // the cells of sim that are not 0
   std::vector<int> sorted_ids;
   std::vector<int> gt_index, track_index;  // each object's index in its frame (KeptObjects)
-  ScoreMatrix sim, matching;
+  ScoreMatrix sim;
+  std::vector<double> matching;  // the matching's cost of each nonzero cell
   MinCostMatching solver;
 };
 
@@ -73,13 +74,15 @@ void mark_removed_tracks(FrameBuffers& buf, const EvalSettings& s) {
   matched.assign(static_cast<std::size_t>(nt), 0);
   if (ng > 0 && nt > 0) {
     // The solver minimises: the similarities below the threshold zeroed, negated.
-    buf.matching.setConstant(ng, nt, -0.0);
-    for (const AssignedPair& c : buf.nonzero) {
+    const auto matching_cost = [&](const AssignedPair& c) {
       const double v = buf.sim(c.row, c.col);
-      buf.matching(c.row, c.col) = -(v < kMatchThreshold - kEps ? 0.0 : v);
-    }
-    for (const AssignedPair& m : buf.solver.solve_nonzero(buf.matching, buf.nonzero)) {
-      if (!(-buf.matching(m.row, m.col) > 0 + kEps)) continue;
+      return -(v < kMatchThreshold - kEps ? 0.0 : v);
+    };
+    buf.matching.clear();
+    for (const AssignedPair& c : buf.nonzero) buf.matching.push_back(matching_cost(c));
+    for (const AssignedPair& m : buf.solver.solve_cells(static_cast<int>(ng), static_cast<int>(nt),
+                                                        buf.nonzero, buf.matching, -0.0)) {
+      if (!(-matching_cost(m) > 0 + kEps)) continue;
       matched[m.col] = 1;
       const GroundTruthObject& g = *buf.gt[m.row];
       if (buf.gt_is_distractor[m.row] || too_hidden(g, s.protocol)) buf.remove_track[m.col] = 1;

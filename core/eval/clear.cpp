@@ -99,24 +99,32 @@ const std::vector<ClearMatch>& ClearMatcher::match(std::size_t t) {
   // A pair below the threshold costs 0: with a positive threshold only the nonzero cells can
   // cost anything.
   const bool sparse = threshold_ - kEps > 0;
+  const std::span<const AssignedPair> cells = data_.nonzero(t);
   if (sparse) {
-    cost_.setConstant(rows, cols, -0.0);
-    const std::span<const AssignedPair> cells = data_.nonzero(t);
     const std::span<const double> values = data_.nonzero_value(t);
+    cell_costs_.resize(cells.size());
     for (std::size_t k = 0; k < cells.size(); ++k)
-      cost_(cells[k].row, cells[k].col) = cost(cells[k].row, cells[k].col, values[k]);
+      cell_costs_[k] = cost(cells[k].row, cells[k].col, values[k]);
   } else {
     data_.similarity(t, sim_);
     cost_.resize(rows, cols);
     for (Eigen::Index i = 0; i < rows; ++i)
       for (Eigen::Index j = 0; j < cols; ++j) cost_(i, j) = cost(i, j, sim_(i, j));
   }
+  // The cost of a matched pair, as the matching saw it (before the memory below changes).
+  const auto pair_cost = [&](const AssignedPair& m) {
+    return sparse ? cost(m.row, m.col, data_.similarity_at(t, m.row, m.col)) : cost_(m.row, m.col);
+  };
+  const std::vector<AssignedPair>& pairs =
+      sparse ? solver_.solve_cells(static_cast<int>(rows), static_cast<int>(cols), cells,
+                                   cell_costs_, -0.0)
+             : solver_.solve_nonzero(cost_);
+  pair_costs_.clear();
+  for (const AssignedPair& m : pairs) pair_costs_.push_back(pair_cost(m));
   // Each gt row is matched once: its memory is updated as its match is found.
   std::fill(previous_frame_tracker_.begin(), previous_frame_tracker_.end(), kNone);
-  const std::vector<AssignedPair>& pairs =
-      sparse ? solver_.solve_nonzero(cost_, data_.nonzero(t)) : solver_.solve_nonzero(cost_);
   for (const AssignedPair& m : pairs) {
-    if (!(-cost_(m.row, m.col) > 0 + kEps)) continue;
+    if (!(-pair_costs_[&m - pairs.data()] > 0 + kEps)) continue;
     int& last = last_tracker_[gids[m.row]];
     const int tracker = tids[m.col];
     matches_.push_back(

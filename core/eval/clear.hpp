@@ -45,6 +45,7 @@ class ClearMatcher {
   std::vector<int> last_tracker_, previous_frame_tracker_;
   MinCostMatching solver_;
   ScoreMatrix sim_, cost_;  // the frame's, reused (sim_: a threshold of 0 reads every cell)
+  std::vector<double> cell_costs_, pair_costs_;  // of the nonzero cells; of the matched pairs
   std::vector<ClearMatch> matches_;
 };
 

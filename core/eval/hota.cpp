@@ -235,7 +235,7 @@ Hota evaluate_hota(const ClassSequenceData& data) {
   // ng x nt count matrices would be most of the evaluation's memory).
   std::vector<PairMatch> matched;
   MinCostMatching solver;
-  ScoreMatrix cost;
+  std::vector<double> cost;        // of each nonzero cell of the frame
   std::vector<double> similarity;  // of each matched pair
   for (std::size_t t = 0; t < data.num_frames(); ++t) {
     const auto& gids = data.gt_ids[t];
@@ -245,14 +245,14 @@ Hota evaluate_hota(const ClassSequenceData& data) {
       for (int a = 0; a < kNumAlphas; ++a) r.fp[a] += n_tr, r.fn[a] += n_gt;
       continue;
     }
-    cost.setConstant(static_cast<Eigen::Index>(gids.size()), static_cast<Eigen::Index>(tids.size()),
-                     -0.0);  // -(alignment * 0)
     const std::span<const AssignedPair> cells = data.nonzero(t);
     const std::span<const double> values = data.nonzero_value(t);
     const double* cell_alignment = alignment.of_cell.data() + data.nonzero_begin(t);
-    for (std::size_t k = 0; k < cells.size(); ++k)
-      cost(cells[k].row, cells[k].col) = -(cell_alignment[k] * values[k]);
-    const std::vector<AssignedPair>& pairs = solver.solve_nonzero(cost, cells);
+    cost.resize(cells.size());
+    for (std::size_t k = 0; k < cells.size(); ++k) cost[k] = -(cell_alignment[k] * values[k]);
+    // Every other cell costs -(alignment * 0).
+    const std::vector<AssignedPair>& pairs = solver.solve_cells(
+        static_cast<int>(gids.size()), static_cast<int>(tids.size()), cells, cost, -0.0);
     similarity.clear();
     for (const AssignedPair& m : pairs) similarity.push_back(data.similarity_at(t, m.row, m.col));
     for (int a = 0; a < kNumAlphas; ++a) {

@@ -43,6 +43,12 @@ class MinCostMatching {
   // cell whose cost is not 0, by row then column (zeros among them are skipped).
   const std::vector<AssignedPair>& solve_nonzero(const ScoreMatrix& cost,
                                                  std::span<const AssignedPair> candidates);
+  // The same for a rows x cols matrix given by its candidate cells alone, `costs[k]` the cost
+  // of cells[k], every other cell costing `background` (0 or -0.0): the matrix is laid out only
+  // for a dense solve, so a frame the cells decide costs no ng x nt work.
+  const std::vector<AssignedPair>& solve_cells(int rows, int cols,
+                                               std::span<const AssignedPair> cells,
+                                               std::span<const double> costs, double background);
 
   // How many matrices solve_nonzero solved whole (every case but "one per line" and the
   // sparse solve).
@@ -70,9 +76,17 @@ class MinCostMatching {
   long dense_solves_ = 0;
 
   std::vector<AssignedPair> scanned_;
+  std::vector<double> scanned_costs_;
+  ScoreMatrix dense_;  // solve_cells' matrix, when it needs one
 
+  // The candidates with their costs; `dense` the whole matrix (null: laid out from the cells
+  // on `background` when needed).
+  const std::vector<AssignedPair>& solve_candidates(int rows, int cols,
+                                                    std::span<const AssignedPair> cells,
+                                                    std::span<const double> costs,
+                                                    const ScoreMatrix* dense, double background);
   // negative_cells_ (every nonzero cost, none positive; `largest` the largest |cost|, >= 1).
-  bool solve_over_cells(const ScoreMatrix& cost, double largest);
+  bool solve_over_cells(int rows, int cols, double largest);
 };
 
 }  // namespace motbench
