@@ -119,33 +119,33 @@ void InnovationCache::prepare_per_detection(std::span<const Track* const> tracks
   }
 }
 
-MeasurementVector InnovationCache::residual(std::size_t t, std::size_t d) const {
-  MeasurementVector y = measurements_[d] - entries_[t].predicted;
-  y(3) = fold_half_turn(y(3));
-  return y;
-}
-
 double InnovationCache::box_squared_distance(std::size_t t, std::size_t d) const {
-  const MeasurementVector y = residual(t, d);
-  return y.dot(entries_[t].s_inverse * y);
+  const Entry& e = entries_[t];
+  MeasurementVector y = measurements_[d] - e.predicted;
+  y(3) = fold_half_turn(y(3));
+  return y.dot(e.s_inverse * y);
 }
 
 double InnovationCache::joint_squared_distance(std::size_t t, std::size_t d,
                                                double* log_det) const {
   if (per_detection_) return pair_squared_distance(t, d, log_det);
+  // The box part through box_squared_distance: one copy of its quadratic form, which the
+  // compiler then inlines in the hot path.
+  const double d2 = box_squared_distance(t, d);
   const Entry& e = entries_[t];
-  const MeasurementVector y = residual(t, d);
-  const double d2 = y.dot(e.s_inverse * y);
   if (log_det) *log_det = e.log_det;
   const std::optional<DopplerEntry>& de = doppler_entries_[t];
   if (!de || !dopplers_[d]) return d2;
+  MeasurementVector y = measurements_[d] - e.predicted;
+  y(3) = fold_half_turn(y(3));
   const double r = *dopplers_[d] - de->predicted - de->s_inverse_cross.dot(y);
   if (log_det) *log_det += de->log_term;
   return d2 + r * r / de->conditional_variance;
 }
 
 double InnovationCache::pair_squared_distance(std::size_t t, std::size_t d, double* log_det) const {
-  const MeasurementVector y = residual(t, d);
+  MeasurementVector y = measurements_[d] - entries_[t].predicted;
+  y(3) = fold_half_turn(y(3));
   const Eigen::LLT<MeasurementCovariance> llt(track_covariances_[t] + extra_noise_[d]);
   double d2 = y.dot(llt.solve(y));
   if (log_det) *log_det = log_determinant(llt);

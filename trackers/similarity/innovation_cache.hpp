@@ -82,8 +82,6 @@ class InnovationCache {
   };
   void fill_entry(const MeasurementCovariance& S, const std::optional<DopplerInnovation>& doppler,
                   Entry& e, std::optional<DopplerEntry>& de);
-  // y = z - H x, its heading entry folded.
-  MeasurementVector residual(std::size_t t, std::size_t d) const;
   // y^T S^-1 y alone: the whole cost when no track measures Doppler (the hot path).
   double box_squared_distance(std::size_t t, std::size_t d) const;
   double joint_squared_distance(std::size_t t, std::size_t d, double* log_det) const;
