@@ -28,11 +28,11 @@ struct FrameBuffers {
   std::vector<char> gt_is_distractor, remove_track, matched;
   std::vector<Eigen::Index> keep_rows, keep_cols;
   std::vector<int> kept_row, kept_col;  // each candidate's index among the kept ones, or -1
-  std::vector<AssignedPair> nonzero;    // the cells of sim that are not 0
+  std::vector<AssignedPair> nonzero;    // the frame's cells of nonzero similarity
+  std::vector<double> values;           // and their similarities
   std::vector<int> sorted_ids;
   std::vector<int> gt_index, track_index;  // each object's index in its frame (KeptObjects)
-  ScoreMatrix sim;
-  std::vector<double> matching;  // the matching's cost of each nonzero cell
+  std::vector<double> matching;            // the matching's cost of each nonzero cell
   MinCostMatching solver;
 };
 
@@ -66,23 +66,30 @@ bool in_ignore_region(const TrackedObject& t, const std::vector<const GroundTrut
   return false;
 }
 
+// The similarity of a cell the matching took (one of buf.nonzero, which are by row, then column).
+double similarity_of(const FrameBuffers& buf, const AssignedPair& m) {
+  const auto it = std::lower_bound(buf.nonzero.begin(), buf.nonzero.end(), m,
+                                   [](const AssignedPair& a, const AssignedPair& b) {
+                                     return a.row < b.row || (a.row == b.row && a.col < b.col);
+                                   });
+  return buf.values[static_cast<std::size_t>(it - buf.nonzero.begin())];
+}
+
 // Marks in buf.remove_track the tracker boxes the protocol removes in this frame.
 void mark_removed_tracks(FrameBuffers& buf, const EvalSettings& s) {
-  const Eigen::Index ng = buf.sim.rows(), nt = buf.sim.cols();
+  const auto ng = static_cast<Eigen::Index>(buf.gt.size()),
+             nt = static_cast<Eigen::Index>(buf.tracks.size());
   buf.remove_track.assign(static_cast<std::size_t>(nt), 0);
   std::vector<char>& matched = buf.matched;
   matched.assign(static_cast<std::size_t>(nt), 0);
   if (ng > 0 && nt > 0) {
     // The solver minimises: the similarities below the threshold zeroed, negated.
-    const auto matching_cost = [&](const AssignedPair& c) {
-      const double v = buf.sim(c.row, c.col);
-      return -(v < kMatchThreshold - kEps ? 0.0 : v);
-    };
+    const auto matching_cost = [](double v) { return -(v < kMatchThreshold - kEps ? 0.0 : v); };
     buf.matching.clear();
-    for (const AssignedPair& c : buf.nonzero) buf.matching.push_back(matching_cost(c));
+    for (double v : buf.values) buf.matching.push_back(matching_cost(v));
     for (const AssignedPair& m : buf.solver.solve_cells(static_cast<int>(ng), static_cast<int>(nt),
                                                         buf.nonzero, buf.matching, -0.0)) {
-      if (!(-matching_cost(m) > 0 + kEps)) continue;
+      if (!(-matching_cost(similarity_of(buf, m)) > 0 + kEps)) continue;
       matched[m.col] = 1;
       const GroundTruthObject& g = *buf.gt[m.row];
       if (buf.gt_is_distractor[m.row] || too_hidden(g, s.protocol)) buf.remove_track[m.col] = 1;
@@ -97,16 +104,13 @@ void mark_removed_tracks(FrameBuffers& buf, const EvalSettings& s) {
   }
 }
 
-// The nonzero cells of buf.sim in the kept rows and columns, renumbered, and their values (the
-// maps from candidate to kept index are monotone, so the cells stay by row, then column).
+// The nonzero cells in the kept rows and columns, renumbered, and their values (the maps from
+// candidate to kept index are monotone, so the cells stay by row, then column).
 void keep_nonzero(FrameBuffers& buf, ClassSequenceData& data) {
   // Everything kept (most frames): the cells as they are.
-  if (buf.keep_rows.size() == static_cast<std::size_t>(buf.sim.rows()) &&
-      buf.keep_cols.size() == static_cast<std::size_t>(buf.sim.cols())) {
-    for (const AssignedPair& c : buf.nonzero) {
-      data.nonzero_cells.push_back(c);
-      data.nonzero_values.push_back(buf.sim(c.row, c.col));
-    }
+  if (buf.keep_rows.size() == buf.gt.size() && buf.keep_cols.size() == buf.tracks.size()) {
+    data.nonzero_cells.insert(data.nonzero_cells.end(), buf.nonzero.begin(), buf.nonzero.end());
+    data.nonzero_values.insert(data.nonzero_values.end(), buf.values.begin(), buf.values.end());
     return;
   }
   const auto index = [](const std::vector<Eigen::Index>& keep, Eigen::Index n,
@@ -115,14 +119,15 @@ void keep_nonzero(FrameBuffers& buf, ClassSequenceData& data) {
     for (std::size_t k = 0; k < keep.size(); ++k)
       map[static_cast<std::size_t>(keep[k])] = static_cast<int>(k);
   };
-  index(buf.keep_rows, buf.sim.rows(), buf.kept_row);
-  index(buf.keep_cols, buf.sim.cols(), buf.kept_col);
-  for (const AssignedPair& c : buf.nonzero) {
+  index(buf.keep_rows, static_cast<Eigen::Index>(buf.gt.size()), buf.kept_row);
+  index(buf.keep_cols, static_cast<Eigen::Index>(buf.tracks.size()), buf.kept_col);
+  for (std::size_t k = 0; k < buf.nonzero.size(); ++k) {
+    const AssignedPair& c = buf.nonzero[k];
     const int i = buf.kept_row[static_cast<std::size_t>(c.row)],
               j = buf.kept_col[static_cast<std::size_t>(c.col)];
     if (i < 0 || j < 0) continue;
     data.nonzero_cells.push_back({i, j});
-    data.nonzero_values.push_back(buf.sim(c.row, c.col));
+    data.nonzero_values.push_back(buf.values[k]);
   }
 }
 
@@ -250,7 +255,7 @@ ClassSequenceData preprocess(const SequenceView& seq, Category cls, const EvalSe
         if (o.track_id >= 0 && o.category == cls) buf.tracks.push_back(&o);
     if (kept) record_sources(seq, t, buf);
     if (s.protocol.camera_frame_decimals) round_boxes(buf, *s.protocol.camera_frame_decimals);
-    fill_similarity(s.similarity, buf.gt, buf.tracks, buf.sim, buf.nonzero);
+    fill_similarity_cells(s.similarity, buf.gt, buf.tracks, buf.nonzero, buf.values);
     mark_removed_tracks(buf, s);
 
     std::vector<Eigen::Index>& keep_rows = buf.keep_rows;

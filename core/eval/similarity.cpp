@@ -85,12 +85,14 @@ namespace {
 // Every pair: the reference computation, and what fill_similarity does for small frames or
 // when the window's zeros are not guaranteed.
 template <class Cell>
-void fill_every_pair(Eigen::Index ng, Eigen::Index nt, ScoreMatrix& out,
-                     std::vector<AssignedPair>& nonzero, Cell cell) {
+void fill_every_pair(Eigen::Index ng, Eigen::Index nt, std::vector<AssignedPair>& nonzero,
+                     std::vector<double>& values, Cell cell) {
   for (Eigen::Index i = 0; i < ng; ++i)
     for (Eigen::Index j = 0; j < nt; ++j)
-      if ((out(i, j) = cell(i, j)) != 0)
+      if (const double v = cell(i, j); v != 0) {
         nonzero.push_back({static_cast<int>(i), static_cast<int>(j)});
+        values.push_back(v);
+      }
 }
 
 // Where a box sits for the search (a centre) and how far from it, along x and along y, the
@@ -100,13 +102,19 @@ struct Reach {
   double x = 0, y = 0, reach_x = 0, reach_y = 0;
 };
 
+// One gt's cells, reused across rows and calls (one per thread: evaluation runs in parallel).
+std::vector<std::pair<int, double>>& row_scratch() {
+  thread_local std::vector<std::pair<int, double>> row;
+  return row;
+}
+
 // Only the pairs whose tracker centre lies within the gt's reach (the others are 0, which the
 // caller guarantees): tracker centres sorted by (column of width >= every reach_x, y), three
 // columns and a y range searched per gt. False (nothing written) when a coordinate is too large
 // for a column number.
 template <class Cell>
 bool fill_within_reach(const std::vector<Reach>& gt, const std::vector<Reach>& tracks,
-                       ScoreMatrix& out, std::vector<AssignedPair>& nonzero, Cell cell) {
+                       std::vector<AssignedPair>& nonzero, std::vector<double>& values, Cell cell) {
   double width = 1e-9;
   for (const Reach& g : gt) width = std::max(width, g.reach_x);
   const auto column = [width](double x) { return std::floor(x / width); };
@@ -117,10 +125,10 @@ bool fill_within_reach(const std::vector<Reach>& gt, const std::vector<Reach>& t
   for (std::size_t j = 0; j < tracks.size(); ++j)
     sorted[j] = {column(tracks[j].x), tracks[j].y, static_cast<Eigen::Index>(j)};
   std::sort(sorted.begin(), sorted.end());
-  out.setZero();
+  std::vector<std::pair<int, double>>& row = row_scratch();
   for (std::size_t i = 0; i < gt.size(); ++i) {
     const Reach& g = gt[i];
-    const std::size_t row_begin = nonzero.size();
+    row.clear();
     for (double c = column(g.x) - 1; c <= column(g.x) + 1; ++c) {
       auto it = std::lower_bound(sorted.begin(), sorted.end(),
                                  std::tuple{c, g.y - g.reach_y, Eigen::Index{-1}});
@@ -128,12 +136,16 @@ bool fill_within_reach(const std::vector<Reach>& gt, const std::vector<Reach>& t
            ++it) {
         const Eigen::Index j = std::get<2>(*it);
         if (std::abs(tracks[static_cast<std::size_t>(j)].x - g.x) > g.reach_x) continue;
-        if ((out(static_cast<Eigen::Index>(i), j) = cell(static_cast<Eigen::Index>(i), j)) != 0)
-          nonzero.push_back({static_cast<int>(i), static_cast<int>(j)});
+        if (const double v = cell(static_cast<Eigen::Index>(i), j); v != 0)
+          row.emplace_back(static_cast<int>(j), v);
       }
     }
-    std::sort(nonzero.begin() + static_cast<std::ptrdiff_t>(row_begin), nonzero.end(),
-              [](const AssignedPair& x, const AssignedPair& y) { return x.col < y.col; });
+    std::sort(row.begin(), row.end(),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& [j, v] : row) {
+      nonzero.push_back({static_cast<int>(i), j});
+      values.push_back(v);
+    }
   }
   return true;
 }
@@ -149,10 +161,20 @@ double widened(double reach, double position) {
 void fill_similarity(const EvalSimilarity& sim, const std::vector<const GroundTruthObject*>& gt,
                      const std::vector<const TrackedObject*>& tracks, ScoreMatrix& out,
                      std::vector<AssignedPair>& nonzero) {
+  std::vector<double> values;
+  fill_similarity_cells(sim, gt, tracks, nonzero, values);
+  out.setZero(static_cast<Eigen::Index>(gt.size()), static_cast<Eigen::Index>(tracks.size()));
+  for (std::size_t k = 0; k < nonzero.size(); ++k) out(nonzero[k].row, nonzero[k].col) = values[k];
+}
+
+void fill_similarity_cells(const EvalSimilarity& sim,
+                           const std::vector<const GroundTruthObject*>& gt,
+                           const std::vector<const TrackedObject*>& tracks,
+                           std::vector<AssignedPair>& nonzero, std::vector<double>& values) {
   const auto ng = static_cast<Eigen::Index>(gt.size()),
              nt = static_cast<Eigen::Index>(tracks.size());
-  out.resize(ng, nt);
   nonzero.clear();
+  values.clear();
   if (ng == 0 || nt == 0) return;
   const bool windowed = static_cast<std::size_t>(ng * nt) >= sim.windowed_from_cells;
   // Each side's search points and reaches, or nullopt when one is not finite (then every pair).
@@ -169,9 +191,9 @@ void fill_similarity(const EvalSimilarity& sim, const std::vector<const GroundTr
     if (windowed) {
       const auto g = reaches(gt, gt_reach);
       const auto t = g ? reaches(tracks, track_reach) : std::nullopt;
-      if (t && fill_within_reach(*g, *t, out, nonzero, cell)) return;
+      if (t && fill_within_reach(*g, *t, nonzero, values, cell)) return;
     }
-    fill_every_pair(ng, nt, out, nonzero, cell);
+    fill_every_pair(ng, nt, nonzero, values, cell);
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   switch (sim.kind) {

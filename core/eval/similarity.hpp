@@ -44,5 +44,10 @@ double euclidean_similarity(const double* a, const double* b, int n, double zero
 void fill_similarity(const EvalSimilarity& sim, const std::vector<const GroundTruthObject*>& gt,
                      const std::vector<const TrackedObject*>& tracks, ScoreMatrix& out,
                      std::vector<AssignedPair>& nonzero);
+// The same without the matrix: the nonzero cells (by row, then column) and their values.
+void fill_similarity_cells(const EvalSimilarity& sim,
+                           const std::vector<const GroundTruthObject*>& gt,
+                           const std::vector<const TrackedObject*>& tracks,
+                           std::vector<AssignedPair>& nonzero, std::vector<double>& values);
 
 }  // namespace motbench
