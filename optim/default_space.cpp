@@ -28,14 +28,16 @@ ParameterSpace embedded_space(const std::string& path) {
 }
 
 std::optional<ParameterSpace> default_space(const std::string& preset, const std::string& params) {
-  // A preset that extends another and ships no space of its own tunes the same numbers.
-  std::optional<std::string> name = preset;
-  for (int depth = 0; name && depth < 8; ++depth, name = extended_preset(*name)) {
+  // A preset that extends another and ships no space of its own tunes the same numbers (a
+  // preset given as a file has no lineage: its name alone is looked up).
+  std::vector<std::string> lineage = preset_lineage(preset);
+  if (lineage.empty()) lineage.push_back(preset);
+  for (const std::string& name : lineage) {
     if (!params.empty()) {
-      const std::string specific = params + "/" + *name + ".json";
+      const std::string specific = params + "/" + name + ".json";
       if (const auto text = find(specific)) return parse_embedded(specific, *text);
     }
-    const std::string own = *name + ".json";
+    const std::string own = name + ".json";
     if (const auto text = find(own)) return parse_embedded(own, *text);
   }
   return std::nullopt;

@@ -30,7 +30,7 @@ struct KittiObjectRules {
   bool allow_nonpositive_size = true;  // DontCare rows carry -1 placeholder sizes
   bool ids_nonnegative = false;
   bool check_ids = true;
-  bool radar_columns = false;  // detections files: optional RadarColumns after the score
+  bool radar_columns = false;  // detections files: optional radar columns after the score
 };
 
 // Checks each row of the file at `path` (or of `content`, named `path` in errors) by `rules`
@@ -89,16 +89,7 @@ Object kitti_object(const KittiTrackingRow& r, Category category, const Box& box
   o.alpha = r.alpha;
   o.score = r.score.value_or(1.0);
   if constexpr (requires { o.track_id; }) o.track_id = r.track_id;
-  if constexpr (requires { o.radar; }) {
-    if (r.radar) {
-      RadarSummary radar;
-      radar.num_points = r.radar->points;
-      radar.mean_radial_velocity = r.radar->radial_velocity;
-      radar.mean_rcs = r.radar->rcs;
-      radar.mean_relative_radial_velocity = r.radar->relative_radial_velocity;
-      o.radar = radar;
-    }
-  }
+  if constexpr (requires { o.radar; }) o.radar = r.radar;
   if constexpr (requires { o.truncation; }) {
     o.type = r.type;
     o.truncation = r.truncation;

@@ -42,14 +42,14 @@ constexpr std::string_view kColumns[] = {"frame",
                                          "relative_radial_velocity"};
 
 // Columns 19-21 (22) of a detections row, checked.
-RadarColumns radar_columns(const TextTable& t) {
-  RadarColumns r;
+RadarSummary radar_columns(const TextTable& t) {
+  RadarSummary r;
   const long points = t.integer(18, "radar_points");
   if (points < 1 || points > INT_MAX) t.fail("radar_points", "must be a positive count");
-  r.points = static_cast<int>(points);
-  r.radial_velocity = t.number(19, "radial_velocity");
-  r.rcs = t.number(20, "rcs");
-  if (t.columns() == 22) r.relative_radial_velocity = t.number(21, "relative_radial_velocity");
+  r.num_points = static_cast<int>(points);
+  r.mean_radial_velocity = t.number(19, "radial_velocity");
+  r.mean_rcs = t.number(20, "rcs");
+  if (t.columns() == 22) r.mean_relative_radial_velocity = t.number(21, "relative_radial_velocity");
   return r;
 }
 
@@ -153,10 +153,12 @@ std::vector<KittiTrackingRow> read_kitti_tracking_file(const std::string& path,
 
 namespace {
 
-std::string format_radar(const RadarColumns& r, fmt::string_view number) {
+// The radar columns (the point covariance has none: it is not written).
+std::string format_radar(const RadarSummary& r, fmt::string_view number) {
   const auto num = [&](double v) { return fmt::vformat(number, fmt::make_format_args(v)); };
-  std::string s = fmt::format(" {} {} {}", r.points, num(r.radial_velocity), num(r.rcs));
-  if (r.relative_radial_velocity) s += " " + num(*r.relative_radial_velocity);
+  std::string s =
+      fmt::format(" {} {} {}", r.num_points, num(r.mean_radial_velocity), num(r.mean_rcs));
+  if (r.mean_relative_radial_velocity) s += " " + num(*r.mean_relative_radial_velocity);
   return s;
 }
 

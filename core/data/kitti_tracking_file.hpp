@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/data/category.hpp"
+#include "core/data/sequence.hpp"
 #include "core/geometry/box.hpp"
 
 namespace motbench {
@@ -31,16 +32,6 @@ std::string_view type_name(Category category, FileConvention convention);
 // "kitti-camera" or "vod-radar", for messages and run records.
 std::string_view convention_name(FileConvention convention);
 
-// Optional columns after the score of a detections file (motbench simulate writes them for a
-// sensor with Doppler): the radar points inside the box, their mean ego-motion compensated
-// radial velocity (m/s) and mean RCS (dBsm), and optionally their mean radial velocity as the
-// moving radar measured it.
-struct RadarColumns {
-  int points = 0;
-  double radial_velocity = 0, rcs = 0;
-  std::optional<double> relative_radial_velocity;
-};
-
 struct KittiTrackingRow {
   int frame = 0;
   int track_id = -1;
@@ -50,16 +41,19 @@ struct KittiTrackingRow {
   double alpha = -10;
   ImageBox image_box;
   double h = 0, w = 0, l = 0, x = 0, y = 0, z = 0, rot = 0;
-  std::optional<double> score;        // the 18th column, when present
-  std::optional<RadarColumns> radar;  // columns 19-21 (or 22), when present
-  std::size_t line = 0;               // line number in the file, for later error messages
+  std::optional<double> score;  // the 18th column, when present
+  // Columns 19-21 (or 22) of a detections file, when present (motbench simulate writes them for
+  // a sensor with Doppler): points in the box, mean compensated radial velocity (m/s), mean RCS
+  // (dBsm) and, fourth, the mean radial velocity as the moving radar measured it.
+  std::optional<RadarSummary> radar;
+  std::size_t line = 0;  // line number in the file, for later error messages
 };
 
 struct KittiTrackingReadOptions {
   bool require_score = false;           // results files: 18 columns required
   bool require_sorted_frames = false;   // ground truth: frames must not decrease
   bool allow_nonpositive_size = false;  // DontCare rows carry -1 sizes in KITTI ground truth
-  bool allow_radar = false;             // detections files: RadarColumns after the score
+  bool allow_radar = false;             // detections files: radar columns after the score
 };
 
 // Reads and checks every row: column count, numbers, integer frame and id, frame >= 0, finite

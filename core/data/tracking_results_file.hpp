@@ -23,12 +23,11 @@ void write_tracking_results_file(const std::string& path, const PerFrame<Tracked
 
 // A results (or detections) file in KITTI tracking format as detections per frame; the track
 // id is dropped, an image box of -1 is "unknown", columns 19-21 (22), when present, are the
-// detection's radar summary (RadarColumns). Throws InputError naming file, line and field: not
-// 18, 21 or 22 columns, bad numbers, size <= 0, a radar point count below 1, unknown class,
-// frames out of order or beyond `num_frames`.
-// A tracker's results file read back as tracked objects, with the same checks, and also: a
-// track id below 0 is an error (but on DontCare rows), and ids follow the track-id rule
-// (core/data/kitti_object_file.hpp states every rule).
+// detection's radar summary (KittiTrackingRow::radar). Throws InputError naming file, line and
+// field: not 18, 21 or 22 columns, bad numbers, size <= 0, a radar point count below 1, unknown
+// class, frames out of order or beyond `num_frames`. A tracker's results file read back as tracked
+// objects, with the same checks, and also: a track id below 0 is an error (but on DontCare rows),
+// and ids follow the track-id rule (core/data/kitti_object_file.hpp states every rule).
 PerFrame<TrackedObject> read_tracking_results(const std::string& path, std::size_t num_frames,
                                               FileConvention convention);
 

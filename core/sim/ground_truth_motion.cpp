@@ -28,9 +28,12 @@ Eigen::Matrix2d GroundTruthMotion::rotation(std::size_t frame) const {
 }
 
 Eigen::Vector2d GroundTruthMotion::world(std::size_t frame, const GroundTruthObject& g) const {
-  if (poses_.empty()) return {g.box.x, g.box.y};
-  return poses_[frame].block<2, 2>(0, 0) * Eigen::Vector2d(g.box.x, g.box.y) +
-         poses_[frame].block<2, 1>(0, 3);
+  return poses_.empty() ? Eigen::Vector2d(g.box.x, g.box.y)
+                        : to_world(poses_[frame], g.box.x, g.box.y);
+}
+
+Eigen::Vector2d to_world(const Eigen::Matrix4d& pose, double x, double y) {
+  return pose.block<2, 2>(0, 0) * Eigen::Vector2d(x, y) + pose.block<2, 1>(0, 3);
 }
 
 double radial_velocity(const Eigen::Vector2d& velocity, double x, double y) {

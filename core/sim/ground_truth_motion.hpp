@@ -4,7 +4,7 @@
 // poses (world <- ego per frame), else in the ego frame — in the axes of the frame's ego frame.
 // The simulator draws velocities and Doppler from it; sensor-fit measures Doppler errors with it.
 
-#include <vector>
+#include <span>
 
 #include <Eigen/Core>
 
@@ -15,7 +15,7 @@ namespace motbench::sim {
 class GroundTruthMotion {
  public:
   // `poses` empty, or one per frame of `seq`; both must outlive this object.
-  GroundTruthMotion(const Sequence& seq, const std::vector<Eigen::Matrix4d>& poses)
+  GroundTruthMotion(const Sequence& seq, std::span<const Eigen::Matrix4d> poses)
       : seq_(seq), poses_(poses) {}
 
   Eigen::Vector2d velocity(std::size_t frame, const GroundTruthObject& o) const;
@@ -26,8 +26,11 @@ class GroundTruthMotion {
   Eigen::Vector2d world(std::size_t frame, const GroundTruthObject& g) const;
 
   const Sequence& seq_;
-  const std::vector<Eigen::Matrix4d>& poses_;
+  std::span<const Eigen::Matrix4d> poses_;
 };
+
+// The world (x, y) of a point at (x, y) in the ego frame of `pose` (world <- ego).
+Eigen::Vector2d to_world(const Eigen::Matrix4d& pose, double x, double y);
 
 // The radial component of `velocity` at (x, y) seen from the origin; 0 at the origin.
 double radial_velocity(const Eigen::Vector2d& velocity, double x, double y);

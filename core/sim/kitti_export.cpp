@@ -23,9 +23,7 @@ std::string format_kitti_detections(const PerFrame<Detection>& frames) {
       r.image_box = image_box_or_unknown(d.image_box);
       set_box(r, d.box, FileConvention::KittiCamera);
       r.score = d.score;
-      if (d.radar)
-        r.radar = RadarColumns{d.radar->num_points, d.radar->mean_radial_velocity,
-                               d.radar->mean_rcs, d.radar->mean_relative_radial_velocity};
+      r.radar = d.radar;
       out += format_kitti_tracking_row(r);
     }
   }

@@ -98,9 +98,9 @@ class Collector {
 
   void add(const Sequence& seq, const PerFrame<Detection>& dets) {
     const bool posed = seq.ego_poses.size() == seq.num_frames();
-    static const std::vector<Eigen::Matrix4d> kNoPoses;
-    const GroundTruthMotion over_ground(seq, posed ? seq.ego_poses : kNoPoses);
-    const GroundTruthMotion relative(seq, kNoPoses);
+    const GroundTruthMotion over_ground(seq, posed ? std::span<const Eigen::Matrix4d>(seq.ego_poses)
+                                                   : std::span<const Eigen::Matrix4d>());
+    const GroundTruthMotion relative(seq, {});
     // Which objects of each frame are detected (any class), for the false boxes beside them.
     std::vector<std::vector<char>> seen(seq.num_frames());
     for (std::size_t f = 0; f < seq.num_frames(); ++f) {
@@ -134,7 +134,7 @@ class Collector {
           if (ds[j].category != c) continue;
           note_extent(s, ds[j].box);
           if (det_to_gt_[j] >= 0) continue;
-          const Eigen::Vector2d p = posed ? world(seq.ego_poses[f], ds[j].box)
+          const Eigen::Vector2d p = posed ? to_world(seq.ego_poses[f], ds[j].box.x, ds[j].box.y)
                                           : Eigen::Vector2d(ds[j].box.x, ds[j].box.y);
           add_false(s, gts, seen[f], ds[j]);
           current_false.push_back(p);
@@ -151,10 +151,6 @@ class Collector {
   }
 
  private:
-  static Eigen::Vector2d world(const Eigen::Matrix4d& pose, const Box& b) {
-    return pose.block<2, 2>(0, 0) * Eigen::Vector2d(b.x, b.y) + pose.block<2, 1>(0, 3);
-  }
-
   static void note_extent(Samples& s, const Box& b) {
     s.max_range = std::max(s.max_range, std::hypot(b.x, b.y));
     s.max_azimuth = std::max(s.max_azimuth, std::abs(std::atan2(b.y, b.x)) * 180.0 / kPi);

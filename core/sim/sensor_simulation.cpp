@@ -35,10 +35,6 @@ double draw_score(const ScoreDistribution& s, Rng& rng) {
   return std::clamp(s.mean, s.min, s.max);
 }
 
-Eigen::Vector2d to_world(const Eigen::Matrix4d& pose, double x, double y) {
-  return pose.block<2, 2>(0, 0) * Eigen::Vector2d(x, y) + pose.block<2, 1>(0, 3);
-}
-
 Eigen::Vector2d to_ego(const Eigen::Matrix4d& pose, const Eigen::Vector2d& world) {
   return pose.block<2, 2>(0, 0).transpose() * (world - pose.block<2, 1>(0, 3));
 }
@@ -117,7 +113,7 @@ class Simulation {
         seed_(seed),
         poses_(poses),
         motion_(seq, poses),
-        relative_motion_(seq, kNoPoses) {}
+        relative_motion_(seq, {}) {}
 
   PerFrame<Detection> run() {
     PerFrame<Detection> out(seq_.num_frames());

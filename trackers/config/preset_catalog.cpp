@@ -65,12 +65,19 @@ std::optional<std::string> extended_preset(std::string_view preset) {
   return j["extends"].get<std::string>();
 }
 
+std::vector<std::string> preset_lineage(std::string_view preset) {
+  std::vector<std::string> out;
+  if (!preset_json(preset)) return out;
+  for (std::optional<std::string> name(preset);
+       name && std::find(out.begin(), out.end(), *name) == out.end(); name = extended_preset(*name))
+    out.push_back(*name);
+  return out;
+}
+
 bool has_params(std::string_view params, std::string_view preset) {
-  std::optional<std::string> name(preset);
-  // The catalogue's presets extend at most a few levels; the bound only stops a cycle.
-  for (int depth = 0; name && depth < 8; ++depth, name = extended_preset(*name))
-    if (params_json(params, *name)) return true;
-  return false;
+  const std::vector<std::string> lineage = preset_lineage(preset);
+  return std::any_of(lineage.begin(), lineage.end(),
+                     [&](const std::string& p) { return params_json(params, p).has_value(); });
 }
 
 }  // namespace motbench

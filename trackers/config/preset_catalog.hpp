@@ -18,6 +18,9 @@ std::optional<std::string_view> params_json(std::string_view params, std::string
 // The preset a catalogue preset extends ("extends": its base's configuration with its own on
 // top), or nullopt.
 std::optional<std::string> extended_preset(std::string_view preset);
+// The catalogue preset and the presets it extends, itself first (a chain that runs in a cycle
+// ends where it would repeat). Empty for an unknown preset.
+std::vector<std::string> preset_lineage(std::string_view preset);
 // Whether the parameter set holds values for the preset or for a preset it extends.
 bool has_params(std::string_view params, std::string_view preset);
 

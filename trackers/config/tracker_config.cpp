@@ -159,35 +159,46 @@ ConfigLayer read_config_layer(const std::string& path) {
 
 namespace {
 
+InputError unknown_preset(const std::string& preset) {
+  return InputError("", "", "preset",
+                    "unknown preset \"" + preset + "\" (known: " + joined(preset_names()) + ")");
+}
+
 ConfigLayer catalogue_preset_layer(const std::string& preset) {
   const auto text = preset_json(preset);
-  if (!text)
-    throw InputError("", "", "preset",
-                     "unknown preset \"" + preset + "\" (known: " + joined(preset_names()) + ")");
+  if (!text) throw unknown_preset(preset);
   return parse_layer("preset " + preset, *text);
 }
 
-// A preset's layers: first, when it "extends" a catalogue preset, that preset's (with the
-// parameter set's values for it), then its own, then the parameter set's values for it.
-// Returns how many parameter-set layers were added.
+// The parameter set's values for a catalogue preset, when it has some: one more layer.
+bool push_params_layer(const std::string& set, const std::string& preset,
+                       std::vector<ConfigLayer>& layers) {
+  const auto text = set.empty() ? std::nullopt : params_json(set, preset);
+  if (text) layers.push_back(parse_layer("params " + set + "/" + preset, *text));
+  return text.has_value();
+}
+
+// A preset's layers: first, when it "extends" a catalogue preset, that preset's lineage from its
+// root (each with the parameter set's values for it), then its own, then the parameter set's
+// values for it. Returns how many parameter-set layers were added.
 int push_preset_layers(const ConfigLayer& layer, const std::string& name, const std::string& set,
-                       std::vector<ConfigLayer>& layers, int depth = 0) {
+                       std::vector<ConfigLayer>& layers) {
   int found = 0;
   if (layer.value.is_object() && layer.value.contains("extends") &&
       layer.value["extends"].is_string()) {
-    if (depth >= 8)
+    const std::string base = layer.value["extends"].get<std::string>();
+    std::vector<std::string> lineage = preset_lineage(base);
+    if (lineage.empty()) throw unknown_preset(base);
+    if (std::find(lineage.begin(), lineage.end(), name) != lineage.end())
       throw InputError(layer.origin, "/extends", "extends",
                        "presets that extend each other in a cycle");
-    const std::string base = layer.value["extends"].get<std::string>();
-    found += push_preset_layers(catalogue_preset_layer(base), base, set, layers, depth + 1);
+    for (auto it = lineage.rbegin(); it != lineage.rend(); ++it) {
+      layers.push_back(catalogue_preset_layer(*it));
+      found += push_params_layer(set, *it, layers);
+    }
   }
   layers.push_back(layer);
-  if (!set.empty())
-    if (const auto text = params_json(set, name)) {
-      layers.push_back(parse_layer("params " + set + "/" + name, *text));
-      ++found;
-    }
-  return found;
+  return found + push_params_layer(set, name, layers);
 }
 
 }  // namespace

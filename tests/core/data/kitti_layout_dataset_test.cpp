@@ -286,7 +286,7 @@ TEST(TrackingResultsFile, WrittenInEachConventionAndReadBackAsDetections) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "r");
     EXPECT_EQ(e.where(), "1");
-    // A detections file may add radar columns (RadarColumns) after the score.
+    // A detections file may add radar columns after the score.
     EXPECT_NE(std::string(e.what()).find("expected 18 to 22 columns, found 17"), std::string::npos)
         << e.what();
   }
@@ -311,7 +311,7 @@ TEST(TrackingResultsFile, DetectionsCarryRadarColumnsAfterTheScore) {
   r.type = "Car";
   r.h = r.w = r.l = 1;
   r.score = 0.5;
-  r.radar = RadarColumns{3, 0.5, -4, -2.75};
+  r.radar = RadarSummary{3, 0.5, -4, -2.75, std::nullopt};
   EXPECT_EQ(format_kitti_tracking_row(r, NumberFormat::Shortest),
             "0 -1 Car 0 0 -10 0 0 0 0 1 1 1 0 0 0 0 0.5 3 0.5 -4 -2.75\n");
   // Tracks carry none; a detection's point count is at least one; three or four columns.
