@@ -65,6 +65,7 @@ struct TrackHistory {
   bool ever_detected = false;
   std::size_t run = 0;  // current run of misses
   std::size_t frames = 0, hits = 0;
+  double score_sum = 0;               // of the hits' scores
   std::array<double, 2> error{0, 0};  // centre error (x, y) of the last hit
 };
 
@@ -73,6 +74,8 @@ struct Samples {
   ClassDetectionStatistics stats;
   std::vector<std::pair<double, bool>> range_detected;
   std::vector<double> track_recalls;  // of tracks with at least kMinTrackFrames labelled frames
+  // (recall, mean score) of those of them with two hits or more
+  std::vector<std::pair<double, double>> track_recall_scores;
   std::vector<double> errors, error_steps;  // centre errors (x, y), and from one hit to the next
   std::size_t misses_followed = 0,
               misses_ended = 0;  // miss frames with a next frame; detected then
@@ -81,6 +84,7 @@ struct Samples {
   std::vector<double> yaw_error;  // folded into [-pi/2, pi/2)
   std::size_t yaw_flips = 0;
   std::vector<double> true_scores, false_scores;
+  std::vector<std::pair<double, double>> true_range_scores;  // (range, score) of the hits
   // Positions of the false detections per frame (world when poses exist), sequences apart.
   std::vector<std::vector<Eigen::Vector2d>> false_positions;
   std::vector<double> false_near;   // distance of near false detections to the nearest object
@@ -140,9 +144,12 @@ class Collector {
           current_false.push_back(p);
         }
       }
-      for (const auto& [id, h] : history)
-        if (h.frames >= kMinTrackFrames)
-          s.track_recalls.push_back(double(h.hits) / double(h.frames));
+      for (const auto& [id, h] : history) {
+        if (h.frames < kMinTrackFrames) continue;
+        const double recall = double(h.hits) / double(h.frames);
+        s.track_recalls.push_back(recall);
+        if (h.hits >= 2) s.track_recall_scores.emplace_back(recall, h.score_sum / double(h.hits));
+      }
     }
   }
 
@@ -172,6 +179,7 @@ class Collector {
     }
     ++h.frames;
     h.hits += hit;
+    if (hit) h.score_sum += d->score;
     if (hit) {
       const std::array<double, 2> e{d->box.x - g.box.x, d->box.y - g.box.y};
       s.errors.insert(s.errors.end(), e.begin(), e.end());
@@ -208,6 +216,7 @@ class Collector {
     s.yaw_flips += flipped;
     s.yaw_error.push_back(flipped ? wrap_angle(dyaw + kPi) : dyaw);
     s.true_scores.push_back(d.score);
+    s.true_range_scores.emplace_back(std::hypot(g.box.x, g.box.y), d.score);
   }
 
   // The relative radial velocity against the ground truth's in the moving frame when the radar
@@ -356,6 +365,19 @@ double continued_share(const Samples& s, double gate) {
   return total ? double(continued) / double(total) : 0.0;
 }
 
+double pearson_correlation(const std::vector<std::pair<double, double>>& xy) {
+  double mx = 0, my = 0;
+  for (const auto& [x, y] : xy) mx += x, my += y;
+  mx /= double(xy.size()), my /= double(xy.size());
+  double sxy = 0, sxx = 0, syy = 0;
+  for (const auto& [x, y] : xy) {
+    sxy += (x - mx) * (y - my);
+    sxx += (x - mx) * (x - mx);
+    syy += (y - my) * (y - my);
+  }
+  return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 0.0;
+}
+
 ClassDetectionStatistics finish(const Samples& s) {
   ClassDetectionStatistics st = s.stats;
   st.mean_miss_burst = s.bursts ? double(s.burst_frames) / double(s.bursts) : 0.0;
@@ -370,6 +392,8 @@ ClassDetectionStatistics finish(const Samples& s) {
     for (double r : s.track_recalls) ss += (r - m) * (r - m);
     st.track_recall_variance = ss / double(s.track_recalls.size());
   }
+  if (s.track_recall_scores.size() >= kMinTracks)
+    st.recall_score_correlation = pearson_correlation(s.track_recall_scores);
   const double se = robust_sigma(s.errors), sd = robust_sigma(s.error_steps);
   if (se > 0 && s.error_steps.size() >= 4)
     st.position_error_correlation = 1 - sd * sd / (2 * se * se);
@@ -389,6 +413,32 @@ std::vector<double> score_quantiles(std::vector<double> scores) {
 // Doppler from the matched detections that hold radar points: the spread of the bulk of their
 // radial-velocity errors (robust, as the box errors: a few matches are another object), their
 // mean point count and the median and spread of their mean RCS. None below kMinRadarMatches.
+// The true scores' quantiles in up to four range bins of equal counts (at least 30 scores a bin;
+// none below 60): SMURF's true scores fall with range (Pearson -0.55 for pedestrians), its false
+// ones do not (+0.12), and a tracker's birth and report thresholds key on the scores.
+std::vector<ScoreDistribution::RangeBin> scores_by_range(
+    std::vector<std::pair<double, double>> range_scores) {
+  constexpr std::size_t kMinPerBin = 30, kMaxBins = 4;
+  const std::size_t bins = std::min(kMaxBins, range_scores.size() / kMinPerBin);
+  if (bins < 2) return {};
+  std::sort(range_scores.begin(), range_scores.end());
+  std::vector<ScoreDistribution::RangeBin> out;
+  for (std::size_t b = 0; b < bins; ++b) {
+    const std::size_t begin = b * range_scores.size() / bins,
+                      end = (b + 1) * range_scores.size() / bins;
+    std::vector<double> scores;
+    for (std::size_t i = begin; i < end; ++i) scores.push_back(range_scores[i].second);
+    const double edge = end < range_scores.size()
+                            ? (range_scores[end - 1].first + range_scores[end].first) / 2
+                            : range_scores[end - 1].first;
+    out.push_back({edge, score_quantiles(std::move(scores))});
+  }
+  // Equal ranges at a boundary would give a bin no larger than the previous one.
+  for (std::size_t b = 1; b < out.size(); ++b)
+    out[b].max_range = std::max(out[b].max_range, std::nextafter(out[b - 1].max_range, INFINITY));
+  return out;
+}
+
 std::optional<DopplerModel> fit_doppler(const Samples& s) {
   constexpr std::size_t kMinRadarMatches = 10;
   if (s.doppler_error.size() < kMinRadarMatches) return std::nullopt;
@@ -423,11 +473,14 @@ ClassSensorModel fit_class(const Samples& s, const SensorFitOptions& o) {
   // The measured score distributions themselves: on SMURF the cut normal with the measured mean
   // and spread puts a third more of the false boxes above 0.2 than there are.
   c.true_score.quantiles = score_quantiles(s.true_scores);
+  c.true_score.by_range = scores_by_range(s.true_range_scores);
   c.false_score.quantiles = score_quantiles(s.false_scores);
   // Starting value of the centre errors' correlation; calibrate_rates moves it (and the
   // detectability spread and the share of false boxes beside detected objects) until the
   // simulation re-measures what was measured.
-  c.position_error_correlation = std::clamp(finish(s).position_error_correlation, 0.0, 0.99);
+  const ClassDetectionStatistics measured = finish(s);
+  c.position_error_correlation = std::clamp(measured.position_error_correlation, 0.0, 0.99);
+  c.score_detectability_correlation = std::clamp(measured.recall_score_correlation, 0.0, 0.99);
   FalsePositiveModel& fp = c.false_positives;
   const std::size_t n_false = s.stats.false_positives;
   fp.rate = s.stats.frames ? double(n_false) / double(s.stats.frames) : 0.0;
@@ -499,6 +552,8 @@ void calibrate_rates(SensorFit& fit, std::span<const Sequence> sequences,
       };
       move(m.position_error_correlation, want.position_error_correlation,
            got.position_error_correlation, 0.0, 0.99);
+      move(m.score_detectability_correlation, want.recall_score_correlation,
+           got.recall_score_correlation, 0.0, 0.99);
       move(m.false_positives.near_detected_fraction, want.near_false_detected_share,
            got.near_false_detected_share, 0.0, 1.0);
       if (want.false_positives_per_frame() > 0 && got.false_positives_per_frame() > 0)

@@ -36,6 +36,9 @@ struct ClassDetectionStatistics {
   // How detections of one object hang together (tracks with at least 10 labelled frames):
   std::size_t tracks = 0;
   double track_recall_variance = 0;  // population variance of the tracks' recalls
+  // Pearson correlation of those tracks' recalls with their mean true score (tracks with two
+  // hits or more; 0 with fewer than five): the objects seen most often score highest.
+  double recall_score_correlation = 0;
   // Lag-1 correlation of the centre errors (x and y pooled) of an object's hits in consecutive
   // frames, robust: 1 - (1.4826 MAD of the frame-to-frame change)^2 / (2 (1.4826 MAD)^2).
   double position_error_correlation = 0;

@@ -34,6 +34,13 @@ double quantile_at(const std::vector<double>& quantiles, double u) {
   return quantiles[i] + (x - double(i)) * (quantiles[i + 1] - quantiles[i]);
 }
 
+const std::vector<double>& ScoreDistribution::quantiles_at(double range) const {
+  if (by_range.empty()) return quantiles;
+  for (const RangeBin& b : by_range)
+    if (range <= b.max_range) return b.quantiles;
+  return by_range.back().quantiles;
+}
+
 const ClassSensorModel* SensorModel::for_category(Category c) const {
   switch (c) {
     case Category::Car:
@@ -80,6 +87,10 @@ class Reader {
 
   bool has(const char* key) const { return j_.contains(key); }
   Reader child(const char* key) const { return Reader(j_.at(key), file_, path_ + "/" + key); }
+  // Element i of the array at `key`.
+  Reader element(const char* key, std::size_t i) const {
+    return Reader(j_.at(key).at(i), file_, fmt::format("{}/{}/{}", path_, key, i));
+  }
   const nlohmann::json& raw(const char* key) const { return j_.at(key); }
 
   void number(const char* key, double& out, double lo, double hi) const {
@@ -134,8 +145,25 @@ std::vector<double> read_quantiles(const Reader& r, const char* key, double lo) 
   return q;
 }
 
+std::vector<ScoreDistribution::RangeBin> read_range_bins(const Reader& r) {
+  const auto& v = r.raw("by_range");
+  if (!v.is_array() || v.empty()) r.fail("by_range", "must be a non-empty array of range bins");
+  std::vector<ScoreDistribution::RangeBin> bins;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Reader b = r.element("by_range", i);
+    b.only({"max_range", "quantiles"});
+    ScoreDistribution::RangeBin bin;
+    b.number("max_range", bin.max_range, 0, kHuge);
+    if (!bins.empty() && !(bin.max_range > bins.back().max_range))
+      b.fail("max_range", "must increase from bin to bin");
+    bin.quantiles = read_quantiles(b, "quantiles", -kHuge);
+    bins.push_back(std::move(bin));
+  }
+  return bins;
+}
+
 ScoreDistribution read_score(const Reader& r) {
-  r.only({"mean", "sigma", "min", "max", "quantiles"});
+  r.only({"mean", "sigma", "min", "max", "quantiles", "by_range"});
   ScoreDistribution s;
   r.number("mean", s.mean, -kHuge, kHuge);
   r.number("sigma", s.sigma, 0, kHuge);
@@ -143,6 +171,7 @@ ScoreDistribution read_score(const Reader& r) {
   r.number("max", s.max, -kHuge, kHuge);
   if (s.min > s.max) r.fail("min", "must not exceed max");
   if (r.has("quantiles")) s.quantiles = read_quantiles(r, "quantiles", -kHuge);
+  if (r.has("by_range")) s.by_range = read_range_bins(r);
   return s;
 }
 
@@ -182,7 +211,8 @@ FalsePositiveModel read_false_positives(const Reader& r) {
 ClassSensorModel read_class(const Reader& r) {
   r.only({"detection_probability", "mean_miss_burst", "position_sigma", "size_sigma", "yaw_sigma",
           "yaw_flip_probability", "true_score", "false_score", "false_positives", "velocity_sigma",
-          "doppler", "detectability_sigma", "position_error_correlation"});
+          "doppler", "detectability_sigma", "position_error_correlation",
+          "score_detectability_correlation"});
   ClassSensorModel c;
   if (r.has("detection_probability"))
     c.detection_probability = read_probability_table(r, "detection_probability");
@@ -202,6 +232,7 @@ ClassSensorModel read_class(const Reader& r) {
   }
   r.number("detectability_sigma", c.detectability_sigma, 0, 10);
   r.number("position_error_correlation", c.position_error_correlation, 0, 0.999);
+  r.number("score_detectability_correlation", c.score_detectability_correlation, 0, 1);
   if (r.has("doppler")) {
     const Reader d = r.child("doppler");
     d.only({"sigma", "mean_points", "mean_rcs", "rcs_sigma"});
@@ -220,6 +251,8 @@ ClassSensorModel read_class(const Reader& r) {
 nlohmann::json score_json(const ScoreDistribution& s) {
   nlohmann::json j{{"mean", s.mean}, {"sigma", s.sigma}, {"min", s.min}, {"max", s.max}};
   if (!s.quantiles.empty()) j["quantiles"] = s.quantiles;
+  for (const auto& b : s.by_range)
+    j["by_range"].push_back({{"max_range", b.max_range}, {"quantiles", b.quantiles}});
   return j;
 }
 
@@ -250,6 +283,8 @@ nlohmann::json class_json(const ClassSensorModel& c) {
   if (c.detectability_sigma > 0) j["detectability_sigma"] = c.detectability_sigma;
   if (c.position_error_correlation > 0)
     j["position_error_correlation"] = c.position_error_correlation;
+  if (c.score_detectability_correlation > 0)
+    j["score_detectability_correlation"] = c.score_detectability_correlation;
   if (c.doppler)
     j["doppler"] = {{"sigma", c.doppler->sigma},
                     {"mean_points", c.doppler->mean_points},

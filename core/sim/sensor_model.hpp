@@ -25,8 +25,19 @@ double quantile_at(const std::vector<double>& quantiles, double u);
 // `quantiles` is set, the distribution with those quantiles at probabilities 0, 1 / (n - 1),
 // ..., 1 (linear between them; sensor-fit's measured scores, whose shape a cut normal misses).
 struct ScoreDistribution {
+  // The quantiles of the scores of objects up to `max_range` (beyond the previous bin's).
+  struct RangeBin {
+    double max_range = 0;
+    std::vector<double> quantiles;  // at least two, non-decreasing
+  };
   double mean = 1, sigma = 0, min = 1, max = 1;
   std::vector<double> quantiles{};  // empty, or at least two, non-decreasing
+  // When set (increasing max_range; the last bin also holds everything farther), a detection's
+  // score comes from its range's bin instead: a detector scores near objects higher.
+  std::vector<RangeBin> by_range{};
+
+  // The quantiles that hold for an object at `range`: its bin's, else `quantiles`.
+  const std::vector<double>& quantiles_at(double range) const;
 };
 
 struct FalsePositiveModel {
@@ -72,6 +83,10 @@ struct ClassSensorModel {
   // normal behind each of x, y, z follows an AR(1) with this coefficient (scaled by
   // position_sigma), so that a detector's offset on one object lasts.
   double position_error_correlation = 0;
+  // How much a track's true scores follow its detectability z (0 = not at all): a true score is
+  // the score quantile at Phi(r z + sqrt(1 - r^2) e), e standard normal per detection, so the
+  // scores keep their distribution while the objects seen most often score highest.
+  double score_detectability_correlation = 0;
 
   double detection_probability_at(double range) const;
 };

@@ -35,6 +35,31 @@ double draw_score(const ScoreDistribution& s, Rng& rng) {
   return std::clamp(s.mean, s.min, s.max);
 }
 
+// The detectability z of a track, standardised over the detections it gets: a detected object
+// is detected (P = Phi(a + s z), a = sqrt(1 + s^2) Phi^-1(p)) more often the higher its z, so
+// over detections z has mean k l and variance 1 - k^2 (c l + l^2), with c = Phi^-1(p),
+// l = phi(c) / p and k = s / sqrt(1 + s^2) (a normal truncated by the probit's latent).
+// Without it the coupled scores of the detections would shift up, off the measured ones.
+double over_detections(double z, double p, double s) {
+  if (s <= 0 || p <= 0 || p >= 1) return z;
+  const double c = inverse_normal_cdf(p), l = std::exp(-0.5 * c * c) / std::sqrt(2 * kPi) / p;
+  const double k = s / std::sqrt(1 + s * s);
+  return (z - k * l) / std::sqrt(std::max(1e-6, 1 - k * k * (c * l + l * l)));
+}
+
+// A true score of an object at `range` whose detectability, standardised over its detections,
+// is z: from its range's quantiles, and with a correlation r > 0 the quantile at
+// Phi(r z + sqrt(1 - r^2) e), e taken from the same uniform draw as without, so the other
+// draws do not move.
+double draw_true_score(const ClassSensorModel& m, double range, double z, Rng& rng) {
+  const std::vector<double>& q = m.true_score.quantiles_at(range);
+  if (q.empty()) return draw_score(m.true_score, rng);
+  const double u = rng.uniform(), r = m.score_detectability_correlation;
+  if (r <= 0) return quantile_at(q, u);
+  const double e = inverse_normal_cdf(std::clamp(u, 1e-12, 1 - 1e-12));
+  return quantile_at(q, normal_cdf(r * z + std::sqrt(1 - r * r) * e));
+}
+
 Eigen::Vector2d to_ego(const Eigen::Matrix4d& pose, const Eigen::Vector2d& world) {
   return pose.block<2, 2>(0, 0).transpose() * (world - pose.block<2, 1>(0, 3));
 }
@@ -165,7 +190,9 @@ class Simulation {
       const bool continues = f > 0 && t.last_frame == f - 1;
       if (m.position_error_correlation > 0)
         for (double& e : t.error) advance(e, m.position_error_correlation, continues, t.structure);
-      double p = m.detection_probability_at(std::hypot(g.box.x, g.box.y));
+      const double range = std::hypot(g.box.x, g.box.y);
+      const double p_range = m.detection_probability_at(range);
+      double p = p_range;
       if (m.detectability_sigma > 0)
         p = with_detectability(p, m.detectability_sigma, t.detectability);
       if (continues) {
@@ -181,7 +208,8 @@ class Simulation {
       Detection d;
       d.category = c;
       d.box = add_box_noise(g.box, m, t.rng);
-      d.score = draw_score(m.true_score, t.rng);
+      d.score = draw_true_score(
+          m, range, over_detections(t.detectability, p_range, m.detectability_sigma), t.rng);
       if (m.position_error_correlation > 0) {
         d.box.x = g.box.x + m.position_sigma[0] * t.error[0];
         d.box.y = g.box.y + m.position_sigma[1] * t.error[1];

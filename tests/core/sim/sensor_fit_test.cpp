@@ -87,6 +87,42 @@ TEST(SensorFit, RecoversAKnownModel) {
   EXPECT_FALSE(fit.model.pedestrian.doppler.has_value());
 }
 
+TEST(SensorFit, RecoversScoresByRangeAndTheirCouplingToDetectability) {
+  SensorModel truth;
+  ClassSensorModel& c = truth.pedestrian;
+  c.detection_probability = {{0, 0.6}};
+  c.mean_miss_burst = 2;
+  c.position_sigma = {0.2, 0.2, 0.1};
+  c.detectability_sigma = 1.0;
+  c.true_score = {0.5, 0.2, 0.2, 0.9};
+  c.true_score.by_range = {{25.0, {0.7, 0.9}}, {1000.0, {0.2, 0.4}}};
+  c.score_detectability_correlation = 0.7;
+  const std::vector<Sequence> seqs = simulated(truth, 6, 500);
+  const SensorFit fit = fit_sensor_model(seqs, "sensor", "fitted");
+  const ScoreDistribution& t = fit.model.pedestrian.true_score;
+  // Four bins of equal counts; the median of each is 0.8 within 25 m and 0.3 beyond, except in
+  // the bin that spans 25 m (within 0.025: the detections' standardised detectability is near
+  // normal, not exactly, SensorSimulation.TrueScoresFollowTheTracksDetectability...).
+  ASSERT_EQ(t.by_range.size(), 4u);
+  double previous = 0;
+  for (const auto& bin : t.by_range) {
+    ASSERT_EQ(bin.quantiles.size(), 21u);
+    if (bin.max_range <= 25.0) {
+      EXPECT_NEAR(bin.quantiles[10], 0.8, 0.025) << bin.max_range;
+    } else if (previous > 25.0) {
+      EXPECT_NEAR(bin.quantiles[10], 0.3, 0.025) << bin.max_range;
+    }
+    previous = bin.max_range;
+  }
+  // The coupling: recovered, and the tracks' recall-score correlation (diluted here by the
+  // range, on which the recall does not depend) re-measured on a simulation of the fit.
+  EXPECT_NEAR(fit.model.pedestrian.score_detectability_correlation, 0.7, 0.15);
+  const DetectionStatistics again = measure_simulated(seqs, fit.model, 77);
+  EXPECT_GT(fit.measured.pedestrian.recall_score_correlation, 0.2);
+  EXPECT_NEAR(again.pedestrian.recall_score_correlation,
+              fit.measured.pedestrian.recall_score_correlation, 0.1);
+}
+
 TEST(SensorFit, FittedRadarReproducesRecallAndFalsePositiveRate) {
   // 5,000 frames: one simulation of radar clutter (persistent, partly beside objects) varies
   // by ~4 % per class on 1,800 frames, too close to the 5 % asked for.

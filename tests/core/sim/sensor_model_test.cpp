@@ -76,6 +76,29 @@ TEST(SensorModel, PerObjectTermsRoundTripAndAreOffByDefault) {
   EXPECT_FALSE(out["classes"]["car"]["true_score"].contains("quantiles"));
 }
 
+TEST(SensorModel, ScoresByRangeAndTheirDetectabilityCouplingRoundTrip) {
+  const nlohmann::json j = nlohmann::json::parse(R"({"classes": {"pedestrian": {
+      "score_detectability_correlation": 0.8,
+      "true_score": {"mean": 0.4, "sigma": 0.2, "min": 0.1, "max": 0.9, "quantiles": [0.1, 0.9],
+                     "by_range": [{"max_range": 10, "quantiles": [0.5, 0.9]},
+                                  {"max_range": 30, "quantiles": [0.1, 0.4, 0.6]}]}}}})");
+  const SensorModel m = sensor_model_from_json(j, "f");
+  const ScoreDistribution& t = m.pedestrian.true_score;
+  EXPECT_EQ(m.pedestrian.score_detectability_correlation, 0.8);
+  ASSERT_EQ(t.by_range.size(), 2u);
+  // Up to 10 m the first bin, up to 30 m the second, and beyond it the last one too.
+  EXPECT_EQ(t.quantiles_at(10.0), (std::vector<double>{0.5, 0.9}));
+  EXPECT_EQ(t.quantiles_at(10.5), (std::vector<double>{0.1, 0.4, 0.6}));
+  EXPECT_EQ(t.quantiles_at(80.0), (std::vector<double>{0.1, 0.4, 0.6}));
+  EXPECT_EQ(m.car.true_score.quantiles_at(5.0), m.car.true_score.quantiles);
+  const nlohmann::json out = sensor_model_to_json(m);
+  EXPECT_EQ(sensor_model_to_json(sensor_model_from_json(out, "g")), out);
+  EXPECT_EQ(out["classes"]["pedestrian"]["true_score"]["by_range"][1]["max_range"], 30.0);
+  // Off: not written.
+  EXPECT_FALSE(out["classes"]["car"].contains("score_detectability_correlation"));
+  EXPECT_FALSE(out["classes"]["car"]["true_score"].contains("by_range"));
+}
+
 TEST(SensorModel, BadPerObjectTermsNameTheJsonPath) {
   expect_error(R"({"classes": {"car": {"detectability_sigma": -1}}})",
                "/classes/car/detectability_sigma");
@@ -89,6 +112,18 @@ TEST(SensorModel, BadPerObjectTermsNameTheJsonPath) {
                "/classes/car/false_score/quantiles/1");
   expect_error(R"({"classes": {"car": {"true_score": {"quantiles": [0.1, "x"]}}}})",
                "/classes/car/true_score/quantiles/1");
+  expect_error(R"({"classes": {"car": {"score_detectability_correlation": 1.5}}})",
+               "/classes/car/score_detectability_correlation");
+  expect_error(R"({"classes": {"car": {"true_score": {"by_range": []}}}})",
+               "/classes/car/true_score/by_range");
+  expect_error(R"({"classes": {"car": {"true_score": {"by_range": [
+                   {"max_range": 20, "quantiles": [0, 1]}, {"max_range": 20, "quantiles": [0, 1]}]}}}})",
+               "/classes/car/true_score/by_range/1/max_range");
+  expect_error(R"({"classes": {"car": {"true_score": {"by_range": [
+                   {"max_range": 20, "quantiles": [0.5]}]}}}})",
+               "/classes/car/true_score/by_range/0/quantiles");
+  expect_error(R"({"classes": {"car": {"true_score": {"by_range": [{"range": 20}]}}}})",
+               "/classes/car/true_score/by_range/0/range");
 }
 
 TEST(SensorModel, QuantileTablesInterpolateLinearly) {

@@ -452,6 +452,88 @@ TEST(SensorSimulation, FalseBoxesBesideDetectedObjectsAndScoreQuantiles) {
   EXPECT_NEAR(mean(scores), 0.5 * 0.55 + 0.5 * 0.75, 0.005);
 }
 
+TEST(SensorSimulation, TrueScoresComeFromTheirRangesBin) {
+  const Sequence s = still_scene(200, 20);  // ranges 10, 16, ..., 124 m
+  SensorModel m;
+  m.car = true_only(0.7, 2);
+  m.car.position_sigma = {0, 0, 0};
+  m.car.true_score.quantiles = {0.5, 0.6};
+  m.car.true_score.by_range = {{40.0, {0.8, 0.9}}, {1000.0, {0.2, 0.3}}};
+  const PerFrame<Detection> dets = simulate_detections(s, m, 4);
+  std::size_t near = 0, far = 0;
+  for (const auto& frame : dets)
+    for (const Detection& d : frame) {
+      if (d.category != Category::Car) continue;
+      const bool is_near = std::hypot(d.box.x, d.box.y) <= 40.0;
+      near += is_near, far += !is_near;
+      EXPECT_GE(d.score, is_near ? 0.8 : 0.2);
+      EXPECT_LE(d.score, is_near ? 0.9 : 0.3);
+    }
+  EXPECT_GT(near, 400u);  // 6 objects within 40 m, 200 frames, p 0.7
+  EXPECT_GT(far, 1500u);
+}
+
+TEST(SensorSimulation, TrueScoresFollowTheTracksDetectabilityAndKeepTheirDistribution) {
+  const Sequence s = still_scene(100, 200);
+  SensorModel coupled, plain;
+  for (SensorModel* m : {&coupled, &plain}) {
+    m->car = true_only(0.5, 2);
+    m->car.detectability_sigma = 1.0;
+    m->car.true_score.quantiles = {0.0, 1.0};  // uniform scores
+  }
+  coupled.car.score_detectability_correlation = 0.9;
+  const PerFrame<Detection> a = simulate_detections(s, coupled, 8),
+                            b = simulate_detections(s, plain, 8);
+  // The same uniform draws make the scores: every other draw (hits, boxes) is unchanged.
+  ASSERT_EQ(a.size(), b.size());
+  std::vector<double> scores;
+  for (std::size_t f = 0; f < a.size(); ++f) {
+    ASSERT_EQ(a[f].size(), b[f].size());
+    std::multiset<double> xa, xb;  // a frame's detections are in score order
+    for (std::size_t i = 0; i < a[f].size(); ++i) {
+      xa.insert(a[f][i].box.x), xb.insert(b[f][i].box.x);
+      if (a[f][i].category == Category::Car) scores.push_back(a[f][i].score);
+    }
+    EXPECT_EQ(xa, xb);
+  }
+  // Phi(r z + sqrt(1 - r^2) e) is uniform for a standard normal z. Over the detections (more of
+  // them from the often-detected tracks) z has mean 0.564 and variance 0.682 here; standardised
+  // by those two moments it has the normal's mean and spread but not quite its shape: mean 1/2,
+  // a quarter below 1/4 to within 0.04 (uncorrected: mean Phi(0.508 / sqrt(1.742)) = 0.65).
+  EXPECT_NEAR(mean(scores), 0.5, 0.02);
+  std::size_t low = 0;
+  for (double x : scores) low += x < 0.25;
+  EXPECT_NEAR(double(low) / double(scores.size()), 0.25, 0.04);
+  // Per track, recall Phi(z) (p 0.5, sigma 1) and mean score Phi(0.9 z / sqrt(1.19)): nearly
+  // the same function of z, so their correlation is near 1 (0.99 without the frames' noise);
+  // without the coupling, none.
+  const auto correlation = [&](const PerFrame<Detection>& dets) {
+    std::map<int, std::array<double, 3>> per_track;  // frames, hits, score sum
+    for (std::size_t f = 0; f < s.num_frames(); ++f)
+      for (const GroundTruthObject& g : s.ground_truth[f]) {
+        if (g.category != Category::Car) continue;
+        auto& t = per_track[g.track_id];
+        ++t[0];
+        for (const Detection& d : dets[f])
+          if (d.category == Category::Car && std::hypot(d.box.x - g.box.x, d.box.y - g.box.y) < 2)
+            ++t[1], t[2] += d.score;
+      }
+    std::vector<double> recall, score;
+    for (const auto& [id, t] : per_track)
+      if (t[1] >= 2) recall.push_back(t[1] / t[0]), score.push_back(t[2] / t[1]);
+    const double mr = mean(recall), ms = mean(score);
+    double sxy = 0, sxx = 0, syy = 0;
+    for (std::size_t i = 0; i < recall.size(); ++i) {
+      sxy += (recall[i] - mr) * (score[i] - ms);
+      sxx += (recall[i] - mr) * (recall[i] - mr);
+      syy += (score[i] - ms) * (score[i] - ms);
+    }
+    return sxy / std::sqrt(sxx * syy);
+  };
+  EXPECT_GT(correlation(a), 0.9);
+  EXPECT_LT(std::abs(correlation(b)), 0.2);
+}
+
 TEST(SensorSimulation, OneClassesPerObjectTermsLeaveTheOtherClassesDetections) {
   const Sequence s = still_scene(300, 4);
   SensorModel a;
