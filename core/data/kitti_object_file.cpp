@@ -30,10 +30,7 @@ class ObjectChecks {
     if (rules_.num_frames && static_cast<std::size_t>(r.frame) >= *rules_.num_frames)
       fail(r, "frame", *frame_order_problem(r.frame, -1, *rules_.num_frames));
     const std::optional<Category> category = parse_type(r.type, rules_.convention);
-    if (!category)
-      fail(r, "type",
-           fmt::format("unknown class '{}' for the {} convention", r.type,
-                       convention_name(rules_.convention)));
+    if (!category) fail(r, "type", unknown_type(r.type));
     if (rules_.ids_nonnegative && r.track_id < 0 && *category != Category::DontCare)
       fail(r, "id", fmt::format("track id {} is negative on a '{}' object", r.track_id, r.type));
     if (rules_.check_ids) ids_.add(r, *category);
@@ -44,6 +41,19 @@ class ObjectChecks {
   }
 
  private:
+  // A KITTI type name in a file read by another convention is most likely a folder that
+  // `motbench simulate --from` wrote (KITTI names, the source's protocol): say how to read it.
+  std::string unknown_type(const std::string& type) const {
+    std::string what = fmt::format("unknown class '{}' for the {} convention", type,
+                                   convention_name(rules_.convention));
+    if (rules_.convention != FileConvention::KittiCamera &&
+        parse_type(type, FileConvention::KittiCamera))
+      what += fmt::format(
+          " (a KITTI type name: a folder in KITTI layout, as motbench simulate writes, is read "
+          "in its own convention with --dataset FOLDER)");
+    return what;
+  }
+
   [[noreturn]] void fail(const KittiTrackingRow& r, const char* field, const std::string& what) {
     throw InputError(path_, std::to_string(r.line), field, what);
   }

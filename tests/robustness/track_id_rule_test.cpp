@@ -77,6 +77,22 @@ TEST(KittiObjectRules, EveryReaderNamesTheSameFrameAndClassErrors) {
   }
 }
 
+TEST(KittiObjectRules, AKittiTypeNameReadAsViewOfDelftSaysHowToReadTheFolder) {
+  // A folder `simulate --from vod` writes holds KITTI names (`Misc`) in the KITTI camera frame;
+  // read with the vod protocol's own convention (eval --gt DIR --protocol vod) it is refused with
+  // the way that reads it. A name neither convention knows gets the plain message.
+  test::TempFolder dir("kitti_object_rules");
+  const std::string misc = dir.write("misc.txt", row(0, 1, "Car") + row(1, 2, "Misc"));
+  const std::string bus = dir.write("bus.txt", row(0, 1, "Car") + row(1, 2, "Bus"));
+  const Protocol vod = vod_protocol();
+  test::expect_named_error([&] { (void)read_ground_truth_file(misc, vod, 3); }, misc, "2", "type",
+                           "unknown class 'Misc' for the vod-radar convention (a KITTI type "
+                           "name: a folder in KITTI layout, as motbench simulate writes, is read "
+                           "in its own convention with --dataset FOLDER)");
+  test::expect_named_error([&] { (void)read_ground_truth_file(bus, vod, 3); }, bus, "2", "type",
+                           "unknown class 'Bus' for the vod-radar convention");
+}
+
 TEST(KittiObjectRules, DatasetFilesAscendTheEvaluatorReadsAnyOrder) {
   test::TempFolder dir("kitti_object_rules");
   const std::string unsorted =
