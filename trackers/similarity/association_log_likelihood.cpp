@@ -44,13 +44,8 @@ double AssociationLogLikelihood::cost(std::size_t t, std::size_t d) const {
   return d2 + log_det + kGaussianConstant - 2 * log_pd_[d];
 }
 
-// d^2 >= (||dxy|| / gate_scale)^2 (or the (x, y) part of the form), ln |S| and the Doppler
-// term at least their lower bounds, -2 ln P_D >= 0; less a margin for rounding.
-double AssociationLogLikelihood::cost_bound(std::size_t t, double distance) const {
-  const double d = distance / cache_.gate_scale(t);
-  return bound_from_squared_distance(t, d * d);
-}
-
+// d^2 >= the (x, y) part of the form, ln |S| and the Doppler term at least their lower bounds,
+// -2 ln P_D >= 0; less a margin for rounding.
 double AssociationLogLikelihood::pair_cost_bound(std::size_t t, double dx, double dy) const {
   return bound_from_squared_distance(t, cache_.xy_squared_distance_bound(t, dx, dy));
 }

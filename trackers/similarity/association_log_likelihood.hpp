@@ -46,8 +46,8 @@ class AssociationLogLikelihood : public Similarity {
   double track_gate(std::size_t t) const override { return gates_[t]; }
   double detection_gate(std::size_t) const override { return 0; }
   bool has_cost_bound() const override { return true; }
-  double cost_bound(std::size_t t, double distance) const override;
   double pair_cost_bound(std::size_t t, double dx, double dy) const override;
+  BevForm pair_cost_form(std::size_t t) const override { return cache_.xy_form(t); }
 
  private:
   double threshold_;

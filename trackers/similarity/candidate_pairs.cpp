@@ -97,6 +97,7 @@ void CandidatePairs::index(std::span<const Detection> detections) {
   std::vector<int> next(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t d = 0; d < detections.size(); ++d)
     cell_detections_[next[cell_of(detections[d])]++] = static_cast<int>(d);
+  spans_.resize(static_cast<std::size_t>(ny_));
 }
 
 void CandidatePairs::collect_cheapest(const Similarity& similarity,
@@ -118,49 +119,78 @@ long long cell_coordinate(double v, double origin, double cell) {
 
 }  // namespace
 
+// A track's ellipses {f(dx, dy) <= q} of its pair-cost form f, q the level. A form that is not
+// positive definite (or not finite) bounds nothing: its one "ellipse" is the whole plane.
+struct CandidatePairs::Ellipses {
+  explicit Ellipses(const BevForm& form)
+      : f(form),
+        det(f.xx * f.yy - f.xy * f.xy),
+        bounded(f.xx > 0 && det > 0 && std::isfinite(f.xx) && std::isfinite(f.yy) &&
+                std::isfinite(det)) {}
+
+  // The level whose ellipse has the area of a disc of radius r: growing r by a cell adds about
+  // a ring of cells, whatever the ellipse's elongation.
+  double level(double r) const { return r * r * std::sqrt(det); }
+  double half_width(double q) const { return bounded ? std::sqrt(q * f.yy / det) : kInfiniteCost; }
+  double half_height(double q) const { return bounded ? std::sqrt(q * f.xx / det) : kInfiniteCost; }
+  // The ellipse's x range over the offsets dy in [y_lo, y_hi]: its left boundary is convex and
+  // its right one concave in dy, so each is extreme at the leftmost / rightmost point of the
+  // ellipse or, when that lies outside the strip, at the strip's nearer edge.
+  std::pair<double, double> x_range(double q, double y_lo, double y_hi) const {
+    if (!bounded || !std::isfinite(q)) return {-kInfiniteCost, kInfiniteCost};
+    const double extreme = f.xy * std::sqrt(q / (det * f.yy));  // dy of the leftmost point
+    const auto x_at = [&](double dy, double side) {
+      return (-f.xy * dy + side * std::sqrt(std::max(0.0, f.xx * q - det * dy * dy))) / f.xx;
+    };
+    return {x_at(std::clamp(extreme, y_lo, y_hi), -1), x_at(std::clamp(-extreme, y_lo, y_hi), 1)};
+  }
+  // The eigenvalues of f: its ellipse of level q lies in the disc of radius sqrt(q / smallest)
+  // and holds the disc of radius sqrt(q / largest).
+  double eigenvalue(double sign) const {
+    const double half_gap = std::sqrt((f.xx - f.yy) * (f.xx - f.yy) / 4 + f.xy * f.xy);
+    return (f.xx + f.yy) / 2 + sign * half_gap;
+  }
+  // Whether the ellipse of level q holds the disc of radius `gate`.
+  bool holds_disc(double q, double gate) const {
+    return bounded && q >= gate * gate * eigenvalue(1);
+  }
+  // The radius (of level()) below which the ellipses stay further than `distance` away.
+  double radius_reaching(double distance) const {
+    if (!bounded) return 0;
+    return distance * std::sqrt(std::max(0.0, eigenvalue(-1))) / std::sqrt(std::sqrt(det));
+  }
+
+  BevForm f;
+  double det;
+  bool bounded;
+};
+
 bool CandidatePairs::collect_track(const Similarity& similarity, int t, const Box& box, int wanted,
                                    std::vector<PairCost>& out) {
   const double max_cost = similarity.max_cost();
-  const double gate = similarity.track_gate(t);
-  const long long cx = cell_coordinate(box.x, x0_, cell_);
-  const long long cy = cell_coordinate(box.y, y0_, cell_);
+  searched_ = {&similarity, t, box.x, box.y, similarity.track_gate(t), max_cost};
   seen_.clear();
-  const auto visit = [&](long long i, long long j) {
-    if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return;
-    const std::size_t c = static_cast<std::size_t>(j * nx_ + i);
-    for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-      const int d = cell_detections_[k];
-      const double dx = detections_[d].box.x - box.x, dy = detections_[d].box.y - box.y;
-      if (std::isfinite(gate) && dx * dx + dy * dy > gate * gate) continue;
-      const double least = similarity.pair_cost_bound(t, dx, dy);
-      if (least <= max_cost) seen_.push_back({d, least, 0, false});
-    }
-  };
+  row_lo_ = 0, row_hi_ = -1, visited_cells_ = 0;
   // A pair's cost is computed only once some bound needs it.
   const auto cost_of = [&](Seen& p) {
     if (!p.known) p.cost = similarity.cost(t, p.detection), p.known = true;
     return p.cost;
   };
-  // Rings of cells at Chebyshev distance r around the track's cell; before the first ring that
-  // meets the grid there is nothing, after the last one everything has been seen.
-  const long long first_ring = std::max({0LL, -cx, cx - (nx_ - 1), -cy, cy - (ny_ - 1)});
-  const long long last_ring =
-      std::max({std::abs(cx), std::abs(cx - (nx_ - 1)), std::abs(cy), std::abs(cy - (ny_ - 1))});
-  for (long long r = first_ring; r <= last_ring; ++r) {
-    if ((static_cast<double>(r) - 1 - 1e-3) * cell_ > gate) break;  // beyond the gate from here
-    if (r == 0) visit(cx, cy);
-    for (const long long j : {cy - r, cy + r})
-      for (long long i = std::max(0LL, cx - r); r > 0 && i <= std::min(nx_ - 1, cx + r); ++i)
-        visit(i, j);
-    for (const long long i : {cx - r, cx + r})
-      for (long long j = std::max(0LL, cy - r + 1); j <= std::min(ny_ - 1, cy + r - 1); ++j)
-        visit(i, j);
-    if (r == last_ring) break;
-    // Every detection not yet seen is at least r cells away (less a margin for the rounding of
-    // the cell coordinates), so no pair of it costs less than `bound`.
-    const double radius = (static_cast<double>(r) - 1e-3) * cell_;
-    if (radius > gate) break;
-    const double bound = similarity.cost_bound(t, std::max(0.0, radius));
+  const Ellipses e(similarity.pair_cost_form(t));
+  // Before its ellipses meet the grid's rectangle there is nothing to visit.
+  const double x1 = x0_ + cell_ * static_cast<double>(nx_);
+  const double y1 = y0_ + cell_ * static_cast<double>(ny_);
+  const double out_x = std::max({0.0, x0_ - box.x, box.x - x1});
+  const double out_y = std::max({0.0, y0_ - box.y, box.y - y1});
+  // A ring of cells a level while the ellipses are small, then a quarter more each: a few
+  // levels to any extent (an ellipse holds every cell only once its short axis spans the grid).
+  for (double r = e.radius_reaching(std::hypot(out_x, out_y));; r += std::max(cell_, r / 4)) {
+    const double q = e.level(r);
+    // A little more than the ellipse, for the rounding of it and of the cells' coordinates.
+    visit_ellipse(e, q * (1 + 1e-6));
+    if (!e.bounded || visited_cells_ == nx_ * ny_ || e.holds_disc(q, searched_.gate)) break;
+    // No detection outside the ellipse has a bound, and so a cost, below its bound on the edge.
+    const double bound = similarity.pair_cost_bound(t, std::sqrt(q / e.f.xx), 0);
     if (bound > max_cost) break;
     // A pair whose own bound reaches `bound` costs at least that: it needs no cost.
     const auto cheaper = std::count_if(
@@ -174,6 +204,51 @@ bool CandidatePairs::collect_track(const Similarity& similarity, int t, const Bo
   for (Seen& p : seen_)
     if (cost_of(p) <= max_cost) out.push_back({t, p.detection, p.cost});
   return false;
+}
+
+void CandidatePairs::visit_ellipse(const Ellipses& e, double q) {
+  const Searched& s = searched_;
+  const double gate = std::isnan(s.gate) ? kInfiniteCost : s.gate;
+  // The ellipse within the gate's square, and margins for rounding.
+  const double w = std::min(e.half_width(q), gate), h = std::min(e.half_height(q), gate);
+  const double mx = 1e-3 * cell_ + 1e-6 * w, my = 1e-3 * cell_ + 1e-6 * h;
+  const long long j_lo = std::max(0LL, cell_coordinate(s.y - h - my, y0_, cell_));
+  const long long j_hi = std::min(ny_ - 1, cell_coordinate(s.y + h + my, y0_, cell_));
+  for (long long j = j_lo; j <= j_hi; ++j) {
+    // The row's offsets, within the ellipse's height (a margin beyond it only visits more).
+    const double row_y = y0_ + cell_ * static_cast<double>(j) - s.y;
+    const double y_lo = std::max(-h, row_y) - my, y_hi = std::min(h, row_y + cell_) + my;
+    if (y_lo > y_hi) continue;
+    const auto [x_lo, x_hi] = e.x_range(q, y_lo, y_hi);
+    visit_row(j, std::max(0LL, cell_coordinate(s.x + std::max(x_lo, -w) - mx, x0_, cell_)),
+              std::min(nx_ - 1, cell_coordinate(s.x + std::min(x_hi, w) + mx, x0_, cell_)));
+  }
+}
+
+void CandidatePairs::visit_row(long long j, long long i_lo, long long i_hi) {
+  if (i_lo > i_hi) return;
+  // Rows first reached start empty.
+  if (row_lo_ > row_hi_) row_lo_ = row_hi_ = j, spans_[j] = Span{};
+  while (j < row_lo_) spans_[--row_lo_] = Span{};
+  while (j > row_hi_) spans_[++row_hi_] = Span{};
+  Span& span = spans_[j];
+  if (span.lo > span.hi) span = {i_lo, i_lo - 1};
+  // Everything from the new ends to the visited span: the span stays one run of cells.
+  for (long long i = i_lo; i < span.lo; ++i) visit_cell(j * nx_ + i);
+  for (long long i = span.hi + 1; i <= i_hi; ++i) visit_cell(j * nx_ + i);
+  span = {std::min(span.lo, i_lo), std::max(span.hi, i_hi)};
+}
+
+void CandidatePairs::visit_cell(long long c) {
+  const Searched& s = searched_;
+  ++visited_cells_;
+  for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+    const int d = cell_detections_[k];
+    const double dx = detections_[d].box.x - s.x, dy = detections_[d].box.y - s.y;
+    if (std::isfinite(s.gate) && dx * dx + dy * dy > s.gate * s.gate) continue;
+    const double least = s.similarity->pair_cost_bound(s.t, dx, dy);
+    if (least <= s.max_cost) seen_.push_back({d, least, 0, false});
+  }
 }
 
 }  // namespace motbench

@@ -31,12 +31,12 @@ class DistanceBoundedSimilarity : public Similarity {
   double track_gate(std::size_t t) const override;
   double detection_gate(std::size_t d) const override { return inner_->detection_gate(d); }
   bool has_cost_bound() const override { return inner_->has_cost_bound(); }
-  double cost_bound(std::size_t t, double distance) const override {
-    return distance > max_distance_ ? kInfiniteCost : inner_->cost_bound(t, distance);
-  }
+  // The inner bound: beyond max_distance the pairs are outside track_gate, which the search
+  // for the cheapest pairs honours.
   double pair_cost_bound(std::size_t t, double dx, double dy) const override {
     return inner_->pair_cost_bound(t, dx, dy);
   }
+  BevForm pair_cost_form(std::size_t t) const override { return inner_->pair_cost_form(t); }
 
  private:
   bool beyond_bound(std::size_t t, std::size_t d) const;

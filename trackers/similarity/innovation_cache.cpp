@@ -22,8 +22,8 @@ double largest_xy_eigenvalue(const MeasurementCovariance& m) {
   return (a + c) / 2 + std::sqrt((a - c) * (a - c) / 4 + b * b);
 }
 
-// The inverse of S's (x, y) block widened by `extra` on its diagonal, as (xx, xy, yy).
-std::array<double, 3> xy_information(const MeasurementCovariance& m, double extra) {
+// The inverse of S's (x, y) block widened by `extra` on its diagonal.
+BevForm xy_information(const MeasurementCovariance& m, double extra) {
   const double a = m(0, 0) + extra, b = m(0, 1), c = m(1, 1) + extra;
   const double det = a * c - b * b;
   if (!(det > 0)) return {0, 0, 0};  // no bound rather than a wrong one

@@ -8,7 +8,6 @@
 // S = H P H^T + R_d: a 7 x 7 Cholesky factorisation per pair, and the per-track gate values
 // become bounds over the frame's detections.
 
-#include <array>
 #include <optional>
 #include <span>
 #include <vector>
@@ -17,6 +16,7 @@
 
 #include "core/data/sequence.hpp"
 #include "trackers/prediction/motion_model.hpp"
+#include "trackers/similarity/bev_form.hpp"
 #include "trackers/similarity/detection_noise.hpp"
 #include "trackers/track.hpp"
 
@@ -59,9 +59,11 @@ class InnovationCache {
   // is (dx, dy): the (x, y) part of the residual alone, dxy^T S_xy^-1 dxy (with per-detection R:
   // of the widest S_xy), less a relative margin for rounding.
   double xy_squared_distance_bound(std::size_t t, double dx, double dy) const {
-    const auto& m = entries_[t].xy_information;
-    return (m[0] * dx * dx + 2 * m[1] * dx * dy + m[2] * dy * dy) * (1 - 1e-9);
+    const BevForm& m = entries_[t].xy_information;
+    return (m.xx * dx * dx + 2 * m.xy * dx * dy + m.yy * dy * dy) * (1 - 1e-9);
   }
+  // The form of that bound, before the margin.
+  const BevForm& xy_form(std::size_t t) const { return entries_[t].xy_information; }
   const MeasurementVector& measurement(std::size_t d) const { return measurements_[d]; }
 
  private:
@@ -78,7 +80,7 @@ class InnovationCache {
     MeasurementCovariance s_inverse;
     double log_det = 0;
     double gate_scale = 0;
-    std::array<double, 3> xy_information{0, 0, 0};  // (S_xy + widest I)^-1: xx, xy, yy
+    BevForm xy_information{0, 0, 0};  // (S_xy + widest I)^-1
   };
   void fill_entry(const MeasurementCovariance& S, const std::optional<DopplerInnovation>& doppler,
                   Entry& e, std::optional<DopplerEntry>& de);

@@ -34,14 +34,12 @@ class MahalanobisSimilarity : public Similarity {
   double max_cost() const override { return threshold_; }
   double track_gate(std::size_t t) const override { return threshold_ * cache_.gate_scale(t); }
   double detection_gate(std::size_t) const override { return 0; }
-  // d >= ||dxy|| / gate_scale, less a relative margin for the rounding of S^-1.
+  // d >= the (x, y) part of the form, sqrt(dxy^T S_xy^-1 dxy), less a margin for rounding.
   bool has_cost_bound() const override { return true; }
-  double cost_bound(std::size_t t, double distance) const override {
-    return distance / cache_.gate_scale(t) * (1 - 1e-9);
-  }
   double pair_cost_bound(std::size_t t, double dx, double dy) const override {
     return std::sqrt(cache_.xy_squared_distance_bound(t, dx, dy));
   }
+  BevForm pair_cost_form(std::size_t t) const override { return cache_.xy_form(t); }
 
  private:
   double threshold_;

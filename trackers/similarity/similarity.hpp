@@ -11,6 +11,7 @@
 
 #include "core/data/sequence.hpp"
 #include "trackers/prediction/motion_model.hpp"
+#include "trackers/similarity/bev_form.hpp"
 #include "trackers/track.hpp"
 
 namespace motbench {
@@ -37,19 +38,18 @@ class Similarity {
   // cost > max_cost(). Infinity disables the gate.
   virtual double track_gate(std::size_t t) const = 0;
   virtual double detection_gate(std::size_t d) const = 0;
-  // Whether cost_bound() gives a bound (then every detection gate is zero). It lets an
+  // Whether pair_cost_bound() gives a bound (then every detection gate is zero). It lets an
   // assigner that needs only each track's cheapest pairs skip the rest
   // (trackers/similarity/candidate_pairs.hpp).
   virtual bool has_cost_bound() const { return false; }
-  // A lower bound on cost(t, d) for every detection whose BEV centre lies at least `distance`
-  // from track t's, nondecreasing in `distance`.
-  virtual double cost_bound(std::size_t, double) const { return -kInfiniteCost; }
   // A lower bound on cost(t, d) for a detection at BEV offset (dx, dy) from track t (detection
-  // minus track), at least cost_bound(t, hypot(dx, dy)): what a pair can cost at most is known
-  // before its cost is computed.
-  virtual double pair_cost_bound(std::size_t t, double dx, double dy) const {
-    return cost_bound(t, std::hypot(dx, dy));
-  }
+  // minus track), a nondecreasing function of pair_cost_form(t) at (dx, dy): what a pair can
+  // cost at most is known before its cost is computed, and no detection outside an ellipse of
+  // the form costs less than the bound on that ellipse.
+  virtual double pair_cost_bound(std::size_t, double, double) const { return -kInfiniteCost; }
+  // The BEV quadratic form of pair_cost_bound: positive definite, or zero for a bound that does
+  // not depend on the offset. Default: the Euclidean distance's.
+  virtual BevForm pair_cost_form(std::size_t) const { return {}; }
 };
 
 }  // namespace motbench
