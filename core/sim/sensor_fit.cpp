@@ -69,6 +69,12 @@ struct TrackHistory {
   std::array<double, 2> error{0, 0};  // centre error (x, y) of the last hit
 };
 
+// A false detection near an object: its position and the object's (world when poses exist).
+struct NearFalse {
+  Eigen::Vector2d position, object;
+  std::pair<Category, int> host;  // the nearest object's class and track id
+};
+
 // Everything measured on one class, from which both the statistics and the fit follow.
 struct Samples {
   ClassDetectionStatistics stats;
@@ -87,6 +93,8 @@ struct Samples {
   std::vector<std::pair<double, double>> true_range_scores;  // (range, score) of the hits
   // Positions of the false detections per frame (world when poses exist), sequences apart.
   std::vector<std::vector<Eigen::Vector2d>> false_positions;
+  // The near false detections of each frame (sequences apart) with their nearest object.
+  std::vector<std::vector<NearFalse>> false_near_frames;
   std::vector<double> false_near;   // distance of near false detections to the nearest object
   std::size_t false_near_seen = 0;  // of them, beside a detected object
   std::array<double, 3> false_size_sum{0, 0, 0};
@@ -118,6 +126,7 @@ class Collector {
       Samples& s = samples(c);
       std::map<int, TrackHistory> history;
       s.false_positions.emplace_back();  // no continuation across sequences
+      s.false_near_frames.emplace_back();
       for (std::size_t f = 0; f < seq.num_frames(); ++f) {
         const auto& gts = seq.ground_truth[f];
         const auto& ds = dets[f];
@@ -134,13 +143,17 @@ class Collector {
           }
         }
         auto& current_false = s.false_positions.emplace_back();
+        auto& current_near = s.false_near_frames.emplace_back();
+        const auto kept = [&](const Box& b) {
+          return posed ? to_world(seq.ego_poses[f], b.x, b.y) : Eigen::Vector2d(b.x, b.y);
+        };
         for (std::size_t j = 0; j < ds.size(); ++j) {
           if (ds[j].category != c) continue;
           note_extent(s, ds[j].box);
           if (det_to_gt_[j] >= 0) continue;
-          const Eigen::Vector2d p = posed ? to_world(seq.ego_poses[f], ds[j].box.x, ds[j].box.y)
-                                          : Eigen::Vector2d(ds[j].box.x, ds[j].box.y);
-          add_false(s, gts, seen[f], ds[j]);
+          const Eigen::Vector2d p = kept(ds[j].box);
+          if (const GroundTruthObject* host = add_false(s, gts, seen[f], ds[j]))
+            current_near.push_back({p, kept(host->box), {host->category, host->track_id}});
           current_false.push_back(p);
         }
       }
@@ -233,21 +246,22 @@ class Collector {
     s.radar_rcs.push_back(r.mean_rcs);
   }
 
-  void add_false(Samples& s, const std::vector<GroundTruthObject>& gts,
-                 const std::vector<char>& seen, const Detection& d) {
+  // Counts a false detection; returns the object it lies near, if any.
+  const GroundTruthObject* add_false(Samples& s, const std::vector<GroundTruthObject>& gts,
+                                     const std::vector<char>& seen, const Detection& d) {
     ++s.stats.false_positives;
     s.false_scores.push_back(d.score);
     s.false_size_sum[0] += d.box.l, s.false_size_sum[1] += d.box.w, s.false_size_sum[2] += d.box.h;
     double nearest = INFINITY;
-    bool nearest_seen = false;
+    std::size_t at = 0;
     for (std::size_t i = 0; i < gts.size(); ++i) {
       const double x = tracked(gts[i].category) ? bev_distance(gts[i].box, d.box) : INFINITY;
-      if (x < nearest) nearest = x, nearest_seen = seen[i];
+      if (x < nearest) nearest = x, at = i;
     }
-    if (nearest <= o_.near_object_distance) {
-      s.false_near.push_back(nearest);
-      s.false_near_seen += nearest_seen;
-    }
+    if (!(nearest <= o_.near_object_distance)) return nullptr;
+    s.false_near.push_back(nearest);
+    s.false_near_seen += seen[at];
+    return &gts[at];
   }
 
   const SensorFitOptions& o_;
@@ -365,6 +379,36 @@ double continued_share(const Samples& s, double gate) {
   return total ? double(continued) / double(total) : 0.0;
 }
 
+// Share of the near false boxes that move with their object: over the near false boxes that
+// continue one from the previous frame (same nearest object, within `gate`), the least-squares
+// slope b of the change of their offset from the object against the object's own move is 0
+// for a box that follows the object and -1 for one that stands still; the share is 1 + b in
+// [0, 1]. Zero unless the objects' squared moves add up to 4 m^2: the slope's standard error,
+// about (0.3 m of noise) / sqrt(that sum), would exceed 0.15.
+double follow_fraction(const Samples& s, double gate) {
+  double along = 0, moved = 0;
+  for (std::size_t f = 1; f < s.false_near_frames.size(); ++f)
+    for (const NearFalse& b : s.false_near_frames[f]) {
+      const NearFalse* from = nullptr;
+      double best = gate;
+      for (const NearFalse& a : s.false_near_frames[f - 1]) {
+        if (a.host != b.host) continue;
+        const Eigen::Vector2d step = b.object - a.object;
+        // Continued as a box that stands still or as one that follows, whichever is nearer.
+        const double d =
+            std::min((b.position - a.position).norm(), (b.position - a.position - step).norm());
+        if (d <= best) best = d, from = &a;
+      }
+      if (!from) continue;
+      const Eigen::Vector2d step = b.object - from->object;
+      along += ((b.position - b.object) - (from->position - from->object)).dot(step);
+      moved += step.squaredNorm();
+    }
+  constexpr double kMinMoved = 4.0;  // m^2
+  if (moved < kMinMoved) return 0.0;
+  return std::clamp(1.0 + along / moved, 0.0, 1.0);
+}
+
 double pearson_correlation(const std::vector<std::pair<double, double>>& xy) {
   double mx = 0, my = 0;
   for (const auto& [x, y] : xy) mx += x, my += y;
@@ -378,8 +422,17 @@ double pearson_correlation(const std::vector<std::pair<double, double>>& xy) {
   return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 0.0;
 }
 
-ClassDetectionStatistics finish(const Samples& s) {
+// A persisting false box jitters like a true one: the gate covers 3 sigma of the
+// frame-to-frame difference of two noisy positions.
+double persistence_gate(const Samples& s, const SensorFitOptions& o) {
+  const double sigma =
+      std::max(robust_sigma(s.position_error[0]), robust_sigma(s.position_error[1]));
+  return std::max(o.persistence_distance, 3 * std::sqrt(2.0) * sigma);
+}
+
+ClassDetectionStatistics finish(const Samples& s, const SensorFitOptions& o) {
   ClassDetectionStatistics st = s.stats;
+  st.near_false_follow_share = follow_fraction(s, persistence_gate(s, o));
   st.mean_miss_burst = s.bursts ? double(s.burst_frames) / double(s.bursts) : 0.0;
   st.mean_true_score = mean(s.true_scores);
   st.mean_false_score = mean(s.false_scores);
@@ -478,18 +531,15 @@ ClassSensorModel fit_class(const Samples& s, const SensorFitOptions& o) {
   // Starting value of the centre errors' correlation; calibrate_rates moves it (and the
   // detectability spread and the share of false boxes beside detected objects) until the
   // simulation re-measures what was measured.
-  const ClassDetectionStatistics measured = finish(s);
+  const ClassDetectionStatistics measured = finish(s, o);
   c.position_error_correlation = std::clamp(measured.position_error_correlation, 0.0, 0.99);
   c.score_detectability_correlation = std::clamp(measured.recall_score_correlation, 0.0, 0.99);
   FalsePositiveModel& fp = c.false_positives;
   const std::size_t n_false = s.stats.false_positives;
   fp.rate = s.stats.frames ? double(n_false) / double(s.stats.frames) : 0.0;
   if (n_false > 0) {
-    // A persisting false box jitters like a true one: the gate covers 3 sigma of the
-    // frame-to-frame difference of two noisy positions.
-    const double sigma = std::max(c.position_sigma[0], c.position_sigma[1]);
-    const double continued =
-        continued_share(s, std::max(o.persistence_distance, 3 * std::sqrt(2.0) * sigma));
+    const double gate = persistence_gate(s, o);
+    const double continued = continued_share(s, gate);
     fp.mean_lifetime = std::min(1000.0, 1.0 / std::max(1e-3, 1.0 - continued));
     fp.near_object_fraction = double(s.false_near.size()) / double(n_false);
     if (!s.false_near.empty())
@@ -498,6 +548,7 @@ ClassSensorModel fit_class(const Samples& s, const SensorFitOptions& o) {
       fp.box_size[a] = std::max(0.05, s.false_size_sum[a] / double(n_false));
     if (!s.false_near.empty())
       fp.near_detected_fraction = double(s.false_near_seen) / double(s.false_near.size());
+    fp.near_follow_fraction = follow_fraction(s, gate);
   }
   return c;
 }
@@ -552,6 +603,8 @@ void calibrate_rates(SensorFit& fit, std::span<const Sequence> sequences,
       };
       move(m.position_error_correlation, want.position_error_correlation,
            got.position_error_correlation, 0.0, 0.99);
+      move(m.false_positives.near_follow_fraction, want.near_false_follow_share,
+           got.near_false_follow_share, 0.0, 1.0);
       move(m.score_detectability_correlation, want.recall_score_correlation,
            got.recall_score_correlation, 0.0, 0.99);
       move(m.false_positives.near_detected_fraction, want.near_false_detected_share,
@@ -574,8 +627,9 @@ const ClassDetectionStatistics& DetectionStatistics::for_category(Category c) co
 DetectionStatistics measure_detections(std::span<const Sequence> sequences,
                                        const std::string& source, const SensorFitOptions& options) {
   Collector c = collect(sequences, source, options);
-  return {finish(c.samples(Category::Car)), finish(c.samples(Category::Pedestrian)),
-          finish(c.samples(Category::Cyclist))};
+  return {finish(c.samples(Category::Car), options),
+          finish(c.samples(Category::Pedestrian), options),
+          finish(c.samples(Category::Cyclist), options)};
 }
 
 SensorFit fit_sensor_model(std::span<const Sequence> sequences, const std::string& source,
@@ -594,8 +648,9 @@ SensorFit fit_sensor_model(std::span<const Sequence> sequences, const std::strin
   }
   fit.model.max_range = std::max(1.0, std::ceil(range));
   fit.model.half_field_of_view = std::clamp(std::ceil(azimuth), 1.0, 180.0);
-  fit.measured = {finish(c.samples(Category::Car)), finish(c.samples(Category::Pedestrian)),
-                  finish(c.samples(Category::Cyclist))};
+  fit.measured = {finish(c.samples(Category::Car), options),
+                  finish(c.samples(Category::Pedestrian), options),
+                  finish(c.samples(Category::Cyclist), options)};
   calibrate_rates(fit, sequences, options);
   return fit;
 }

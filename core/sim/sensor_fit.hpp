@@ -33,6 +33,8 @@ struct ClassDetectionStatistics {
   // Share of the false detections near an object (within near_object_distance) whose nearest
   // object is detected in the same frame.
   double near_false_detected_share = 0;
+  // Share of the near false detections that move with their object (follow_fraction).
+  double near_false_follow_share = 0;
   // How detections of one object hang together (tracks with at least 10 labelled frames):
   std::size_t tracks = 0;
   double track_recall_variance = 0;  // population variance of the tracks' recalls

@@ -48,6 +48,10 @@ struct FalsePositiveModel {
   double near_object_fraction = 0;
   std::array<double, 2> near_object_distance{1.0, 5.0};  // m
   std::array<double, 3> box_size{1, 1, 1};               // l, w, h of a false box, m
+  // Share of the false detections placed beside an object that move with it while they last
+  // (a second box on an object, say a cyclist box on a pedestrian); the others, and every
+  // false box once its object has left, stand still in the world.
+  double near_follow_fraction = 0;
   // Share of the near ones placed beside an object detected in the same frame (a second box on
   // a seen object, as a detector that splits one object's reflections makes) rather than beside
   // any object; 0 = beside any object.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 
 #include "core/sim/ground_truth_motion.hpp"
 #include "core/sim/random.hpp"
@@ -127,6 +128,15 @@ struct Ghost {
   Eigen::Vector2d world;
   Box box;  // size, height and yaw; x, y are set per frame
   int frames_left = 1;
+  // The object it moves with (category, track id) and its offset from it, when it follows one.
+  std::optional<std::pair<Category, int>> host;
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();
+};
+
+// Where a new false box goes: ego-frame position, and the object it was placed beside, if any.
+struct Placement {
+  Eigen::Vector2d ego;
+  const GroundTruthObject* beside = nullptr;
 };
 
 class Simulation {
@@ -221,16 +231,15 @@ class Simulation {
     }
   }
 
-  Eigen::Vector2d place_false(std::size_t f, const FalsePositiveModel& fp, Rng& rng,
-                              double& ground) {
+  Placement place_false(std::size_t f, const FalsePositiveModel& fp, Rng& rng, double& ground) {
     const auto& objects = seq_.ground_truth[f];
     std::size_t tracked = 0;
     for (const auto& g : objects) tracked += g.category <= Category::Cyclist;
-    const auto beside = [&](const GroundTruthObject& g) -> Eigen::Vector2d {
+    const auto beside = [&](const GroundTruthObject& g) -> Placement {
       const double d = rng.uniform(fp.near_object_distance[0], fp.near_object_distance[1]);
       const double a = rng.uniform(-kPi, kPi);
       ground = g.box.z - g.box.h / 2;
-      return {g.box.x + d * std::cos(a), g.box.y + d * std::sin(a)};
+      return {{g.box.x + d * std::cos(a), g.box.y + d * std::sin(a)}, &g};
     };
     if (tracked > 0 && rng.bernoulli(fp.near_object_fraction)) {
       if (fp.near_detected_fraction > 0 && !detected_.empty() &&
@@ -246,7 +255,22 @@ class Simulation {
     const double r = std::sqrt(rng.uniform(r_min * r_min, r_max * r_max));
     const double half = model_.half_field_of_view * kPi / 180.0;
     const double a = rng.uniform(-half, half);
-    return {r * std::cos(a), r * std::sin(a)};
+    return {{r * std::cos(a), r * std::sin(a)}};
+  }
+
+  // Position of an object in the frame ghosts are kept in (world with poses, else ego).
+  Eigen::Vector2d kept(std::size_t f, double x, double y) const {
+    return poses_.empty() ? Eigen::Vector2d(x, y) : to_world(poses_[f], x, y);
+  }
+
+  // A following ghost moves with its object while the object is labelled.
+  void follow_host(std::size_t f, Ghost& g) const {
+    if (!g.host) return;
+    for (const GroundTruthObject& o : seq_.ground_truth[f])
+      if (o.category == g.host->first && o.track_id == g.host->second) {
+        g.world = kept(f, o.box.x, o.box.y) + g.offset;
+        return;
+      }
   }
 
   int lifetime(double mean, Rng& rng) {
@@ -269,9 +293,13 @@ class Simulation {
     const int births = rng.poisson(f == 0 ? fp.rate : fp.rate / std::max(1.0, fp.mean_lifetime));
     for (int i = 0; i < births; ++i) {
       double ground = ground_;
-      const Eigen::Vector2d ego = place_false(f, fp, rng, ground);
+      const Placement at = place_false(f, fp, rng, ground);
       Ghost g;
-      g.world = poses_.empty() ? ego : to_world(poses_[f], ego.x(), ego.y());
+      g.world = kept(f, at.ego.x(), at.ego.y());
+      if (at.beside && fp.near_follow_fraction > 0 && rng.bernoulli(fp.near_follow_fraction)) {
+        g.host = std::pair{at.beside->category, at.beside->track_id};
+        g.offset = g.world - kept(f, at.beside->box.x, at.beside->box.y);
+      }
       g.box.l = std::max(0.05, rng.normal(fp.box_size[0], m.size_sigma[0]));
       g.box.w = std::max(0.05, rng.normal(fp.box_size[1], m.size_sigma[1]));
       g.box.h = std::max(0.05, rng.normal(fp.box_size[2], m.size_sigma[2]));
@@ -281,6 +309,7 @@ class Simulation {
       ghosts.push_back(g);
     }
     for (Ghost& g : ghosts) {
+      follow_host(f, g);
       const Eigen::Vector2d ego = poses_.empty() ? g.world : to_ego(poses_[f], g.world);
       Detection d;
       d.category = c;

@@ -45,6 +45,7 @@ TEST(SensorFit, RecoversAKnownModel) {
   truth.cyclist.position_error_correlation = 0.6;
   truth.cyclist.false_positives.near_object_fraction = 0.8;
   truth.cyclist.false_positives.near_detected_fraction = 0.6;
+  truth.cyclist.false_positives.near_follow_fraction = 0.6;
   const std::vector<Sequence> seqs = simulated(truth, 6, 500);
   const SensorFit fit = fit_sensor_model(seqs, "sensor", "fitted");
   const ClassSensorModel& f = fit.model.car;
@@ -78,6 +79,10 @@ TEST(SensorFit, RecoversAKnownModel) {
   EXPECT_NEAR(k.detectability_sigma, 1.0, 0.35);
   EXPECT_NEAR(k.position_error_correlation, 0.6, 0.1);
   EXPECT_NEAR(k.false_positives.near_detected_fraction, 0.6, 0.15);
+  // The near false boxes that move with their object: 0.6 of the cyclists'; the car's false
+  // boxes all stand still (none placed near objects; a few near one by chance).
+  EXPECT_NEAR(k.false_positives.near_follow_fraction, 0.6, 0.15);
+  EXPECT_LT(f.false_positives.near_follow_fraction, 0.15);
   // Doppler, from the matched detections' radar summaries; none where the sensor gives none.
   ASSERT_TRUE(f.doppler.has_value());
   EXPECT_NEAR(f.doppler->sigma, 0.3, 0.02);

@@ -218,6 +218,55 @@ TEST(SensorSimulation, FalsePositiveRateLifetimeAndPlacement) {
   EXPECT_NEAR(double(pedestrian_detections) / double(ghosts.size()), 5.0, 0.3);
 }
 
+TEST(SensorSimulation, FalseBoxesBesideAnObjectMoveWithItWhenTheyFollow) {
+  // One car driving 1 m a frame along x, no poses; clutter of two classes only beside it, exact
+  // positions, lasting 10 frames on average: the car class's boxes follow it, the pedestrian
+  // class's stand still.
+  Sequence s;
+  s.name = "moving";
+  for (std::size_t f = 0; f < 2000; ++f) {
+    s.timestamps.push_back(0.1 * double(f));
+    GroundTruthObject g;
+    g.track_id = 1;
+    g.category = Category::Car;
+    g.box = Box{10.0 + std::fmod(double(f), 60.0), 2.0, 0.8, 4.0, 1.8, 1.6, 0.0};
+    s.ground_truth.push_back({g});
+  }
+  SensorModel m;
+  for (Category c : {Category::Car, Category::Pedestrian}) {
+    ClassSensorModel& k = *m.for_category(c);
+    k = clutter_only(1.0, 10);
+    k.false_positives.near_object_fraction = 1.0;
+    k.false_positives.near_object_distance = {1.0, 3.0};
+  }
+  m.car.false_positives.near_follow_fraction = 1.0;
+  const PerFrame<Detection> dets = simulate_detections(s, m, 12);
+  // Per class: boxes that keep their offset from the car, or their position, from the previous
+  // frame (a box born in this frame does neither; the car jumps back every 60 frames).
+  std::map<Category, std::array<std::size_t, 3>> kept;  // offset, position, all
+  for (std::size_t f = 1; f < dets.size(); ++f) {
+    if (f % 60 == 0) continue;
+    const Box &now = s.ground_truth[f][0].box, &before = s.ground_truth[f - 1][0].box;
+    for (const Detection& d : dets[f]) {
+      auto& k = kept[d.category];
+      ++k[2];
+      for (const Detection& e : dets[f - 1]) {
+        if (e.category != d.category) continue;
+        k[0] += std::abs((d.box.x - now.x) - (e.box.x - before.x)) < 1e-9 &&
+                std::abs((d.box.y - now.y) - (e.box.y - before.y)) < 1e-9;
+        k[1] += d.box.x == e.box.x && d.box.y == e.box.y;
+      }
+    }
+  }
+  for (Category c : {Category::Car, Category::Pedestrian}) ASSERT_GT(kept[c][2], 1500u);
+  // Nine in ten continue (a lifetime of mean 10 frames ends with probability 0.1 a frame).
+  const auto share = [&](Category c, int i) { return double(kept[c][i]) / double(kept[c][2]); };
+  EXPECT_NEAR(share(Category::Car, 0), 0.9, 0.03);
+  EXPECT_EQ(kept[Category::Car][1], 0u);
+  EXPECT_NEAR(share(Category::Pedestrian, 1), 0.9, 0.03);
+  EXPECT_EQ(kept[Category::Pedestrian][0], 0u);
+}
+
 TEST(SensorSimulation, ClutterDoesNotChangeTrueDetectionsAndSeedsReproduce) {
   const Sequence s = still_scene(300, 4);
   SensorModel a;
