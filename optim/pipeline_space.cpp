@@ -1,6 +1,7 @@
 #include "optim/pipeline_space.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <set>
 
 #include "core/io/input_error.hpp"
@@ -23,41 +24,133 @@ void check_keys(const nlohmann::json& j, const std::set<std::string>& known,
     }
 }
 
+void parse_requires(const nlohmann::json& r, StageOption& o, const std::string& source,
+                    const std::string& at) {
+  if (!r.is_object()) throw InputError(source, at, "requires", "not an object");
+  for (const auto& [other, names] : r.items()) {
+    const auto& stages = PipelineSpace::stages();
+    if (std::find(stages.begin(), stages.end(), other) == stages.end())
+      throw InputError(source, at + "/" + other, other, "unknown stage");
+    if (!names.is_array() || names.empty())
+      throw InputError(source, at + "/" + other, other,
+                       "expected a non-empty array of option names");
+    for (const auto& n : names) {
+      if (!n.is_string())
+        throw InputError(source, at + "/" + other, other, "option names are strings");
+      o.requires_options[other].push_back(n.get<std::string>());
+    }
+  }
+}
+
+// One option as written; `extends` receives the name of the option it derives from ("" for
+// none), whose keys are merged in later (a derived option need not repeat "set").
 StageOption parse_option(const nlohmann::json& j, const std::string& stage,
-                         const std::string& source, const std::string& at) {
+                         const std::string& source, const std::string& at, std::string& extends) {
   if (!j.is_object()) throw InputError(source, at, "", "an option must be a JSON object");
-  check_keys(j, {"name", "set", "parameters", "requires", "description"}, source, at);
+  check_keys(j, {"name", "extends", "set", "parameters", "requires", "description"}, source, at);
   StageOption o;
   o.stage = stage;
   if (!j.contains("name") || !j["name"].is_string() || j["name"].get<std::string>().empty())
     throw InputError(source, at, "name", "missing, or not a non-empty string");
   o.name = j["name"].get<std::string>();
-  if (!j.contains("set") || !j["set"].is_object())
+  extends.clear();
+  if (j.contains("extends")) {
+    if (!j["extends"].is_string() || j["extends"].get<std::string>().empty())
+      throw InputError(source, at + "/extends", "extends", "not a non-empty option name");
+    extends = j["extends"].get<std::string>();
+  }
+  o.set = nlohmann::json::object();
+  if ((!j.contains("set") && extends.empty()) || (j.contains("set") && !j["set"].is_object()))
     throw InputError(source, at, "set", "missing, or not an object of pipeline keys");
-  o.set = j["set"];
+  if (j.contains("set")) o.set = j["set"];
   if (j.contains("parameters")) {
     if (!j["parameters"].is_array())
       throw InputError(source, at + "/parameters", "parameters", "not an array");
     for (const auto& p : j["parameters"]) o.parameters.push_back(p);
   }
-  if (j.contains("requires")) {
-    const auto& r = j["requires"];
-    if (!r.is_object()) throw InputError(source, at + "/requires", "requires", "not an object");
-    for (const auto& [other, names] : r.items()) {
-      const auto& stages = PipelineSpace::stages();
-      if (std::find(stages.begin(), stages.end(), other) == stages.end())
-        throw InputError(source, at + "/requires/" + other, other, "unknown stage");
-      if (!names.is_array() || names.empty())
-        throw InputError(source, at + "/requires/" + other, other,
-                         "expected a non-empty array of option names");
-      for (const auto& n : names) {
-        if (!n.is_string())
-          throw InputError(source, at + "/requires/" + other, other, "option names are strings");
-        o.requires_options[other].push_back(n.get<std::string>());
-      }
+  if (j.contains("requires")) parse_requires(j["requires"], o, source, at + "/requires");
+  return o;
+}
+
+// What a derived option's parameter replaces: the base's parameter of the same name, or of the
+// same path when it has none ("" matches nothing; ParameterSpace reports malformed ones).
+std::string parameter_key(const nlohmann::json& p) {
+  if (!p.is_object()) return "";
+  for (const std::string key : {"name", "path"})
+    if (p.contains(key)) return p[key].is_string() ? key + "=" + p[key].get<std::string>() : "";
+  return "";
+}
+
+// `own` (as written) over its resolved base: "set" merge-patched onto the base's (as options
+// are onto a pipeline), parameters appended or replacing the base's, and each stage `own`
+// requires replacing the base's requirement on that stage.
+StageOption derive(const StageOption& base, StageOption own) {
+  StageOption o = base;
+  o.name = std::move(own.name);
+  o.set.merge_patch(own.set);
+  for (nlohmann::json& p : own.parameters) {
+    const std::string key = parameter_key(p);
+    const auto same = std::find_if(
+        o.parameters.begin(), o.parameters.end(),
+        [&](const nlohmann::json& q) { return !key.empty() && parameter_key(q) == key; });
+    if (same != o.parameters.end())
+      *same = std::move(p);
+    else
+      o.parameters.push_back(std::move(p));
+  }
+  for (auto& [stage, names] : own.requires_options) o.requires_options[stage] = std::move(names);
+  return o;
+}
+
+// The index of the option `options[k]` extends: another option of its own stage.
+std::size_t base_index(const std::vector<StageOption>& options, std::size_t k,
+                       const std::string& base, const std::string& source, const std::string& at) {
+  const StageOption& o = options[k];
+  if (base == o.name) throw InputError(source, at, "extends", "an option cannot extend itself");
+  for (std::size_t i = 0; i < options.size(); ++i)
+    if (options[i].stage == o.stage && options[i].name == base) return i;
+  for (const StageOption& other : options)
+    if (other.name == base)
+      throw InputError(source, at, "extends",
+                       "'" + base + "' is a " + other.stage + " option; an option extends one of " +
+                           "its own stage (" + o.stage + ")");
+  throw InputError(source, at, "extends", "no " + o.stage + " option named '" + base + "'");
+}
+
+// A chain of bases that comes back to an option is a cycle, reported at its first option in
+// file order (not at an option that only leads into it). `none` ends a chain.
+void reject_cycles(const std::vector<StageOption>& options, const std::vector<std::size_t>& base,
+                   std::size_t none, const std::vector<std::string>& paths,
+                   const std::string& source) {
+  for (std::size_t k = 0; k < options.size(); ++k) {
+    std::string chain = options[k].name;
+    for (std::size_t b = base[k], steps = 0; b != none && steps < options.size();
+         b = base[b], ++steps) {
+      chain += " -> " + options[b].name;
+      if (b == k) throw InputError(source, paths[k] + "/extends", "extends", "a cycle: " + chain);
     }
   }
-  return o;
+}
+
+// Replaces every derived option by its merge with its base, bases first (chains work in any
+// file order).
+void apply_extensions(std::vector<StageOption>& options, const std::vector<std::string>& bases,
+                      const std::vector<std::string>& paths, const std::string& source) {
+  const std::size_t none = options.size();
+  std::vector<std::size_t> base(options.size(), none);
+  for (std::size_t k = 0; k < options.size(); ++k)
+    if (!bases[k].empty())
+      base[k] = base_index(options, k, bases[k], source, paths[k] + "/extends");
+  reject_cycles(options, base, none, paths, source);
+  std::vector<bool> done(options.size(), false);
+  const std::function<void(std::size_t)> resolve = [&](std::size_t k) {
+    if (done[k]) return;
+    done[k] = true;
+    if (base[k] == none) return;
+    resolve(base[k]);
+    options[k] = derive(options[base[k]], std::move(options[k]));
+  };
+  for (std::size_t k = 0; k < options.size(); ++k) resolve(k);
 }
 
 // The space of a combination: each option's parameters with "/classes/<cls>" before its path;
@@ -115,7 +208,7 @@ PipelineSpace PipelineSpace::parse(const nlohmann::json& j, const std::string& s
     throw InputError(source, "/stages", "stages", "missing, or not an object");
   std::set<std::string> known(stages().begin(), stages().end());
   check_keys(j["stages"], known, source, "/stages");
-  std::vector<std::string> paths;  // of each option, parallel to options_
+  std::vector<std::string> paths, bases;  // of each option, parallel to options_
   for (const std::string& stage : stages()) {
     const std::string at = "/stages/" + stage;
     if (!j["stages"].contains(stage) || !j["stages"][stage].is_array() ||
@@ -125,13 +218,15 @@ PipelineSpace PipelineSpace::parse(const nlohmann::json& j, const std::string& s
     std::set<std::string> names;
     for (std::size_t i = 0; i < list.size(); ++i) {
       paths.push_back(at + "/" + std::to_string(i));
-      s.options_.push_back(parse_option(list[i], stage, source, paths.back()));
+      s.options_.push_back(
+          parse_option(list[i], stage, source, paths.back(), bases.emplace_back()));
       // Candidates are named, and their evaluations cached, by their options' names.
       if (!names.insert(s.options_.back().name).second)
         throw InputError(source, paths.back() + "/name", "name",
                          "duplicate " + stage + " option '" + s.options_.back().name + "'");
     }
   }
+  apply_extensions(s.options_, bases, paths, source);
   // A requirement names options of another stage that exist (a typo would silently reject
   // every combination holding the option).
   for (std::size_t k = 0; k < s.options_.size(); ++k)

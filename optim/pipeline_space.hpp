@@ -45,7 +45,12 @@ class PipelineSpace {
 
   // `source` names the file in errors (InputError naming the JSON path): unknown keys, a
   // missing stage, two options of one stage with the same name, a requirement naming an
-  // unknown stage, the option's own stage or no option of that stage.
+  // unknown stage, the option's own stage or no option of that stage, an "extends" naming the
+  // option itself, no option of its stage (or one of another stage) or closing a cycle.
+  // A derived option ({"name", "extends": base, ...}) is stored merged with its base: the
+  // base's "set" merge-patched (RFC 7386) with its own, the base's parameters with its own
+  // appended (one with the name, or without a name the path, of a base parameter replaces it
+  // in place), the base's requirements with those on the stages it names replaced.
   static PipelineSpace parse(const nlohmann::json& j, const std::string& source);
   // The embedded space of a parameter set ("kitti-pointrcnn", "vod-smurf"); InputError when
   // there is none.

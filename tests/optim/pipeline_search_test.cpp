@@ -1,8 +1,8 @@
 // Pipeline search without tracking: successive halving over candidates scored by a synthetic
 // function of their configuration (rung sizes and budgets as computed by hand from the formula
 // in pipeline_search.hpp, survivors, records, the evaluation cache and its prefix property,
-// ties), and PipelineSpace (parse errors naming the JSON path, the combinations it accepts
-// and those it rejects, with the reason).
+// ties), and PipelineSpace (parse errors naming the JSON path, options derived by "extends",
+// the combinations it accepts and those it rejects, with the reason).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "core/io/input_error.hpp"
+#include "core/io/json_document.hpp"
+#include "optim/default_pipeline_space.hpp"
 #include "optim/pipeline_search.hpp"
 #include "optim/pipeline_space.hpp"
 #include "robustness/robustness_support.hpp"
@@ -439,6 +441,219 @@ TEST(PipelineSpaceParse, ReadsOptionsInStageAndFileOrder) {
             (std::map<std::string, std::vector<std::string>>{{"prediction", {"cv"}}}));
   EXPECT_EQ(s.options()[0].parameters.size(), 1u);
   EXPECT_TRUE(s.options()[1].parameters.empty());
+}
+
+// small_catalogue(true) with derived options: a similarity replacing its base's unnamed
+// parameter and adding a requirement, a life cycle merging nested keys and removing one, and a
+// chain written before its base (count_short extends count_long extends count).
+json derived_catalogue() {
+  json j = small_catalogue(true);
+  j["stages"]["similarity"].push_back(json::parse(R"({"name": "mahalanobis_wide",
+    "extends": "mahalanobis", "description": "a wider gate",
+    "set": {"similarity": {"threshold": 20}},
+    "parameters": [{"path": "/similarity/threshold", "type": "real", "bounds": [1, 50]},
+                   {"name": "extra", "path": "/similarity/extra", "type": "real", "bounds": [0, 1], "absent": 0.5}],
+    "requires": {"life": ["count"]}})"));
+  j["stages"]["life"].push_back(json::parse(R"({"name": "two_stage_iou", "extends": "two_stage",
+    "set": {"life": {"max_age": 5, "report_tentative": null},
+            "secondary_association": {"similarity": {"type": "iou_3d"}}}})"));
+  j["stages"]["life"].push_back(json::parse(R"({"name": "count_short", "extends": "count_long",
+    "set": {"life": {"max_age": 1}}})"));
+  j["stages"]["life"].push_back(json::parse(R"({"name": "count_long", "extends": "count",
+    "set": {"life": {"max_age": 9}},
+    "parameters": [{"name": "max_age", "path": "/life/max_age", "type": "integer", "bounds": [1, 20]},
+                   {"name": "min_hits", "path": "/life/min_hits", "type": "integer", "bounds": [2, 4]}]})"));
+  return j;
+}
+
+const StageOption& option_named(const PipelineSpace& s, const std::string& stage,
+                                const std::string& name) {
+  for (const StageOption& o : s.options())
+    if (o.stage == stage && o.name == name) return o;
+  throw std::logic_error("no " + stage + " option " + name);
+}
+
+TEST(PipelineSpaceParse, ADerivedOptionIsItsBaseMergedWithItsOwnKeys) {
+  const PipelineSpace s = PipelineSpace::parse(derived_catalogue(), kName);
+  ASSERT_EQ(s.options().size(), 14u);
+  EXPECT_EQ(s.options()[6].name, "mahalanobis_wide");  // in file order, after its stage's others
+  const StageOption& wide = option_named(s, "similarity", "mahalanobis_wide");
+  EXPECT_EQ(wide.set, json::parse(R"({"similarity": {"type": "mahalanobis", "threshold": 20}})"));
+  // The unnamed parameter with the base's path replaces it in place; "extra" comes after.
+  EXPECT_EQ(json(wide.parameters), json::parse(R"([
+    {"path": "/similarity/threshold", "type": "real", "bounds": [1, 50]},
+    {"name": "extra", "path": "/similarity/extra", "type": "real", "bounds": [0, 1], "absent": 0.5}])"));
+  // The base's requirement kept, a requirement on another stage added.
+  EXPECT_EQ(wide.requires_options, (std::map<std::string, std::vector<std::string>>{
+                                       {"prediction", {"cv"}}, {"life", {"count"}}}));
+
+  // Objects merge key by key at any depth; null removes a key of the base.
+  const StageOption& iou = option_named(s, "life", "two_stage_iou");
+  EXPECT_EQ(iou.set, json::parse(R"({"life": {"type": "two_stage", "min_hits": 3, "max_age": 5},
+    "secondary_association": {"similarity": {"type": "iou_3d", "threshold": -0.5},
+                              "association": {"type": "per_track_best"}}})"));
+  EXPECT_TRUE(iou.parameters.empty());
+  EXPECT_EQ(
+      iou.requires_options,
+      (std::map<std::string, std::vector<std::string>>{{"preprocessing", {"nms_secondary"}}}));
+
+  // A named parameter replaces the base's of that name in place; the chain resolves base first
+  // whatever the file order.
+  const StageOption& count_long = option_named(s, "life", "count_long");
+  EXPECT_EQ(count_long.set,
+            json::parse(R"({"life": {"type": "count", "min_hits": 3, "max_age": 9}})"));
+  const json long_parameters = json::parse(R"([
+    {"name": "min_hits", "path": "/life/min_hits", "type": "integer", "bounds": [2, 4]},
+    {"name": "max_age", "path": "/life/max_age", "type": "integer", "bounds": [1, 20]}])");
+  EXPECT_EQ(json(count_long.parameters), long_parameters);
+  const StageOption& count_short = option_named(s, "life", "count_short");
+  EXPECT_EQ(count_short.set,
+            json::parse(R"({"life": {"type": "count", "min_hits": 3, "max_age": 1}})"));
+  EXPECT_EQ(json(count_short.parameters), long_parameters);
+  EXPECT_EQ(count_short.requires_options,
+            (std::map<std::string, std::vector<std::string>>{{"preprocessing", {"threshold"}}}));
+  // The base is unchanged.
+  EXPECT_EQ(option_named(s, "life", "count").set,
+            json::parse(R"({"life": {"type": "count", "min_hits": 3, "max_age": 3}})"));
+  EXPECT_EQ(option_named(s, "life", "count").parameters.size(), 1u);
+}
+
+const PipelineCandidate& candidate_named(const std::vector<PipelineCandidate>& candidates,
+                                         const std::string& name) {
+  for (const PipelineCandidate& c : candidates)
+    if (c.name == name) return c;
+  throw std::logic_error("no candidate " + name);
+}
+
+std::vector<std::string> parameter_names(const ParameterSpace& space) {
+  std::vector<std::string> names;
+  for (const Parameter& p : space.parameters()) names.push_back(p.name);
+  return names;
+}
+
+TEST(PipelineSpaceCombinations, DerivedOptionsCombineLikeWrittenOnes) {
+  // 2 x 2 x 3 x 1 x 5 x 1 = 60. Preprocessing/life pairs meeting the requirements: threshold
+  // with count, count_short or count_long, nms_secondary with two_stage (two_stage_iou inherits
+  // the need of nms_secondary, which needs two_stage). Prediction/similarity pairs:
+  // center_distance_3d with either prediction and mahalanobis with cv (3), with life count
+  // also mahalanobis_wide with cv: 4 x 3 + 1 = 13.
+  const PipelineSpace s = PipelineSpace::parse(derived_catalogue(), kName);
+  std::vector<RejectedCombination> rejected;
+  const auto accepted = s.combinations("car", &rejected);
+  EXPECT_EQ(accepted.size(), 13u);
+  EXPECT_EQ(rejected.size(), 60u - 13);
+  const auto refused = std::find_if(rejected.begin(), rejected.end(), [](const auto& r) {
+    return r.name == "threshold+cv+mahalanobis_wide+hungarian+count_short+every_row";
+  });
+  ASSERT_NE(refused, rejected.end());
+  EXPECT_EQ(refused->reason, "similarity mahalanobis_wide needs life count");
+
+  const PipelineCandidate& wide =
+      candidate_named(accepted, "threshold+cv+mahalanobis_wide+hungarian+count+every_row");
+  EXPECT_EQ(wide.config["classes"]["car"]["similarity"],
+            json::parse(R"({"type": "mahalanobis", "threshold": 20})"));
+  // The inherited unnamed parameter is named by the derived option.
+  EXPECT_EQ(parameter_names(wide.space),
+            (std::vector<std::string>{"min_score", "mahalanobis_wide/similarity/threshold", "extra",
+                                      "min_hits"}));
+  EXPECT_EQ(wide.space.read(wide.config), (std::vector<double>{0.2, 20, 0.5, 3}));
+
+  const PipelineCandidate& chain =
+      candidate_named(accepted, "threshold+cv+center_distance_3d+hungarian+count_short+every_row");
+  EXPECT_EQ(chain.config["classes"]["car"]["life"],
+            json::parse(R"({"type": "count", "min_hits": 3, "max_age": 1})"));
+  EXPECT_EQ(parameter_names(chain.space),
+            (std::vector<std::string>{"min_score", "max_distance", "min_hits", "max_age"}));
+  EXPECT_EQ(chain.space.read(chain.config), (std::vector<double>{0.2, 2, 3, 1}));
+}
+
+TEST(PipelineSpaceParse, BadExtendsNameTheJsonPath) {
+  const auto with_life = [](const std::vector<json>& added) {
+    json j = small_catalogue(false);
+    for (const json& o : added) j["stages"]["life"].push_back(o);
+    return j;
+  };
+  expect_parse_error(with_life({{{"name", "x"}, {"extends", "cont"}}}), "/stages/life/2/extends",
+                     "extends", "no life option named 'cont'");
+  expect_parse_error(with_life({{{"name", "x"}, {"extends", "cv"}}}), "/stages/life/2/extends",
+                     "extends",
+                     "'cv' is a prediction option; an option extends one of its own stage (life)");
+  expect_parse_error(with_life({{{"name", "x"}, {"extends", "x"}}}), "/stages/life/2/extends",
+                     "extends", "an option cannot extend itself");
+  expect_parse_error(with_life({{{"name", "x"}, {"extends", 3}}}), "/stages/life/2/extends",
+                     "extends", "not a non-empty option name");
+  expect_parse_error(with_life({{{"name", "x"}, {"extends", "count"}, {"set", json::array()}}}),
+                     "/stages/life/2", "set", "not an object");
+  // A cycle is reported at its first option in file order, not at one only leading into it.
+  expect_parse_error(
+      with_life({{{"name", "a"}, {"extends", "b"}}, {{"name", "b"}, {"extends", "a"}}}),
+      "/stages/life/2/extends", "extends", "a cycle: a -> b -> a");
+  expect_parse_error(with_life({{{"name", "lead"}, {"extends", "p"}},
+                                {{"name", "p"}, {"extends", "q"}},
+                                {{"name", "q"}, {"extends", "p"}}}),
+                     "/stages/life/3/extends", "extends", "a cycle: p -> q -> p");
+}
+
+// vod-smurf's cv_doppler as it was written out before "extends": cv's keys and parameters with
+// the Doppler measurement and its variance.
+const char* const kCvDopplerWrittenOut = R"({"name": "cv_doppler",
+  "set": {"prediction": {"type": "constant_velocity", "reference_point": "centre",
+    "time_unit": 0.1, "heading_correction": true,
+    "initial_variance": [10, 10, 10, 10, 10, 10, 10, 10000, 10000, 10000],
+    "process_variance": [1, 1, 1, 1, 1, 1, 1, 0.01, 0.01, 0.01],
+    "measurement_variance": 1, "doppler": {"velocity": "relative"}}},
+  "parameters": [
+    {"name": "measurement_noise", "path": "/prediction/measurement_variance", "type": "log-real", "bounds": [0.05, 50]},
+    {"name": "velocity_noise", "path": "/prediction/process_variance/7", "type": "log-real", "bounds": [0.0001, 10]},
+    {"name": "initial_velocity_variance", "path": "/prediction/initial_variance/7", "type": "log-real", "bounds": [1, 100000]},
+    {"name": "doppler_variance", "path": "/prediction/doppler/variance", "type": "log-real", "bounds": [0.01, 10], "absent": 0.25}]})";
+
+json embedded_vod_smurf() {
+  for (const EmbeddedFile& f : embedded_pipeline_space_files())
+    if (f.path == "vod-smurf.json") return parse_json_document(std::string(f.path), f.content);
+  throw std::logic_error("vod-smurf.json is not embedded");
+}
+
+void expect_same_combinations(const PipelineSpace& a, const PipelineSpace& b,
+                              const std::string& cls) {
+  std::vector<RejectedCombination> rejected_a, rejected_b;
+  const auto accepted_a = a.combinations(cls, &rejected_a);
+  const auto accepted_b = b.combinations(cls, &rejected_b);
+  ASSERT_EQ(accepted_a.size(), 1575u) << cls;
+  ASSERT_EQ(accepted_b.size(), 1575u) << cls;
+  ASSERT_EQ(rejected_a.size(), 3645u - 1575) << cls;
+  ASSERT_EQ(rejected_b.size(), 3645u - 1575) << cls;
+  for (std::size_t i = 0; i < accepted_a.size(); ++i) {
+    EXPECT_EQ(accepted_a[i].name, accepted_b[i].name);
+    EXPECT_EQ(accepted_a[i].components, accepted_b[i].components);
+    EXPECT_EQ(accepted_a[i].config, accepted_b[i].config) << accepted_a[i].name;
+    EXPECT_EQ(accepted_a[i].space.to_json(), accepted_b[i].space.to_json()) << accepted_a[i].name;
+  }
+  for (std::size_t i = 0; i < rejected_a.size(); ++i) {
+    EXPECT_EQ(rejected_a[i].name, rejected_b[i].name);
+    EXPECT_EQ(rejected_a[i].reason, rejected_b[i].reason);
+  }
+}
+
+TEST(PipelineSpaceCombinations, VodSmurfCvDopplerByExtendsIsTheCopyItReplaced) {
+  json shipped = embedded_vod_smurf();
+  ASSERT_EQ(shipped["stages"]["prediction"][1].value("extends", ""), "cv");  // it does use it
+  json written_out = shipped;
+  written_out["stages"]["prediction"][1] = json::parse(kCvDopplerWrittenOut);
+  const PipelineSpace a = PipelineSpace::parse(shipped, "vod-smurf.json");
+  const PipelineSpace b = PipelineSpace::parse(written_out, "vod-smurf.json");
+  EXPECT_EQ(a.fixed(), b.fixed());
+  ASSERT_EQ(a.options().size(), 26u);
+  ASSERT_EQ(b.options().size(), 26u);
+  for (std::size_t i = 0; i < a.options().size(); ++i) {
+    const StageOption &x = a.options()[i], &y = b.options()[i];
+    EXPECT_EQ(x.stage + "/" + x.name, y.stage + "/" + y.name);
+    EXPECT_EQ(x.set, y.set) << x.name;
+    EXPECT_EQ(json(x.parameters), json(y.parameters)) << x.name;
+    EXPECT_EQ(x.requires_options, y.requires_options) << x.name;
+  }
+  for (const std::string cls : {"car", "pedestrian", "cyclist"})
+    expect_same_combinations(a, b, cls);
 }
 
 std::size_t count_reason(const std::vector<RejectedCombination>& rejected,
