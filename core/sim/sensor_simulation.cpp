@@ -263,14 +263,15 @@ class Simulation {
     return poses_.empty() ? Eigen::Vector2d(x, y) : to_world(poses_[f], x, y);
   }
 
-  // A following ghost moves with its object while the object is labelled.
-  void follow_host(std::size_t f, Ghost& g) const {
-    if (!g.host) return;
+  // A following ghost moves with its object while the object is labelled; returns the object.
+  const GroundTruthObject* follow_host(std::size_t f, Ghost& g) const {
+    if (!g.host) return nullptr;
     for (const GroundTruthObject& o : seq_.ground_truth[f])
       if (o.category == g.host->first && o.track_id == g.host->second) {
         g.world = kept(f, o.box.x, o.box.y) + g.offset;
-        return;
+        return &o;
       }
+    return nullptr;
   }
 
   int lifetime(double mean, Rng& rng) {
@@ -309,7 +310,7 @@ class Simulation {
       ghosts.push_back(g);
     }
     for (Ghost& g : ghosts) {
-      follow_host(f, g);
+      const GroundTruthObject* host = follow_host(f, g);
       const Eigen::Vector2d ego = poses_.empty() ? g.world : to_ego(poses_[f], g.world);
       Detection d;
       d.category = c;
@@ -319,8 +320,12 @@ class Simulation {
       d.box.z = rng.normal(g.box.z, m.position_sigma[2]);
       d.score = draw_score(m.false_score, rng);
       d.alpha = observation_angle(d.box);
-      // Clutter stands still over ground, and so moves in the ego frame as the ego does.
-      add_motion(d, m, Eigen::Vector2d::Zero(), ego_frame_velocity(f, g.world), rng);
+      // Clutter stands still over ground, and so moves in the ego frame as the ego does; a box
+      // that follows an object holds the object's reflections and moves as it does.
+      if (host)
+        add_motion(d, m, motion_.velocity(f, *host), relative_motion_.velocity(f, *host), rng);
+      else
+        add_motion(d, m, Eigen::Vector2d::Zero(), ego_frame_velocity(f, g.world), rng);
       out.push_back(std::move(d));
       --g.frames_left;
     }

@@ -240,6 +240,7 @@ TEST(SensorSimulation, FalseBoxesBesideAnObjectMoveWithItWhenTheyFollow) {
     k.false_positives.near_object_distance = {1.0, 3.0};
   }
   m.car.false_positives.near_follow_fraction = 1.0;
+  for (ClassSensorModel* k : {&m.car, &m.pedestrian}) k->doppler = DopplerModel{0, 1, 0, 0};
   const PerFrame<Detection> dets = simulate_detections(s, m, 12);
   // Per class: boxes that keep their offset from the car, or their position, from the previous
   // frame (a box born in this frame does neither; the car jumps back every 60 frames).
@@ -250,6 +251,14 @@ TEST(SensorSimulation, FalseBoxesBesideAnObjectMoveWithItWhenTheyFollow) {
     for (const Detection& d : dets[f]) {
       auto& k = kept[d.category];
       ++k[2];
+      // A following box holds its car's reflections: the car's radial velocity (10 m/s along x,
+      // central differences, away from the jumps); a still one's is 0 (no poses).
+      ASSERT_TRUE(d.radar && d.radar->mean_relative_radial_velocity);
+      const double radial = 10.0 * d.box.x / std::hypot(d.box.x, d.box.y);
+      if (f % 60 != 59) {
+        EXPECT_NEAR(*d.radar->mean_relative_radial_velocity,
+                    d.category == Category::Car ? radial : 0.0, 1e-9);
+      }
       for (const Detection& e : dets[f - 1]) {
         if (e.category != d.category) continue;
         k[0] += std::abs((d.box.x - now.x) - (e.box.x - before.x)) < 1e-9 &&
