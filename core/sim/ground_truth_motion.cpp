@@ -11,8 +11,8 @@ Eigen::Vector2d GroundTruthMotion::velocity(std::size_t frame, const GroundTruth
   if (prev == next) return Eigen::Vector2d::Zero();
   const double dt = seq_.timestamps[next] - seq_.timestamps[prev];
   if (!(dt > 0)) return Eigen::Vector2d::Zero();
-  const Eigen::Vector2d v =
-      (world(next, *find(next, o.track_id)) - world(prev, *find(prev, o.track_id))) / dt;
+  const Box &a = find(prev, o.track_id)->box, &b = find(next, o.track_id)->box;
+  const Eigen::Vector2d v = (world(next, b.x, b.y) - world(prev, a.x, a.y)) / dt;
   return rotation(frame).transpose() * v;
 }
 
@@ -27,9 +27,8 @@ Eigen::Matrix2d GroundTruthMotion::rotation(std::size_t frame) const {
                         : Eigen::Matrix2d(poses_[frame].block<2, 2>(0, 0));
 }
 
-Eigen::Vector2d GroundTruthMotion::world(std::size_t frame, const GroundTruthObject& g) const {
-  return poses_.empty() ? Eigen::Vector2d(g.box.x, g.box.y)
-                        : to_world(poses_[frame], g.box.x, g.box.y);
+Eigen::Vector2d GroundTruthMotion::world(std::size_t frame, double x, double y) const {
+  return poses_.empty() ? Eigen::Vector2d(x, y) : to_world(poses_[frame], x, y);
 }
 
 Eigen::Vector2d to_world(const Eigen::Matrix4d& pose, double x, double y) {

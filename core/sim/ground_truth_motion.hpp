@@ -19,11 +19,13 @@ class GroundTruthMotion {
       : seq_(seq), poses_(poses) {}
 
   Eigen::Vector2d velocity(std::size_t frame, const GroundTruthObject& o) const;
+  // The point (x, y) of a frame's ego frame in the frame the velocities are differences in:
+  // the world with poses, else (x, y) itself.
+  Eigen::Vector2d world(std::size_t frame, double x, double y) const;
 
  private:
   const GroundTruthObject* find(std::size_t frame, int track_id) const;
   Eigen::Matrix2d rotation(std::size_t frame) const;
-  Eigen::Vector2d world(std::size_t frame, const GroundTruthObject& g) const;
 
   const Sequence& seq_;
   std::span<const Eigen::Matrix4d> poses_;

@@ -144,16 +144,15 @@ class Collector {
         }
         auto& current_false = s.false_positions.emplace_back();
         auto& current_near = s.false_near_frames.emplace_back();
-        const auto kept = [&](const Box& b) {
-          return posed ? to_world(seq.ego_poses[f], b.x, b.y) : Eigen::Vector2d(b.x, b.y);
-        };
         for (std::size_t j = 0; j < ds.size(); ++j) {
           if (ds[j].category != c) continue;
           note_extent(s, ds[j].box);
           if (det_to_gt_[j] >= 0) continue;
-          const Eigen::Vector2d p = kept(ds[j].box);
+          const Eigen::Vector2d p = over_ground.world(f, ds[j].box.x, ds[j].box.y);
           if (const GroundTruthObject* host = add_false(s, gts, seen[f], ds[j]))
-            current_near.push_back({p, kept(host->box), {host->category, host->track_id}});
+            current_near.push_back({p,
+                                    over_ground.world(f, host->box.x, host->box.y),
+                                    {host->category, host->track_id}});
           current_false.push_back(p);
         }
       }
@@ -192,8 +191,8 @@ class Collector {
     }
     ++h.frames;
     h.hits += hit;
-    if (hit) h.score_sum += d->score;
     if (hit) {
+      h.score_sum += d->score;
       const std::array<double, 2> e{d->box.x - g.box.x, d->box.y - g.box.y};
       s.errors.insert(s.errors.end(), e.begin(), e.end());
       if (continues && h.detected) {
@@ -463,9 +462,6 @@ std::vector<double> score_quantiles(std::vector<double> scores) {
   return q;
 }
 
-// Doppler from the matched detections that hold radar points: the spread of the bulk of their
-// radial-velocity errors (robust, as the box errors: a few matches are another object), their
-// mean point count and the median and spread of their mean RCS. None below kMinRadarMatches.
 // The true scores' quantiles in up to four range bins of equal counts (at least 30 scores a bin;
 // none below 60): SMURF's true scores fall with range (Pearson -0.55 for pedestrians), its false
 // ones do not (+0.12), and a tracker's birth and report thresholds key on the scores.
@@ -492,6 +488,9 @@ std::vector<ScoreDistribution::RangeBin> scores_by_range(
   return out;
 }
 
+// Doppler from the matched detections that hold radar points: the spread of the bulk of their
+// radial-velocity errors (robust, as the box errors: a few matches are another object), their
+// mean point count and the median and spread of their mean RCS. None below kMinRadarMatches.
 std::optional<DopplerModel> fit_doppler(const Samples& s) {
   constexpr std::size_t kMinRadarMatches = 10;
   if (s.doppler_error.size() < kMinRadarMatches) return std::nullopt;
@@ -538,8 +537,7 @@ ClassSensorModel fit_class(const Samples& s, const SensorFitOptions& o) {
   const std::size_t n_false = s.stats.false_positives;
   fp.rate = s.stats.frames ? double(n_false) / double(s.stats.frames) : 0.0;
   if (n_false > 0) {
-    const double gate = persistence_gate(s, o);
-    const double continued = continued_share(s, gate);
+    const double continued = continued_share(s, persistence_gate(s, o));
     fp.mean_lifetime = std::min(1000.0, 1.0 / std::max(1e-3, 1.0 - continued));
     fp.near_object_fraction = double(s.false_near.size()) / double(n_false);
     if (!s.false_near.empty())
@@ -548,7 +546,7 @@ ClassSensorModel fit_class(const Samples& s, const SensorFitOptions& o) {
       fp.box_size[a] = std::max(0.05, s.false_size_sum[a] / double(n_false));
     if (!s.false_near.empty())
       fp.near_detected_fraction = double(s.false_near_seen) / double(s.false_near.size());
-    fp.near_follow_fraction = follow_fraction(s, gate);
+    fp.near_follow_fraction = measured.near_false_follow_share;
   }
   return c;
 }

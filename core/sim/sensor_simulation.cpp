@@ -258,17 +258,12 @@ class Simulation {
     return {{r * std::cos(a), r * std::sin(a)}};
   }
 
-  // Position of an object in the frame ghosts are kept in (world with poses, else ego).
-  Eigen::Vector2d kept(std::size_t f, double x, double y) const {
-    return poses_.empty() ? Eigen::Vector2d(x, y) : to_world(poses_[f], x, y);
-  }
-
   // A following ghost moves with its object while the object is labelled; returns the object.
   const GroundTruthObject* follow_host(std::size_t f, Ghost& g) const {
     if (!g.host) return nullptr;
     for (const GroundTruthObject& o : seq_.ground_truth[f])
       if (o.category == g.host->first && o.track_id == g.host->second) {
-        g.world = kept(f, o.box.x, o.box.y) + g.offset;
+        g.world = motion_.world(f, o.box.x, o.box.y) + g.offset;
         return &o;
       }
     return nullptr;
@@ -296,10 +291,10 @@ class Simulation {
       double ground = ground_;
       const Placement at = place_false(f, fp, rng, ground);
       Ghost g;
-      g.world = kept(f, at.ego.x(), at.ego.y());
+      g.world = motion_.world(f, at.ego.x(), at.ego.y());
       if (at.beside && fp.near_follow_fraction > 0 && rng.bernoulli(fp.near_follow_fraction)) {
         g.host = std::pair{at.beside->category, at.beside->track_id};
-        g.offset = g.world - kept(f, at.beside->box.x, at.beside->box.y);
+        g.offset = g.world - motion_.world(f, at.beside->box.x, at.beside->box.y);
       }
       g.box.l = std::max(0.05, rng.normal(fp.box_size[0], m.size_sigma[0]));
       g.box.w = std::max(0.05, rng.normal(fp.box_size[1], m.size_sigma[1]));

@@ -144,20 +144,15 @@ struct CandidatePairs::Ellipses {
     };
     return {x_at(std::clamp(extreme, y_lo, y_hi), -1), x_at(std::clamp(-extreme, y_lo, y_hi), 1)};
   }
-  // The eigenvalues of f: its ellipse of level q lies in the disc of radius sqrt(q / smallest)
-  // and holds the disc of radius sqrt(q / largest).
-  double eigenvalue(double sign) const {
-    const double half_gap = std::sqrt((f.xx - f.yy) * (f.xx - f.yy) / 4 + f.xy * f.xy);
-    return (f.xx + f.yy) / 2 + sign * half_gap;
-  }
-  // Whether the ellipse of level q holds the disc of radius `gate`.
+  // The ellipse of level q lies in the disc of radius sqrt(q / smallest eigenvalue of f) and
+  // holds the disc of radius sqrt(q / largest). Whether it holds the disc of radius `gate`:
   bool holds_disc(double q, double gate) const {
-    return bounded && q >= gate * gate * eigenvalue(1);
+    return bounded && q >= gate * gate * eigenvalue(f, 1);
   }
   // The radius (of level()) below which the ellipses stay further than `distance` away.
   double radius_reaching(double distance) const {
     if (!bounded) return 0;
-    return distance * std::sqrt(std::max(0.0, eigenvalue(-1))) / std::sqrt(std::sqrt(det));
+    return distance * std::sqrt(std::max(0.0, eigenvalue(f, -1))) / std::sqrt(std::sqrt(det));
   }
 
   BevForm f;

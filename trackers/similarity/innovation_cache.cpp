@@ -18,8 +18,7 @@ double fold_half_turn(double a) {
 namespace {
 
 double largest_xy_eigenvalue(const MeasurementCovariance& m) {
-  const double a = m(0, 0), b = m(0, 1), c = m(1, 1);
-  return (a + c) / 2 + std::sqrt((a - c) * (a - c) / 4 + b * b);
+  return eigenvalue(BevForm{m(0, 0), m(0, 1), m(1, 1)}, 1);
 }
 
 // The inverse of S's (x, y) block widened by `extra` on its diagonal.
