@@ -50,11 +50,24 @@ struct TuneOptions {
   // --search pipeline
   std::string search = "preset";
   std::string presets = "all";
+  std::vector<std::string> given;  // --candidates: complete configurations searched as they are
   std::string pipeline_space;
   std::string selection = "one-se";
   std::size_t eta = 3, finalists = 3;
   bool offline = false;
+  const CLI::Option* holdout_option = nullptr;  // given on the command line?
 };
+
+// --folds replaces --holdout, except under the cv selection rule, which needs folds and scores
+// its choice on --holdout (val by default). A bad --selection is refused here, before loading.
+void check_validation_flags(const TuneOptions& o) {
+  const bool cv = o.search == "pipeline" &&
+                  parse_selection_rule(o.selection, "--selection") == SelectionRule::CrossValidated;
+  if (o.folds >= 2 && o.holdout_option && o.holdout_option->count() > 0 && !cv)
+    throw UsageError("--folds excludes --holdout (but with --search pipeline --selection cv)");
+  if (o.selection == "cv" && o.folds < 2)
+    throw UsageError("--selection cv needs --folds K (the search is cross-validated on --train)");
+}
 
 // A split name of the dataset, or a comma-separated list of its sequences.
 std::vector<std::string> resolve_sequences(const Dataset& dataset, const std::string& text,
@@ -128,7 +141,8 @@ StudyInputs open_inputs(const TuneOptions& o) {
   if (in.source_profile.units == ScoreUnits::Unknown)
     for (const std::string& note : profile.notes) fmt::print(stderr, "motbench: note: {}\n", note);
   in.train = resolve_sequences(*in.dataset, o.train, "--train");
-  if (o.folds < 2) in.holdout = resolve_sequences(*in.dataset, o.holdout, "--holdout");
+  if (o.folds < 2 || o.selection == "cv")
+    in.holdout = resolve_sequences(*in.dataset, o.holdout, "--holdout");
   in.evaluation = evaluation_settings(o.evaluation, in.dataset->protocol());
   // A study of an optional metric's field (sAMOTA) has that metric evaluated too.
   const std::string metric(metric_family(parse_metric(o.metric)));
@@ -289,14 +303,82 @@ void run(const TuneOptions& o) {
       out, wall);
 }
 
+// A configuration of --candidates: the file, its name in the search and, when a study.json sits
+// beside it, what that study tuned it on.
+struct GivenConfiguration {
+  std::string file, name;
+  nlohmann::json resolved;
+  nlohmann::json tuned_on;  // null: not known
+};
+
+// "given:<study folder>" for a study's tracker.json, else "given:<file stem>".
+std::string given_name(const std::filesystem::path& file) {
+  const std::string stem = file.stem().string();
+  const std::string folder = std::filesystem::absolute(file).parent_path().filename().string();
+  return stem == "tracker" && !folder.empty() ? folder : stem;
+}
+
+// The sequences of this study that must not have tuned a given configuration: the held-out
+// split, or with --folds every training sequence (each is held out once).
+void check_not_tuned_on_held_out(const GivenConfiguration& g, const TuneOptions& o,
+                                 const StudyInputs& in) {
+  if (g.tuned_on.is_null() || g.tuned_on.value("dataset", "") != in.dataset->name()) return;
+  const std::vector<std::string>& held_out = o.folds >= 2 ? in.train : in.holdout;
+  for (const auto& s : g.tuned_on.value("sequences", std::vector<std::string>()))
+    if (std::find(held_out.begin(), held_out.end(), s) != held_out.end())
+      throw InputError(g.file, "", "candidates",
+                       fmt::format("tuned on sequence {} of {}, which this study holds out", s,
+                                   in.dataset->name()));
+}
+
+std::vector<GivenConfiguration> given_configurations(const TuneOptions& o, const StudyInputs& in) {
+  std::vector<GivenConfiguration> out;
+  for (const std::string& list : o.given)
+    for (const std::string& file : comma_list(list)) {
+      GivenConfiguration g{file, given_name(file), {}, nullptr};
+      const TrackerConfig config = load_tracker_config(file);
+      if (config.external())
+        throw UsageError("--candidates: " + file +
+                         " is an external tracker; the pipeline search runs built-in pipelines");
+      g.resolved = config.resolved();
+      for (const auto& other : out)
+        if (other.name == g.name)
+          throw UsageError("--candidates: " + other.file + " and " + file +
+                           " would both be named given:" + g.name);
+      const auto study = std::filesystem::path(file).parent_path() / "study.json";
+      if (std::filesystem::exists(study)) {
+        const auto j = parse_json_document(study.string(), read_text_file(study.string()));
+        g.tuned_on = j.value("tuned_on", nlohmann::json());
+      }
+      check_not_tuned_on_held_out(g, o, in);
+      out.push_back(std::move(g));
+    }
+  return out;
+}
+
 // The candidates of one class: every preset of --presets (with its parameter set and space),
-// then every combination of the pipeline space that can work.
+// the given configurations that hold the class, then every combination of the pipeline space
+// that can work.
+// `uncalibrated`: a sequence of the study without a KITTI calibration ('' when all have one),
+// which a pipeline in CasTrack's KITTI lidar frame cannot track.
 std::vector<PipelineCandidate> pipeline_candidates(const TuneOptions& o,
                                                    const SourceProfile& source,
+                                                   const std::vector<GivenConfiguration>& given,
+                                                   const std::string& uncalibrated,
                                                    const PipelineSpace& pipelines, Category c,
                                                    std::vector<RejectedCombination>* rejected) {
   const std::string cls(category_name(c));
   std::vector<PipelineCandidate> out;
+  const auto trackable = [&](const std::string& name, const nlohmann::json& resolved) {
+    if (uncalibrated.empty() || resolved.at("classes").at(cls).value("frame", "") != "kitti_lidar")
+      return true;
+    if (rejected)
+      rejected->push_back({name,
+                           "tracks in the KITTI lidar frame, which needs the KITTI "
+                           "calibration that sequence " +
+                               uncalibrated + " has not"});
+    return false;
+  };
   const auto names = o.presets == "all" ? leaderboard_presets(preset_names())
                                         : leaderboard_presets(comma_list(o.presets));
   for (const auto& preset : names) {
@@ -307,10 +389,13 @@ std::vector<PipelineCandidate> pipeline_candidates(const TuneOptions& o,
                        " is an external tracker; the pipeline search combines built-in "
                        "components (tune it with --search preset)");
     const nlohmann::json& resolved = config.resolved();
-    if (!resolved.at("classes").contains(cls)) continue;
+    if (!resolved.at("classes").contains(cls) || !trackable("preset:" + preset, resolved)) continue;
     const auto space = default_space(preset, params).value_or(ParameterSpace());
     out.push_back(preset_candidate(preset, params, resolved, space, cls));
   }
+  for (const GivenConfiguration& g : given)
+    if (g.resolved.at("classes").contains(cls) && trackable("given:" + g.name, g.resolved))
+      out.push_back(given_candidate(g.name, g.file, g.resolved, cls));
   for (auto& combination : pipelines.combinations(cls, rejected))
     out.push_back(std::move(combination));
   if (o.offline)
@@ -321,11 +406,13 @@ std::vector<PipelineCandidate> pipeline_candidates(const TuneOptions& o,
 
 // The pipeline search of one class, from the command line.
 PipelineTuningTask pipeline_task(const TuneOptions& o, const StudyInputs& in,
-                                 const PipelineSpace& pipelines, Category c,
-                                 const std::string& out) {
+                                 const std::vector<GivenConfiguration>& given,
+                                 const std::string& uncalibrated, const PipelineSpace& pipelines,
+                                 Category c, const std::string& out) {
   PipelineTuningTask t;
   t.cls = std::string(category_name(c));
-  t.candidates = pipeline_candidates(o, in.source_profile, pipelines, c, &t.rejected);
+  t.candidates =
+      pipeline_candidates(o, in.source_profile, given, uncalibrated, pipelines, c, &t.rejected);
   t.train = in.train;
   t.holdout = in.holdout;
   t.folds = o.folds;
@@ -376,11 +463,15 @@ void run_pipeline(const TuneOptions& o) {
       o, {Category::Car, Category::Pedestrian, Category::Cyclist}, "the pipeline search");
   const std::string out = study_folder(o, "pipeline", classes);
   std::filesystem::create_directories(out);
-  std::vector<PipelineTuningTask> tasks;
-  for (Category c : classes) tasks.push_back(pipeline_task(o, in, pipelines, c, out));
-
+  const std::vector<GivenConfiguration> given = given_configurations(o, in);
   const RunControl control{o.threads, &stop_flag(), {}};
   const auto loaded = load_inputs(in, control);
+  std::string uncalibrated;
+  for (const Sequence& s : loaded->sequences)
+    if (!s.calibration && uncalibrated.empty()) uncalibrated = s.name;
+  std::vector<PipelineTuningTask> tasks;
+  for (Category c : classes)
+    tasks.push_back(pipeline_task(o, in, given, uncalibrated, pipelines, c, out));
   std::size_t candidates = 0, planned = 0;
   for (const auto& t : tasks) {
     candidates += t.candidates.size();
@@ -393,7 +484,11 @@ void run_pipeline(const TuneOptions& o) {
       });
 
   const double wall = seconds_since(started);
-  write_pipeline_tuning_folder(out, outcomes, in.origin(o.train, wall));
+  StudyOrigin origin = in.origin(o.train, wall);
+  for (const GivenConfiguration& g : given)
+    origin.given.push_back(
+        {{"candidate", "given:" + g.name}, {"file", g.file}, {"tuned_on", g.tuned_on}});
+  write_pipeline_tuning_folder(out, outcomes, origin);
   print_outcomes(outcomes, parse_metric(o.metric));
   fmt::print("wrote {0}/study.json, tracker.json, summary.md, report.html ({1:.1f} s)\n", out,
              wall);
@@ -446,9 +541,9 @@ void add_tune_command(CLI::App& app) {
           ->capture_default_str();
   cmd->add_option("--folds", o->folds,
                   "k-fold cross-validation by sequence over the training split, instead of "
-                  "--holdout")
-      ->check(CLI::Range(2, 100))
-      ->excludes(holdout);
+                  "--holdout (with --search pipeline --selection cv: as well as --holdout)")
+      ->check(CLI::Range(2, 100));
+  o->holdout_option = holdout;
   cmd->add_option("--algo", o->study.algorithm,
                   "LN_COBYLA, LN_BOBYQA, LN_NELDERMEAD, LN_SBPLX, GN_DIRECT_L, GN_CRS2_LM, "
                   "GN_ISRES, GN_ESCH, GN_MLSL_LDS, SOBOL or RANDOM")
@@ -491,12 +586,21 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--presets", o->presets,
                   "pipeline search: presets among the candidates ('all' or a comma list)")
       ->capture_default_str();
+  cmd->add_option("--candidates", o->given,
+                  "pipeline search: complete configurations (e.g. another study's tracker.json, "
+                  "run with no parameter set) added as candidates 'given:NAME' for the classes "
+                  "they hold, evaluated as they are (no numbers searched) and ranked by one-se "
+                  "as simple as a preset as shipped; refused if the study.json beside one says "
+                  "it was tuned on a sequence this study holds out");
   cmd->add_option("--pipeline-space", o->pipeline_space,
                   "pipeline search: component catalogue JSON (default: optim/pipelines/"
                   "<params>.json of the source's score units)");
   cmd->add_option("--selection", o->selection,
-                  "pipeline search: 'one-se' = the simplest of the finalists and presets within "
-                  "one bootstrap standard error of the best training score; 'best' = the best")
+                  "pipeline search: 'one-se' = the simplest of the finalists, presets and "
+                  "--candidates within one bootstrap standard error of the best training score; "
+                  "'best' = the best; 'cv' (with --folds K, and --holdout as well) = the one-se "
+                  "pick, unless a preset's own or a given configuration scores at least as well "
+                  "on --train as the whole search scores cross-validated (folds pooled)")
       ->capture_default_str();
   cmd->add_option("--eta", o->eta, "pipeline search: successive halving keeps 1/eta per rung")
       ->check(CLI::Range(2, 10))
@@ -510,6 +614,7 @@ void add_tune_command(CLI::App& app) {
                 "low); non-causal, so results are labelled offline");
   cmd->callback([o] {
     try {
+      check_validation_flags(*o);
       if (o->search == "pipeline")
         run_pipeline(*o);
       else

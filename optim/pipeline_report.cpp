@@ -73,6 +73,12 @@ Json combinations_json(const PipelineTuningOutcome& o) {
 
 Json class_json(const PipelineTuningOutcome& o) {
   Json j = choice_json(o, o.choice);
+  if (o.cv_choice)
+    j["selection"]["cross_validated"] = {
+        {"search_pooled", o.cv_choice->search_pooled},
+        {"best_fixed", o.candidates[o.cv_choice->fixed].name},
+        {"best_fixed_train", o.cv_choice->fixed_train},
+        {"chosen", o.cv_choice->fixed_chosen ? "fixed" : "search"}};
   j["train"] = pair_json(o.choice.train_default, o.choice.train_tuned);
   if (o.holdout_tuned) {
     Json h = pair_json(*o.holdout_default, *o.holdout_tuned);
@@ -199,6 +205,13 @@ std::string pipeline_summary_markdown(const std::vector<PipelineTuningOutcome>& 
         o.cls, o.folds.size(), name, percent(o.cv_mean_default->get(m)),
         percent(o.cv_mean_tuned->get(m)), percent(o.cv_pooled_default->get(m)),
         percent(o.cv_pooled_tuned->get(m)));
+    if (o.cv_choice)
+      md += fmt::format(
+          "{}: cv rule: the search's pooled cross-validated {} {} against the best fixed "
+          "configuration {} on the training sequences {}: chose {}\n",
+          o.cls, name, percent(o.cv_choice->search_pooled), o.candidates[o.cv_choice->fixed].name,
+          percent(o.cv_choice->fixed_train),
+          o.cv_choice->fixed_chosen ? o.candidates[o.cv_choice->fixed].name : "the search's pick");
   }
   for (const auto& o : outcomes) {
     const auto& search = o.choice.search;

@@ -313,4 +313,15 @@ PipelineCandidate preset_candidate(const std::string& preset, const std::string&
   return c;
 }
 
+PipelineCandidate given_candidate(const std::string& name, const std::string& file,
+                                  const nlohmann::json& resolved, const std::string& cls) {
+  PipelineCandidate c;
+  c.name = "given:" + name;
+  c.components = {{"given", file}};
+  c.is_given = true;
+  c.config = {{"name", resolved.value("name", name)},
+              {"classes", {{cls, resolved.at("classes").at(cls)}}}};
+  return c;
+}
+
 }  // namespace motbench

@@ -32,6 +32,10 @@ struct PipelineCandidate {
   nlohmann::json config;                          // resolved form, this class only
   ParameterSpace space;                           // paths resolved for the class
   bool is_preset = false;
+  // A complete configuration the user gives (tune --candidates), e.g. another study's
+  // tracker.json: evaluated as it is (no space), so nothing in it is fitted to this search's
+  // training sequences — the selection rule ranks it as simple as a preset as shipped.
+  bool is_given = false;
 };
 
 struct RejectedCombination {
@@ -76,5 +80,10 @@ class PipelineSpace {
 PipelineCandidate preset_candidate(const std::string& preset, const std::string& params,
                                    const nlohmann::json& resolved, const ParameterSpace& space,
                                    const std::string& cls);
+
+// A given configuration (tune --candidates) as a candidate "given:<name>" for class `cls`:
+// `resolved` restricted to that class, with no numbers to search.
+PipelineCandidate given_candidate(const std::string& name, const std::string& file,
+                                  const nlohmann::json& resolved, const std::string& cls);
 
 }  // namespace motbench

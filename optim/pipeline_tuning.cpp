@@ -20,8 +20,10 @@ Scores combined(const std::vector<ClassMetrics>& per_sequence) {
   return scores_of(combine_class_metrics(per_sequence));
 }
 
-// Simpler first: a preset as shipped, a preset with tuned numbers, a new combination.
+// Simpler first: a preset as shipped or a given configuration (nothing fitted to the training
+// sequences), a preset with tuned numbers, a new combination.
 int complexity(const PipelineCandidate& c, const CandidateRecord& r) {
+  if (c.is_given) return 0;
   if (!c.is_preset) return 2;
   return r.best_is_default ? 0 : 1;
 }
@@ -46,9 +48,9 @@ class PipelineJob {
     c.best = c.search.finalists.front();
     c.default_candidate = default_candidate(stage, train);
     c.pool = c.search.finalists;
-    if (task_.selection == SelectionRule::OneStandardError)
+    if (task_.selection != SelectionRule::Best)
       for (std::size_t i = 0; i < task_.candidates.size(); ++i)
-        if (task_.candidates[i].is_preset &&
+        if ((task_.candidates[i].is_preset || task_.candidates[i].is_given) &&
             std::find(c.pool.begin(), c.pool.end(), i) == c.pool.end())
           c.pool.push_back(i);
     std::vector<SelectionCandidate> pool;
@@ -56,6 +58,7 @@ class PipelineJob {
       pool.push_back({task_.candidates[i].name, objective_(records[i].config, train),
                       complexity(task_.candidates[i], records[i])});
     c.selection = one_standard_error_choice(pool, task_.settings.study.metric, task_.bootstrap);
+    // "cv" chooses within a search by one-se; pipeline_tune compares the result.
     c.chosen = task_.selection == SelectionRule::Best ? c.best : c.pool[c.selection.chosen];
     c.tuned_config = records[c.chosen].config;
     c.train_tuned = records[c.chosen].scores;
@@ -66,6 +69,30 @@ class PipelineJob {
   std::vector<ClassMetrics> per_sequence(const nlohmann::json& config,
                                          const std::vector<std::string>& sequences) const {
     return objective_(config, sequences);
+  }
+
+  // The "cv" rule on the training split's choice `c`, given the search's pooled cross-validated
+  // score: the best fixed configuration (first of equals) replaces it when it scores as well.
+  CrossValidatedChoice cross_validated(PipelineChoice& c, double search_pooled) {
+    const Metric metric = task_.settings.study.metric;
+    CrossValidatedChoice cv;
+    cv.search_pooled = search_pooled;
+    std::optional<std::size_t> fixed;
+    for (std::size_t i = 0; i < task_.candidates.size(); ++i) {
+      const PipelineCandidate& candidate = task_.candidates[i];
+      if (!candidate.is_preset && !candidate.is_given) continue;
+      const double v = own_scores("train", i, task_.train).get(metric);
+      if (!fixed || v > cv.fixed_train) fixed = i, cv.fixed_train = v;
+    }
+    if (!fixed) return cv;
+    cv.fixed = *fixed;
+    cv.fixed_chosen = cv.fixed_train >= search_pooled;
+    if (cv.fixed_chosen) {
+      c.chosen = cv.fixed;
+      c.tuned_config = task_.candidates[cv.fixed].config;
+      c.train_tuned = own_scores("train", cv.fixed, task_.train);
+    }
+    return cv;
   }
 
  private:
@@ -100,12 +127,21 @@ class PipelineJob {
 SelectionRule parse_selection_rule(const std::string& name, const std::string& source) {
   if (name == "best") return SelectionRule::Best;
   if (name == "one-se") return SelectionRule::OneStandardError;
+  if (name == "cv") return SelectionRule::CrossValidated;
   throw InputError(source, "", "selection",
-                   "unknown selection rule '" + name + "' (expected one-se or best)");
+                   "unknown selection rule '" + name + "' (expected one-se, best or cv)");
 }
 
 std::string_view selection_rule_name(SelectionRule rule) {
-  return rule == SelectionRule::Best ? "best" : "one-se";
+  switch (rule) {
+    case SelectionRule::Best:
+      return "best";
+    case SelectionRule::OneStandardError:
+      return "one-se";
+    case SelectionRule::CrossValidated:
+      return "cv";
+  }
+  return "one-se";
 }
 
 nlohmann::json pipeline_tuning_identity(const PipelineTuningTask& task) {
@@ -153,6 +189,10 @@ OpenedPipelineTuning open_pipeline_tuning(const PipelineTuningTask& task) {
   else if (task.folds < 2)
     throw InputError("holdout", "", "holdout",
                      "a held-out split or k-fold cross-validation is needed");
+  if (task.selection == SelectionRule::CrossValidated && task.folds < 2)
+    throw InputError("folds", "", "folds",
+                     "the cv selection rule compares the search's k-fold cross-validated score: "
+                     "give the number of folds");
   OpenedPipelineTuning o;
   if (task.folds >= 2) o.folds = k_folds(task.train, task.folds);
   o.journal = open_journal(task.journal_path, pipeline_tuning_identity(task), task.resume);
@@ -201,6 +241,33 @@ PipelineTuningOutcome pipeline_tune(const PipelineTuningTask& task,
   out.candidates = task.candidates;
   out.rejected = task.rejected;
   out.choice = job.choose("train", task.train);
+  if (task.folds >= 2) {
+    std::vector<Scores> mean_default, mean_tuned;
+    std::vector<ClassMetrics> pooled_default, pooled_tuned;
+    const std::vector<Fold>& folds = opened.folds;
+    for (std::size_t f = 0; f < folds.size(); ++f) {
+      PipelineFold fold;
+      fold.fold = folds[f];
+      fold.choice = job.choose(fold_stage(f), folds[f].train);
+      auto tuned = job.per_sequence(fold.choice.tuned_config, folds[f].holdout);
+      auto untuned =
+          job.per_sequence(task.candidates[fold.choice.default_candidate].config, folds[f].holdout);
+      fold.holdout_tuned = combined(tuned);
+      fold.holdout_default = combined(untuned);
+      mean_tuned.push_back(fold.holdout_tuned);
+      mean_default.push_back(fold.holdout_default);
+      pooled_tuned.insert(pooled_tuned.end(), tuned.begin(), tuned.end());
+      pooled_default.insert(pooled_default.end(), untuned.begin(), untuned.end());
+      out.folds.push_back(std::move(fold));
+    }
+    out.cv_mean_default = mean_scores(mean_default);
+    out.cv_mean_tuned = mean_scores(mean_tuned);
+    out.cv_pooled_default = combined(pooled_default);
+    out.cv_pooled_tuned = combined(pooled_tuned);
+    if (task.selection == SelectionRule::CrossValidated)
+      out.cv_choice =
+          job.cross_validated(out.choice, out.cv_pooled_tuned->get(task.settings.study.metric));
+  }
   const Metric metric = task.settings.study.metric;
   if (!task.holdout.empty()) {
     const auto tuned = job.per_sequence(out.choice.tuned_config, task.holdout);
@@ -227,30 +294,6 @@ PipelineTuningOutcome pipeline_tune(const PipelineTuningTask& task,
     if (best_preset)
       out.holdout_gain_over_best_preset = paired_bootstrap(
           tuned, out.presets_holdout[*best_preset].per_sequence, metric, task.bootstrap);
-  }
-  if (task.folds >= 2) {
-    std::vector<Scores> mean_default, mean_tuned;
-    std::vector<ClassMetrics> pooled_default, pooled_tuned;
-    const std::vector<Fold>& folds = opened.folds;
-    for (std::size_t f = 0; f < folds.size(); ++f) {
-      PipelineFold fold;
-      fold.fold = folds[f];
-      fold.choice = job.choose(fold_stage(f), folds[f].train);
-      auto tuned = job.per_sequence(fold.choice.tuned_config, folds[f].holdout);
-      auto untuned =
-          job.per_sequence(task.candidates[fold.choice.default_candidate].config, folds[f].holdout);
-      fold.holdout_tuned = combined(tuned);
-      fold.holdout_default = combined(untuned);
-      mean_tuned.push_back(fold.holdout_tuned);
-      mean_default.push_back(fold.holdout_default);
-      pooled_tuned.insert(pooled_tuned.end(), tuned.begin(), tuned.end());
-      pooled_default.insert(pooled_default.end(), untuned.begin(), untuned.end());
-      out.folds.push_back(std::move(fold));
-    }
-    out.cv_mean_default = mean_scores(mean_default);
-    out.cv_mean_tuned = mean_scores(mean_tuned);
-    out.cv_pooled_default = combined(pooled_default);
-    out.cv_pooled_tuned = combined(pooled_tuned);
   }
   out.fresh_evaluations = cache.fresh_evaluations();
   out.wall_seconds =

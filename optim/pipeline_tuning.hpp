@@ -19,16 +19,21 @@
 
 namespace motbench {
 
-// "best": the finalist with the highest training score. "one-se": among the finalists and the
-// presets (at their best point), the simplest within one bootstrap standard error of the best
-// (preset's own configuration < tuned preset < a new combination).
-enum class SelectionRule { Best, OneStandardError };
+// "best": the finalist with the highest training score. "one-se": among the finalists, the
+// presets (at their best point) and the given configurations, the simplest within one bootstrap
+// standard error of the best (preset's own or given configuration < tuned preset < a new
+// combination). "cv" (needs folds): the search with one-se, unless a configuration fitted to
+// nothing of the training split (a preset's own or a given one) scores at least as well on the
+// training sequences as the search scores cross-validated (its folds' held-out sequences
+// pooled) — an out-of-sample score against out-of-sample scores, where one-se compares them
+// with the finalists' in-sample training scores.
+enum class SelectionRule { Best, OneStandardError, CrossValidated };
 SelectionRule parse_selection_rule(const std::string& name, const std::string& source);
 std::string_view selection_rule_name(SelectionRule rule);
 
 struct PipelineTuningTask {
   std::string cls;
-  std::vector<PipelineCandidate> candidates;  // presets first
+  std::vector<PipelineCandidate> candidates;  // presets first, then given configurations
   std::vector<RejectedCombination> rejected;  // recorded only
   std::vector<std::string> train, holdout;    // holdout may be empty when folds >= 2
   std::size_t folds = 0;
@@ -57,6 +62,15 @@ struct PipelineFold {
   Scores holdout_default, holdout_tuned;
 };
 
+// The "cv" rule's comparison: the search's cross-validated score (folds pooled) against the best
+// fixed configuration's training score.
+struct CrossValidatedChoice {
+  double search_pooled = 0;  // the metric, folds' held-out sequences pooled
+  std::size_t fixed = 0;     // candidate index: the best preset's own or given configuration
+  double fixed_train = 0;    // its metric on the training sequences
+  bool fixed_chosen = false;
+};
+
 struct PresetHoldout {
   std::string name;
   Scores scores;
@@ -71,7 +85,8 @@ struct PipelineTuningOutcome {
   std::vector<std::string> train, holdout;
   std::vector<PipelineCandidate> candidates;
   std::vector<RejectedCombination> rejected;
-  PipelineChoice choice;
+  PipelineChoice choice;  // under "cv", the fixed configuration when cv_choice says so
+  std::optional<CrossValidatedChoice> cv_choice;
   // Both set when there is a held-out split; the default is choice.default_candidate's own
   // configuration (a combination's when there is no preset).
   std::optional<Scores> holdout_default, holdout_tuned;

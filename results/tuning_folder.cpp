@@ -66,8 +66,9 @@ void write_pipeline_tuning_folder(const std::string& folder,
       "Tuned by motbench tune --search pipeline on {} / {} ({} sequences of {}), {} per class.",
       origin.dataset, origin.detections, origin.train.size(), origin.train_split,
       metric_name(outcomes.front().settings.study.metric));
-  const nlohmann::ordered_json study =
+  nlohmann::ordered_json study =
       pipeline_study_json(outcomes, origin.tuned_on(), origin.wall_seconds);
+  if (!origin.given.empty()) study["given"] = origin.given;
   write_json(folder + "/study.json", study);
   write_file_atomically(folder + "/report.html", pipeline_report_html(study));
   write_json(folder + "/tracker.json", pipeline_tracker_json(outcomes, description));

@@ -22,6 +22,9 @@ struct StudyOrigin {
   double wall_seconds = 0;         // of the whole command
   // The real source the tuned detections simulate (the folder's dataset.json says so).
   std::optional<sim::FittedOn> simulation_of = std::nullopt;
+  // Pipeline search: the given configurations ({"candidate", "file", "tuned_on"}), written as
+  // study.json's "given".
+  nlohmann::json given = nlohmann::json::array();
 
   // {"dataset", "detections", "sequences"} and, for a simulation, "simulation_of":
   // {"dataset", "detections"}.

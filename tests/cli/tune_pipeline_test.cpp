@@ -182,5 +182,76 @@ TEST(TunePipeline, AnUnknownSelectionRuleExits2WithOneLine) {
   EXPECT_FALSE(fs::exists(out / "study.json"));
 }
 
+TEST(TunePipeline, AnotherStudysTrackerIsAGivenCandidateScoredAsItIs) {
+  const Fixture& f = fixture();
+  ASSERT_TRUE(f.error.empty()) << f.error;
+  const fs::path out = *f.dir / "given";
+  const std::string given = (f.study / "tracker.json").string();
+  const auto r = run_motbench(study_command(f, 2, out) + " --candidates " + given);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ordered_json study = read_json(out / "study.json");
+  const ordered_json first = read_json(f.study / "study.json");
+  ASSERT_EQ(study["given"].size(), 1u);
+  EXPECT_EQ(study["given"][0]["candidate"], "given:threads2");
+  EXPECT_EQ(study["given"][0]["file"], given);
+  EXPECT_EQ(study["given"][0]["tuned_on"], first["tuned_on"]);
+  // In the one-se pool with the training score the first study found for it, to the bit.
+  const auto& pool = study["classes"]["pedestrian"]["selection"]["pool"];
+  const auto it = std::find_if(pool.begin(), pool.end(), [](const ordered_json& p) {
+    return p["candidate"] == "given:threads2";
+  });
+  ASSERT_NE(it, pool.end());
+  EXPECT_EQ((*it)["train"].get<double>(),
+            first["classes"]["pedestrian"]["train"]["tuned"]["HOTA"].get<double>());
+  const auto& combinations = study["classes"]["pedestrian"]["combinations"];
+  const auto row =
+      std::find_if(combinations.begin(), combinations.end(),
+                   [](const ordered_json& c) { return c["candidate"] == "given:threads2"; });
+  ASSERT_NE(row, combinations.end());
+  EXPECT_EQ((*row)["evaluations"], 1);
+  EXPECT_EQ((*row)["components"]["given"], given);
+}
+
+TEST(TunePipeline, AGivenConfigurationTunedOnAHeldOutSequenceIsRefused) {
+  const Fixture& f = fixture();
+  ASSERT_TRUE(f.error.empty()) << f.error;
+  const fs::path out = *f.dir / "given_on_holdout";
+  std::string command = study_command(f, 2, out);
+  command.replace(command.find("--train 0000,0001 --holdout 0002"),
+                  std::string("--train 0000,0001 --holdout 0002").size(),
+                  "--train 0002 --holdout 0000,0001");
+  const auto r = run_motbench(command + " --candidates " + (f.study / "tracker.json").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("tracker.json"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("tuned on sequence 0000"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "study.json"));
+}
+
+TEST(TunePipeline, TheCvRuleNeedsFoldsAndFoldsOtherwiseExcludeAHoldout) {
+  const Fixture& f = fixture();
+  ASSERT_TRUE(f.error.empty()) << f.error;
+  const auto no_folds = run_motbench(study_command(f, 2, *f.dir / "cv0") + " --selection cv");
+  EXPECT_EQ(no_folds.exit_code, 2);
+  EXPECT_EQ(lines(no_folds.err), 1u) << no_folds.err;
+  EXPECT_NE(no_folds.err.find("--selection cv needs --folds"), std::string::npos) << no_folds.err;
+  const auto both = run_motbench(study_command(f, 2, *f.dir / "folds") + " --folds 2");
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("--folds excludes --holdout"), std::string::npos) << both.err;
+  // With cv both: the search is cross-validated on 0000, 0001 and its choice scored on 0002.
+  const fs::path out = *f.dir / "cv";
+  const auto cv = run_motbench(study_command(f, 2, out) + " --folds 2 --selection cv");
+  ASSERT_EQ(cv.exit_code, 0) << cv.err;
+  const ordered_json cls = read_json(out / "study.json")["classes"]["pedestrian"];
+  const auto& rule = cls["selection"]["cross_validated"];
+  EXPECT_EQ(rule["search_pooled"], cls["cross_validation"]["pooled"]["tuned"]["HOTA"]);
+  const bool fixed = rule["chosen"] == "fixed";
+  EXPECT_EQ(fixed, rule["best_fixed_train"].get<double>() >= rule["search_pooled"].get<double>());
+  if (fixed) {
+    EXPECT_EQ(cls["candidate"], rule["best_fixed"]);
+  }
+  EXPECT_TRUE(cls["holdout"].contains("tuned"));
+}
+
 }  // namespace
 }  // namespace motbench

@@ -6,6 +6,7 @@
 // against an independent track + evaluate.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -13,6 +14,7 @@
 
 #include "core/eval/evaluation.hpp"
 #include "core/eval/protocol.hpp"
+#include "core/io/input_error.hpp"
 #include "optim/paired_bootstrap.hpp"
 #include "optim/pipeline_tuning.hpp"
 #include "optim/tracking_objective.hpp"
@@ -26,8 +28,10 @@ using nlohmann::json;
 
 constexpr double kStep = 3.0;  // metres per frame along x
 
-// Three cars 15 m apart in y, boxes 1 x 1 x 1.5 m, each detected exactly (score 1, "labels").
-Sequence moving_cars(const std::string& name, std::size_t frames, int first_id) {
+// Three cars 15 m apart in y, boxes 1 x 1 x 1.5 m, each detected exactly (score 1, "labels"),
+// moving `step` m per frame from frame `first` on.
+Sequence moving_cars(const std::string& name, std::size_t frames, int first_id, double step = kStep,
+                     std::size_t first = 0) {
   Sequence s;
   s.name = name;
   s.ground_truth.resize(frames);
@@ -35,9 +39,10 @@ Sequence moving_cars(const std::string& name, std::size_t frames, int first_id) 
   detections.resize(frames);
   for (std::size_t k = 0; k < frames; ++k) {
     s.timestamps.push_back(0.1 * static_cast<double>(k));
+    if (k < first) continue;
     for (int j = 0; j < 3; ++j) {
       Box b;
-      b.x = -40 + 2 * j + kStep * static_cast<double>(k);
+      b.x = -40 + 2 * j + step * static_cast<double>(k);
       b.y = 15.0 * j;
       b.z = 0.75;
       b.l = 1;
@@ -302,6 +307,101 @@ TEST(PipelineTuning, TheHeldOutIntervalIsThePairedBootstrapOfTheDefaultPreset) {
   ASSERT_TRUE(out.holdout_gain_over_best_preset);
   EXPECT_EQ(out.holdout_gain_over_best_preset->lower, expected.lower);
   EXPECT_EQ(out.holdout_gain_over_best_preset->upper, expected.upper);
+}
+
+// A given configuration (tune --candidates): the centre distance at 4 m, evaluated as it is.
+PipelineCandidate given_centre_distance(int min_hits) {
+  json pipeline = preset_pipeline();
+  pipeline["similarity"] = {{"type", "center_distance_3d"}, {"threshold", 4}};
+  pipeline["life"]["min_hits"] = min_hits;
+  return given_candidate("far", "far/tracker.json",
+                         {{"name", "far"}, {"classes", {{"car", pipeline}}}}, "car");
+}
+
+TEST(PipelineTuning, OneSeRanksAGivenConfigurationAsSimpleAsAPresetAsShipped) {
+  // The combinations, then the given configuration: it tracks exactly (HOTA 1 on train, as the
+  // tuned centre-distance combination does), so one-se prefers it to the new combination.
+  std::vector<PipelineCandidate> candidates = combinations(nullptr);
+  candidates.push_back(given_centre_distance(1));
+  const PipelineTuningTask task = cars_task(candidates);
+  const PipelineTuningOutcome out = run_pipeline_tuning(task, cars_objective());
+  const PipelineChoice& c = out.choice;
+  EXPECT_EQ(out.candidates[3].name, "given:far");
+  EXPECT_EQ(out.candidates[3].components.at("given"), "far/tracker.json");
+  EXPECT_EQ(c.search.records[3].evaluations, 1u);  // nothing to search
+  EXPECT_TRUE(c.search.records[3].best_is_default);
+  EXPECT_EQ(c.search.records[3].scores.get(Metric::HOTA), 1.0);
+  EXPECT_NE(std::find(c.pool.begin(), c.pool.end(), 3u), c.pool.end());
+  EXPECT_EQ(c.chosen, 3u);
+  EXPECT_EQ(c.tuned_config, candidates[3].config);
+  // Not a preset: the default stays the first combination, and no preset is scored held out.
+  EXPECT_EQ(c.default_candidate, 0u);
+  EXPECT_TRUE(out.presets_holdout.empty());
+  ASSERT_TRUE(out.holdout_tuned);
+  EXPECT_EQ(*out.holdout_tuned, independent_scores(candidates[3].config, kHoldout));
+  EXPECT_FALSE(out.cv_choice);
+}
+
+TEST(PipelineTuning, TheCvRuleComparesGivenConfigurationsWithTheCrossValidatedSearch) {
+  // Training sequences f0, s0, f1, s1 of 25 frames, the cars from frame 5 on: f* move 3 m per
+  // frame, s* 1 m. Two folds (round robin): fold 1 trains on s0, s1, where the catalogue's
+  // default 2 m already links the frames (HOTA 1, kept: ties keep the default), and fails on
+  // f0, f1 (a new track in every frame: AssA 1/20, DetA 1); fold 2 trains on f0, f1 (threshold
+  // >= 3 m) and tracks s0, s1 exactly. Pooled over the four: AssA = (120 / 20 + 120) / 240 =
+  // 0.525, HOTA = sqrt(0.525). The given configuration (4 m, min_hits 2) misses each car's
+  // first frame — frame 5 is past the first min_hits frames — on every sequence: 57 of 60 boxes,
+  // DetA = 0.95, AssA = 19 / 20 = 0.95, HOTA 0.95 on each, so the paired bootstrap's standard
+  // error against the tuned combination (HOTA 1 on each) is 0 and one-se takes the combination;
+  // the cv rule takes the given configuration, since 0.95 >= sqrt(0.525).
+  const auto data = std::make_shared<const TrackingData>(
+      TrackingData{{moving_cars("f0", 25, 0, 3, 5), moving_cars("s0", 25, 10, 1, 5),
+                    moving_cars("f1", 25, 20, 3, 5), moving_cars("s1", 25, 30, 1, 5),
+                    moving_cars("h0", 25, 40, 3, 5)},
+                   "labels",
+                   car_settings()});
+  const TrackingObjective objective(data, Category::Car, RunControl{2, nullptr, {}});
+  const SequenceObjective evaluate = [objective](const json& config,
+                                                 const std::vector<std::string>& sequences) {
+    return objective.per_sequence(config, sequences);
+  };
+  std::vector<PipelineCandidate> candidates = combinations(nullptr);
+  candidates.push_back(given_centre_distance(2));
+  PipelineTuningTask task = cars_task(candidates);
+  task.train = {"f0", "s0", "f1", "s1"};
+  task.holdout = {"h0"};
+  task.folds = 2;
+  task.selection = SelectionRule::CrossValidated;
+  task.settings.max_evaluations = 90;  // enough for fold 2 to reach 3 m and more
+  const PipelineTuningOutcome out = run_pipeline_tuning(task, evaluate);
+
+  ASSERT_EQ(out.folds.size(), 2u);
+  EXPECT_EQ(out.folds[0].fold.train, (std::vector<std::string>{"s0", "s1"}));
+  EXPECT_NEAR(out.folds[0].holdout_tuned.get(Metric::AssA), 1.0 / 20, 1e-12);
+  EXPECT_EQ(out.folds[0].choice.chosen, 2u);
+  EXPECT_EQ(out.folds[1].choice.chosen, 2u);
+  EXPECT_NEAR(out.folds[1].holdout_tuned.get(Metric::HOTA), 1.0, 1e-12);
+  ASSERT_TRUE(out.cv_pooled_tuned);
+  EXPECT_NEAR(out.cv_pooled_tuned->get(Metric::HOTA), std::sqrt(0.525), 1e-12);
+
+  const PipelineChoice& c = out.choice;
+  // What one-se alone picked on the whole training split: the tuned centre distance.
+  EXPECT_EQ(c.pool[c.selection.chosen], 2u);
+  EXPECT_EQ(c.search.records[2].scores.get(Metric::HOTA), 1.0);
+  ASSERT_TRUE(out.cv_choice);
+  const CrossValidatedChoice& cv = *out.cv_choice;
+  EXPECT_EQ(cv.search_pooled, out.cv_pooled_tuned->get(Metric::HOTA));
+  EXPECT_EQ(cv.fixed, 3u);
+  EXPECT_NEAR(cv.fixed_train, 0.95, 1e-12);
+  EXPECT_TRUE(cv.fixed_chosen);
+  EXPECT_EQ(c.chosen, 3u);
+  EXPECT_EQ(c.tuned_config, candidates[3].config);
+  EXPECT_NEAR(c.train_tuned.get(Metric::HOTA), 0.95, 1e-12);
+  ASSERT_TRUE(out.holdout_tuned);
+  EXPECT_NEAR(out.holdout_tuned->get(Metric::HOTA), 0.95, 1e-12);
+
+  // Without folds the rule is refused before any evaluation.
+  task.folds = 0;
+  EXPECT_THROW(run_pipeline_tuning(task, evaluate), InputError);
 }
 
 }  // namespace
