@@ -5,13 +5,16 @@
 namespace motbench::sim {
 
 Eigen::Vector2d GroundTruthMotion::velocity(std::size_t frame, const GroundTruthObject& o) const {
-  const std::size_t prev = frame > 0 && find(frame - 1, o.track_id) ? frame - 1 : frame;
-  const std::size_t next =
-      frame + 1 < seq_.num_frames() && find(frame + 1, o.track_id) ? frame + 1 : frame;
+  // The object in the frames before and after, else itself (each looked up once).
+  const GroundTruthObject* before = frame > 0 ? find(frame - 1, o.track_id) : nullptr;
+  const GroundTruthObject* after =
+      frame + 1 < seq_.num_frames() ? find(frame + 1, o.track_id) : nullptr;
+  const std::size_t prev = before ? frame - 1 : frame, next = after ? frame + 1 : frame;
   if (prev == next) return Eigen::Vector2d::Zero();
   const double dt = seq_.timestamps[next] - seq_.timestamps[prev];
   if (!(dt > 0)) return Eigen::Vector2d::Zero();
-  const Box &a = find(prev, o.track_id)->box, &b = find(next, o.track_id)->box;
+  const Box &a = (before ? before : find(prev, o.track_id))->box,
+            &b = (after ? after : find(next, o.track_id))->box;
   const Eigen::Vector2d v = (world(next, b.x, b.y) - world(prev, a.x, a.y)) / dt;
   return rotation(frame).transpose() * v;
 }

@@ -47,6 +47,11 @@ void match_frame(const std::vector<GroundTruthObject>& gts, const std::vector<De
     if (gts[i].category != c) continue;
     for (std::size_t j = 0; j < dets.size(); ++j) {
       if (dets[j].category != c) continue;
+      // hypot >= max(|dx|, |dy|) (both representable, hypot faithfully rounded): the cheap test
+      // drops only pairs the gate drops, so the matches are the same, to the bit.
+      if (std::abs(gts[i].box.x - dets[j].box.x) > gate ||
+          std::abs(gts[i].box.y - dets[j].box.y) > gate)
+        continue;
       const double d = bev_distance(gts[i].box, dets[j].box);
       if (d <= gate) pairs.emplace_back(d, static_cast<int>(i), static_cast<int>(j));
     }
@@ -113,14 +118,22 @@ class Collector {
     const GroundTruthMotion over_ground(seq, posed ? std::span<const Eigen::Matrix4d>(seq.ego_poses)
                                                    : std::span<const Eigen::Matrix4d>());
     const GroundTruthMotion relative(seq, {});
-    // Which objects of each frame are detected (any class), for the false boxes beside them.
+    // Each frame's matches, every class's in one pair of arrays (a class pairs only its own
+    // objects and detections), and which objects are detected, for the false boxes beside them.
+    std::vector<std::vector<int>> gt_to_det(seq.num_frames()), det_to_gt(seq.num_frames());
     std::vector<std::vector<char>> seen(seq.num_frames());
     for (std::size_t f = 0; f < seq.num_frames(); ++f) {
-      seen[f].assign(seq.ground_truth[f].size(), 0);
+      gt_to_det[f].assign(seq.ground_truth[f].size(), -1);
+      det_to_gt[f].assign(dets[f].size(), -1);
       for (Category c : kTrackedCategories) {
         match_frame(seq.ground_truth[f], dets[f], c, o_.match_distance, gt_to_det_, det_to_gt_);
-        for (std::size_t i = 0; i < gt_to_det_.size(); ++i) seen[f][i] |= gt_to_det_[i] >= 0;
+        for (std::size_t i = 0; i < gt_to_det_.size(); ++i)
+          if (gt_to_det_[i] >= 0) gt_to_det[f][i] = gt_to_det_[i];
+        for (std::size_t j = 0; j < det_to_gt_.size(); ++j)
+          if (det_to_gt_[j] >= 0) det_to_gt[f][j] = det_to_gt_[j];
       }
+      seen[f].assign(gt_to_det[f].begin(), gt_to_det[f].end());
+      for (char& x : seen[f]) x = x >= 0;
     }
     for (Category c : kTrackedCategories) {
       Samples& s = samples(c);
@@ -130,15 +143,15 @@ class Collector {
       for (std::size_t f = 0; f < seq.num_frames(); ++f) {
         const auto& gts = seq.ground_truth[f];
         const auto& ds = dets[f];
-        match_frame(gts, ds, c, o_.match_distance, gt_to_det_, det_to_gt_);
+        const std::vector<int>& matched = gt_to_det[f];
         ++s.stats.frames;
         for (std::size_t i = 0; i < gts.size(); ++i) {
           if (gts[i].category != c) continue;
-          const bool hit = gt_to_det_[i] >= 0;
-          add_object(s, history, f, gts[i], hit ? &ds[gt_to_det_[i]] : nullptr);
+          const bool hit = matched[i] >= 0;
+          add_object(s, history, f, gts[i], hit ? &ds[matched[i]] : nullptr);
           if (hit) {
-            add_match(s, gts[i], ds[gt_to_det_[i]]);
-            add_radar(s, ds[gt_to_det_[i]], over_ground.velocity(f, gts[i]),
+            add_match(s, gts[i], ds[matched[i]]);
+            add_radar(s, ds[matched[i]], over_ground.velocity(f, gts[i]),
                       relative.velocity(f, gts[i]));
           }
         }
@@ -147,7 +160,7 @@ class Collector {
         for (std::size_t j = 0; j < ds.size(); ++j) {
           if (ds[j].category != c) continue;
           note_extent(s, ds[j].box);
-          if (det_to_gt_[j] >= 0) continue;
+          if (det_to_gt[f][j] >= 0) continue;
           const Eigen::Vector2d p = over_ground.world(f, ds[j].box.x, ds[j].box.y);
           if (const GroundTruthObject* host = add_false(s, gts, seen[f], ds[j]))
             current_near.push_back({p,
