@@ -32,6 +32,7 @@ struct SimulateOptions {
   std::uint64_t seed = SyntheticOptions{}.seed;
   double ego_translation_noise = 0, ego_yaw_noise = 0;
   std::string from;  // a dataset whose labels the sensors degrade, instead of synthetic scenes
+  std::string false_positives = "per-frame";  // or "per-object": rates rescaled by density
   std::string split = "all";
   std::string data;
   std::string out;
@@ -96,19 +97,23 @@ std::vector<Sequence> synthetic_sequences(const SimulateOptions& o,
 }
 
 // The ground truth of a real dataset's split with detections of each sensor; sequence k of
-// the split draws from stream k of the seed, each sensor from its own stream within it.
+// the split draws from stream k of the seed, each sensor from its own stream within it. With
+// --false-positives per-object the sensors' models are first rescaled to the split's density
+// (so the files written describe the models that drew the detections).
 std::vector<Sequence> degraded_sequences(const Dataset& dataset, const std::string& split,
                                          const SimulateOptions& o,
-                                         const std::vector<sim::NamedSensor>& sensors,
+                                         std::vector<sim::NamedSensor>& sensors,
                                          Progress& progress) {
   const std::vector<std::string> names = dataset.sequences(split);
   std::vector<Sequence> out;
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    Sequence seq = dataset.load(names[k], {});
+  for (const std::string& name : names) out.push_back(dataset.load(name, {}));
+  if (o.false_positives == "per-object")
+    for (sim::NamedSensor& s : sensors)
+      s.model = sim::with_false_positives_per_object(s.model, out, "sensor " + s.name);
+  for (std::size_t k = 0; k < out.size(); ++k) {
     for (const sim::NamedSensor& s : sensors)
-      seq.detections[s.name] = sim::simulate_detections(
-          seq, s.model, sim::source_seed(sim::mix_seed(o.seed, k), s.name));
-    out.push_back(std::move(seq));
+      out[k].detections[s.name] = sim::simulate_detections(
+          out[k], s.model, sim::source_seed(sim::mix_seed(o.seed, k), s.name));
     progress.update(k + 1, names.size());
   }
   return out;
@@ -133,7 +138,9 @@ void write_simulated_profile(const std::string& out, const std::vector<sim::Name
 
 void run(const SimulateOptions& o) {
   if (o.out.empty()) throw UsageError("--out is required");
-  const std::vector<sim::NamedSensor> sensors = load_sensors(o.sensors);
+  if (o.false_positives == "per-object" && o.from.empty())
+    throw UsageError("--false-positives per-object needs --from (a scene of real labels)");
+  std::vector<sim::NamedSensor> sensors = load_sensors(o.sensors);
   std::vector<Sequence> sequences;
   std::vector<std::pair<std::string, std::vector<std::string>>> splits;
   if (o.from.empty()) {
@@ -234,6 +241,13 @@ void add_simulate_command(CLI::App& app) {
                   "folder): its labels, converted to the KITTI camera frame, with simulated "
                   "detections; --sequences/--frames/--objects/--tiles are then unused");
   cmd->add_option("--split", o->split, "split of --from to write")->capture_default_str();
+  cmd->add_option("--false-positives", o->false_positives,
+                  "with --from: 'per-frame' keeps each model's false-positive rate per frame; "
+                  "'per-object' scales it by the written split's ground-truth boxes of the class "
+                  "per frame over those of the data sensor-fit fitted the model on "
+                  "(objects_per_frame), so that false boxes per object stay as fitted")
+      ->check(CLI::IsMember({"per-frame", "per-object"}))
+      ->capture_default_str();
   add_data_root_option(*cmd, o->data);
   cmd->add_option("--out", o->out, "output folder (required)");
   cmd->callback([o] { run(*o); });

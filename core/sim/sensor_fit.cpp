@@ -549,6 +549,7 @@ ClassSensorModel fit_class(const Samples& s, const SensorFitOptions& o) {
   FalsePositiveModel& fp = c.false_positives;
   const std::size_t n_false = s.stats.false_positives;
   fp.rate = s.stats.frames ? double(n_false) / double(s.stats.frames) : 0.0;
+  if (s.stats.frames) fp.objects_per_frame = double(s.stats.ground_truth) / double(s.stats.frames);
   if (n_false > 0) {
     const double continued = continued_share(s, persistence_gate(s, o));
     fp.mean_lifetime = std::min(1000.0, 1.0 / std::max(1e-3, 1.0 - continued));

@@ -195,7 +195,7 @@ std::vector<std::pair<double, double>> read_probability_table(const Reader& r, c
 
 FalsePositiveModel read_false_positives(const Reader& r) {
   r.only({"rate", "mean_lifetime", "near_object_fraction", "near_object_distance", "box_size",
-          "near_detected_fraction", "near_follow_fraction"});
+          "near_detected_fraction", "near_follow_fraction", "objects_per_frame"});
   FalsePositiveModel f;
   r.number("rate", f.rate, 0, 1000);
   r.number("mean_lifetime", f.mean_lifetime, 1, kHuge);
@@ -206,6 +206,7 @@ FalsePositiveModel read_false_positives(const Reader& r) {
   r.numbers("box_size", f.box_size, 0.01, 100);
   r.number("near_detected_fraction", f.near_detected_fraction, 0, 1);
   r.number("near_follow_fraction", f.near_follow_fraction, 0, 1);
+  r.number("objects_per_frame", f.objects_per_frame, 0, 1e6);
   return f;
 }
 
@@ -281,6 +282,8 @@ nlohmann::json class_json(const ClassSensorModel& c) {
     j["false_positives"]["near_detected_fraction"] = f.near_detected_fraction;
   if (f.near_follow_fraction > 0)
     j["false_positives"]["near_follow_fraction"] = f.near_follow_fraction;
+  if (f.objects_per_frame > 0)
+    j["false_positives"]["objects_per_frame"] = f.objects_per_frame;
   if (c.velocity_sigma) j["velocity_sigma"] = *c.velocity_sigma;
   // Written only when on, so that a model without them writes the JSON it always did.
   if (c.detectability_sigma > 0) j["detectability_sigma"] = c.detectability_sigma;

@@ -56,6 +56,10 @@ struct FalsePositiveModel {
   // a seen object, as a detector that splits one object's reflections makes) rather than beside
   // any object; 0 = beside any object.
   double near_detected_fraction = 0;
+  // Ground-truth boxes of the class per frame where `rate` holds (sensor-fit: on the data it
+  // fitted; 0 = not known): simulate --false-positives per-object rescales `rate` to a scene's
+  // own density, so that false boxes per object stay as fitted.
+  double objects_per_frame = 0;
 };
 
 // Radial velocity of radar reflections inside a detection (View-of-Delft's 4D radar).

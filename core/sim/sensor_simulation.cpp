@@ -6,6 +6,7 @@
 #include <numbers>
 #include <optional>
 
+#include "core/io/input_error.hpp"
 #include "core/sim/ground_truth_motion.hpp"
 #include "core/sim/random.hpp"
 #include "core/sim/scenario.hpp"
@@ -386,6 +387,30 @@ PerFrame<Detection> simulate_detections(const Sequence& sequence, const SensorMo
 PerFrame<Detection> simulate_detections(const Sequence& sequence, const SensorModel& model,
                                         std::uint64_t seed) {
   return simulate_detections(sequence, model, seed, sequence.ego_poses);
+}
+
+SensorModel with_false_positives_per_object(SensorModel model, std::span<const Sequence> scene,
+                                            const std::string& source) {
+  std::size_t frames = 0;
+  for (const Sequence& s : scene) frames += s.num_frames();
+  for (Category c : kTrackedCategories) {
+    std::size_t boxes = 0;
+    for (const Sequence& s : scene)
+      for (const auto& frame : s.ground_truth)
+        for (const GroundTruthObject& g : frame) boxes += g.category == c;
+    if (boxes == 0 || frames == 0) continue;
+    FalsePositiveModel& fp = model.for_category(c)->false_positives;
+    if (fp.rate == 0) continue;  // no false box to scale
+    if (!(fp.objects_per_frame > 0))
+      throw InputError(source, "/classes/" + std::string(category_name(c)) + "/false_positives",
+                       "objects_per_frame",
+                       "false positives per object need the density the model was fitted on "
+                       "(fit it with motbench sensor-fit)");
+    const double density = double(boxes) / double(frames);
+    fp.rate = std::min(1000.0, fp.rate / (fp.objects_per_frame / density));
+    fp.objects_per_frame = density;
+  }
+  return model;
 }
 
 }  // namespace motbench::sim

@@ -3,6 +3,8 @@
 // synthetic scenario, or real KITTI / View-of-Delft labels) with an explicit seed.
 
 #include <cstdint>
+#include <span>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -24,6 +26,14 @@ PerFrame<Detection> simulate_detections(const Sequence& sequence, const SensorMo
 // The same, with the sequence's own ego poses.
 PerFrame<Detection> simulate_detections(const Sequence& sequence, const SensorModel& model,
                                         std::uint64_t seed);
+
+// `model` for a scene of another density: each class's false-positive rate scaled by the
+// scene's ground-truth boxes of the class per frame over the model's objects_per_frame (then
+// set to the scene's), so that false boxes per object stay as fitted. A class the scene does
+// not hold, or without false boxes, is left as it is. Throws InputError naming `source` when a
+// class the scene holds has no density (a model not written by sensor-fit, or by an older one).
+SensorModel with_false_positives_per_object(SensorModel model, std::span<const Sequence> scene,
+                                            const std::string& source);
 
 // The two-state miss chain of a class at detection probability p and mean miss burst L:
 // P(detected -> missed) and P(missed -> detected). Its stationary share of detected frames is

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -233,6 +234,49 @@ TEST(SimulateCommand, DegradesRealViewOfDelftLabels) {
   fs::remove_all(dir);
 }
 
+TEST(SimulateCommand, FalsePositivesPerObjectScaleToTheWrittenSplitsDensity) {
+  MOTBENCH_REQUIRE_DIR(test::data_dir() + "/vod");
+  const test::TempFolder dir("simulate_per_object");
+  // Only clutter for pedestrians: 0.5 a frame where there were 0.25 pedestrians a frame.
+  const fs::path model = dir / "clutter.json";
+  {
+    std::ofstream f(model);
+    f << R"({"name": "clutter", "classes": {"pedestrian": {"false_positives":
+           {"rate": 0.5, "objects_per_frame": 0.25}}}})";
+  }
+  const fs::path out = dir / "sim";
+  const auto r = run_motbench("simulate --from vod --split val --sensor " + model.string() +
+                              " --false-positives per-object --data " + test::data_dir() +
+                              " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The split's density, from the written label files: pedestrian rows over frames.
+  std::size_t pedestrians = 0, frames = 0;
+  for (const auto& line : rows_of(read_whole_file(out / "evaluate_tracking.seqmap"))) {
+    frames += std::stoul(line[3]);
+    for (const auto& row : rows_of(read_whole_file(out / "label_02" / (line[0] + ".txt"))))
+      pedestrians += row[2] == "Pedestrian";
+  }
+  ASSERT_GT(pedestrians, 0u);
+  const double density = double(pedestrians) / double(frames);
+  const auto written = nlohmann::json::parse(read_whole_file(out / "sensors/clutter.json"));
+  const auto& fp = written["classes"]["pedestrian"]["false_positives"];
+  EXPECT_DOUBLE_EQ(fp["rate"].get<double>(), 0.5 * density / 0.25);
+  EXPECT_DOUBLE_EQ(fp["objects_per_frame"].get<double>(), density);
+
+  // Without --from, or with a model that has no density for a class the split holds: exit 2.
+  const auto synthetic =
+      run_motbench("simulate --false-positives per-object --out " + (dir / "never").string());
+  EXPECT_EQ(synthetic.exit_code, 2);
+  EXPECT_NE(synthetic.err.find("needs --from"), std::string::npos) << synthetic.err;
+  const auto radar = run_motbench(
+      "simulate --from vod --split val --sensor radar "
+      "--false-positives per-object --data " +
+      test::data_dir() + " --out " + (dir / "never").string());
+  EXPECT_EQ(radar.exit_code, 2);
+  EXPECT_NE(radar.err.find("objects_per_frame"), std::string::npos) << radar.err;
+  EXPECT_FALSE(fs::exists(dir / "never"));
+}
+
 TEST(SensorFitCommand, FitsSmurfAndTheModelDrivesSimulate) {
   MOTBENCH_REQUIRE_DIR(test::data_dir() + "/vod/detections/smurf");
   const test::TempFolder dir("sensor_fit");
@@ -390,9 +434,9 @@ TEST(SimulateCommand, AViewOfDelftExportEvaluatesFromItsFiles) {
 TEST(SimulateCommand, HelpDocumentsEveryOption) {
   const auto r = run_motbench("simulate --help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* option :
-       {"--sensor", "--sequences", "--val-sequences", "--frames", "--objects", "--seed",
-        "--ego-translation-noise", "--ego-yaw-noise", "--from", "--split", "--data", "--out"})
+  for (const char* option : {"--sensor", "--sequences", "--val-sequences", "--frames", "--objects",
+                             "--seed", "--ego-translation-noise", "--ego-yaw-noise", "--from",
+                             "--split", "--false-positives", "--data", "--out"})
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
   const auto fit = run_motbench("sensor-fit --help");
   for (const char* option :

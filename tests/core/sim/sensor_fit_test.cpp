@@ -68,6 +68,10 @@ TEST(SensorFit, RecoversAKnownModel) {
   EXPECT_NEAR(f.false_positives.mean_lifetime, 3.0, 0.5);
   EXPECT_NEAR(f.false_positives.box_size[0], 4.0, 0.1);
   EXPECT_NEAR(fit.model.pedestrian.false_positives.rate, 0.3, 0.05);
+  // The density the rates hold at: the measured boxes of the class per frame.
+  const ClassDetectionStatistics& cars = fit.measured.car;
+  EXPECT_EQ(f.false_positives.objects_per_frame, double(cars.ground_truth) / double(cars.frames));
+  EXPECT_GT(f.false_positives.objects_per_frame, 0.0);
   // The scores' quantiles: the median of the cut normal (0.6, 0.15) on [0.1, 1] is 0.6.
   ASSERT_EQ(f.true_score.quantiles.size(), 21u);
   EXPECT_NEAR(f.true_score.quantiles[10], 0.6, 0.02);

@@ -57,13 +57,15 @@ TEST(SensorModel, PerObjectTermsRoundTripAndAreOffByDefault) {
       "detectability_sigma": 1.2, "position_error_correlation": 0.7,
       "true_score": {"mean": 0.4, "sigma": 0.2, "min": 0.1, "max": 0.9,
                      "quantiles": [0.1, 0.3, 0.3, 0.9]},
-      "false_positives": {"rate": 2, "near_detected_fraction": 0.9, "near_follow_fraction": 0.5}}}})");
+      "false_positives": {"rate": 2, "near_detected_fraction": 0.9, "near_follow_fraction": 0.5,
+                          "objects_per_frame": 3.5}}}})");
   const SensorModel m = sensor_model_from_json(j, "f");
   EXPECT_EQ(m.pedestrian.detectability_sigma, 1.2);
   EXPECT_EQ(m.pedestrian.position_error_correlation, 0.7);
   EXPECT_EQ(m.pedestrian.true_score.quantiles, (std::vector<double>{0.1, 0.3, 0.3, 0.9}));
   EXPECT_EQ(m.pedestrian.false_positives.near_detected_fraction, 0.9);
   EXPECT_EQ(m.pedestrian.false_positives.near_follow_fraction, 0.5);
+  EXPECT_EQ(m.pedestrian.false_positives.objects_per_frame, 3.5);
   const nlohmann::json out = sensor_model_to_json(m);
   EXPECT_EQ(sensor_model_to_json(sensor_model_from_json(out, "g")), out);
   EXPECT_EQ(out["classes"]["pedestrian"]["detectability_sigma"], 1.2);
@@ -75,6 +77,7 @@ TEST(SensorModel, PerObjectTermsRoundTripAndAreOffByDefault) {
     EXPECT_FALSE(out["classes"]["car"].contains(key)) << key;
   EXPECT_FALSE(out["classes"]["car"]["false_positives"].contains("near_detected_fraction"));
   EXPECT_FALSE(out["classes"]["car"]["false_positives"].contains("near_follow_fraction"));
+  EXPECT_FALSE(out["classes"]["car"]["false_positives"].contains("objects_per_frame"));
   EXPECT_FALSE(out["classes"]["car"]["true_score"].contains("quantiles"));
 }
 
@@ -110,6 +113,8 @@ TEST(SensorModel, BadPerObjectTermsNameTheJsonPath) {
                "/classes/car/false_positives/near_detected_fraction");
   expect_error(R"({"classes": {"car": {"false_positives": {"near_follow_fraction": -0.1}}}})",
                "/classes/car/false_positives/near_follow_fraction");
+  expect_error(R"({"classes": {"car": {"false_positives": {"objects_per_frame": -1}}}})",
+               "/classes/car/false_positives/objects_per_frame");
   expect_error(R"({"classes": {"car": {"true_score": {"quantiles": [0.5]}}}})",
                "/classes/car/true_score/quantiles");
   expect_error(R"({"classes": {"car": {"false_score": {"quantiles": [0.5, 0.4]}}}})",

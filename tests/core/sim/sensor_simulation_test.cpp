@@ -8,6 +8,7 @@
 #include <numbers>
 #include <set>
 
+#include "core/io/input_error.hpp"
 #include "core/sim/sensor_simulation.hpp"
 
 namespace motbench::sim {
@@ -613,6 +614,52 @@ TEST(SensorSimulation, OneClassesPerObjectTermsLeaveTheOtherClassesDetections) {
     EXPECT_EQ(ka, kb) << "frame " << f;
   }
   EXPECT_GT(cars_b, cars_a);  // the false boxes
+}
+
+TEST(SensorSimulation, FalsePositivesPerObjectFollowTheScenesDensity) {
+  // Two scenes of 10 frames with 2 objects of each class a frame, and one without cyclists:
+  // 20 frames, 40 car and 40 pedestrian boxes, 20 cyclist boxes -> 2, 2 and 1 a frame.
+  Sequence none_cyclist = still_scene(10, 2);
+  for (auto& frame : none_cyclist.ground_truth)
+    std::erase_if(frame,
+                  [](const GroundTruthObject& g) { return g.category == Category::Cyclist; });
+  const std::vector<Sequence> scene{still_scene(10, 2), none_cyclist};
+  SensorModel model;
+  model.car.false_positives.rate = 3;
+  model.car.false_positives.objects_per_frame = 0.5;  // fitted where 0.5 cars a frame
+  model.pedestrian.false_positives.rate = 1;
+  model.pedestrian.false_positives.objects_per_frame = 4;
+  model.cyclist.false_positives.rate = 0.2;
+  model.cyclist.false_positives.objects_per_frame = 0.1;
+  const SensorModel scaled = with_false_positives_per_object(model, scene, "m.json");
+  // Rate x scene density / fitted density: false boxes per object stay 3 / 0.5 = 6, 1 / 4 and 2.
+  EXPECT_DOUBLE_EQ(scaled.car.false_positives.rate, 12.0);
+  EXPECT_DOUBLE_EQ(scaled.pedestrian.false_positives.rate, 0.5);
+  EXPECT_DOUBLE_EQ(scaled.cyclist.false_positives.rate, 2.0);
+  EXPECT_EQ(scaled.car.false_positives.objects_per_frame, 2.0);
+  EXPECT_EQ(scaled.cyclist.false_positives.objects_per_frame, 1.0);
+  // Again on the same scene: nothing changes.
+  EXPECT_EQ(with_false_positives_per_object(scaled, scene, "m.json").car.false_positives.rate,
+            scaled.car.false_positives.rate);
+  // A class the scene lacks keeps its rate, even without a density; one it holds needs one.
+  SensorModel unknown = model;
+  unknown.cyclist.false_positives.objects_per_frame = 0;
+  const std::vector<Sequence> without{none_cyclist};
+  EXPECT_EQ(
+      with_false_positives_per_object(unknown, without, "m.json").cyclist.false_positives.rate,
+      0.2);
+  SensorModel clean = unknown;
+  clean.cyclist.false_positives.rate = 0;  // no false box: nothing to scale, no density needed
+  EXPECT_EQ(with_false_positives_per_object(clean, scene, "m.json").cyclist.false_positives.rate,
+            0.0);
+  try {
+    with_false_positives_per_object(unknown, scene, "m.json");
+    FAIL() << "a class without its fitted density was rescaled";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "m.json");
+    EXPECT_EQ(e.where(), "/classes/cyclist/false_positives");
+    EXPECT_EQ(e.field(), "objects_per_frame");
+  }
 }
 
 }  // namespace
