@@ -282,8 +282,7 @@ nlohmann::json class_json(const ClassSensorModel& c) {
     j["false_positives"]["near_detected_fraction"] = f.near_detected_fraction;
   if (f.near_follow_fraction > 0)
     j["false_positives"]["near_follow_fraction"] = f.near_follow_fraction;
-  if (f.objects_per_frame > 0)
-    j["false_positives"]["objects_per_frame"] = f.objects_per_frame;
+  if (f.objects_per_frame > 0) j["false_positives"]["objects_per_frame"] = f.objects_per_frame;
   if (c.velocity_sigma) j["velocity_sigma"] = *c.velocity_sigma;
   // Written only when on, so that a model without them writes the JSON it always did.
   if (c.detectability_sigma > 0) j["detectability_sigma"] = c.detectability_sigma;
