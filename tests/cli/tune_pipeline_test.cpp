@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -182,12 +183,40 @@ TEST(TunePipeline, AnUnknownSelectionRuleExits2WithOneLine) {
   EXPECT_FALSE(fs::exists(out / "study.json"));
 }
 
+// A catalogue of three combinations (the similarity: 3D IoU, BEV IoU or 3D centre distance),
+// for the tests that run whole studies again only to check how given candidates and the cv rule
+// are handled: vod-smurf's 1,575 combinations would cost a minute under the sanitizers.
+fs::path small_catalogue(const Fixture& f) {
+  const fs::path path = *f.dir / "small-catalogue.json";
+  if (!fs::exists(path)) {
+    std::ofstream out(path);
+    out << R"({"fixed": {"gate": true, "ego_motion": false}, "stages": {
+      "preprocessing": [{"name": "none", "set": {}}],
+      "prediction": [{"name": "zero_velocity", "set": {"prediction": {"type": "detection_velocity", "velocity": "zero"}}}],
+      "similarity": [
+        {"name": "iou_3d", "set": {"similarity": {"type": "iou_3d", "threshold": 0.01}},
+         "parameters": [{"name": "iou_threshold", "path": "/similarity/threshold", "type": "real", "bounds": [0.01, 0.5]}]},
+        {"name": "bev_iou", "set": {"similarity": {"type": "bev_iou", "threshold": 0.01}}},
+        {"name": "center_distance_3d", "set": {"similarity": {"type": "center_distance_3d", "threshold": 2}},
+         "parameters": [{"name": "max_distance", "path": "/similarity/threshold", "type": "real", "bounds": [0.3, 5]}]}],
+      "association": [{"name": "hungarian", "set": {"association": {"type": "hungarian"}}}],
+      "life": [{"name": "count", "set": {"life": {"type": "count", "min_hits": 1, "max_age": 2}}}],
+      "report": [{"name": "every_row", "set": {}}]}})";
+  }
+  return path;
+}
+
+std::string small_study_command(const Fixture& f, const fs::path& out) {
+  return study_command(f, 2, out) + " --presets ab3dmot --pipeline-space " +
+         small_catalogue(f).string();
+}
+
 TEST(TunePipeline, AnotherStudysTrackerIsAGivenCandidateScoredAsItIs) {
   const Fixture& f = fixture();
   ASSERT_TRUE(f.error.empty()) << f.error;
   const fs::path out = *f.dir / "given";
   const std::string given = (f.study / "tracker.json").string();
-  const auto r = run_motbench(study_command(f, 2, out) + " --candidates " + given);
+  const auto r = run_motbench(small_study_command(f, out) + " --candidates " + given);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const ordered_json study = read_json(out / "study.json");
   const ordered_json first = read_json(f.study / "study.json");
@@ -240,7 +269,7 @@ TEST(TunePipeline, TheCvRuleNeedsFoldsAndFoldsOtherwiseExcludeAHoldout) {
   EXPECT_NE(both.err.find("--folds excludes --holdout"), std::string::npos) << both.err;
   // With cv both: the search is cross-validated on 0000, 0001 and its choice scored on 0002.
   const fs::path out = *f.dir / "cv";
-  const auto cv = run_motbench(study_command(f, 2, out) + " --folds 2 --selection cv");
+  const auto cv = run_motbench(small_study_command(f, out) + " --folds 2 --selection cv");
   ASSERT_EQ(cv.exit_code, 0) << cv.err;
   const ordered_json cls = read_json(out / "study.json")["classes"]["pedestrian"];
   const auto& rule = cls["selection"]["cross_validated"];
