@@ -591,7 +591,7 @@ void add_tune_command(CLI::App& app) {
                   "run with no parameter set) added as candidates 'given:NAME' for the classes "
                   "they hold, evaluated as they are (no numbers searched) and ranked by one-se "
                   "as simple as a preset as shipped; refused if the study.json beside one says "
-                  "it was tuned on a sequence this study holds out");
+                  "it was tuned on a sequence of this dataset that this study holds out");
   cmd->add_option("--pipeline-space", o->pipeline_space,
                   "pipeline search: component catalogue JSON (default: optim/pipelines/"
                   "<params>.json of the source's score units)");

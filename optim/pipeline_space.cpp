@@ -298,6 +298,17 @@ std::vector<PipelineCandidate> PipelineSpace::combinations(
   return out;
 }
 
+namespace {
+
+// A resolved configuration restricted to class `cls`, named as it is (else `name`).
+nlohmann::json single_class(const nlohmann::json& resolved, const std::string& name,
+                            const std::string& cls) {
+  return {{"name", resolved.value("name", name)},
+          {"classes", {{cls, resolved.at("classes").at(cls)}}}};
+}
+
+}  // namespace
+
 PipelineCandidate preset_candidate(const std::string& preset, const std::string& params,
                                    const nlohmann::json& resolved, const ParameterSpace& space,
                                    const std::string& cls) {
@@ -306,8 +317,7 @@ PipelineCandidate preset_candidate(const std::string& preset, const std::string&
   c.components = {{"preset", preset}};
   if (!params.empty()) c.components["params"] = params;
   c.is_preset = true;
-  c.config = {{"name", resolved.value("name", preset)},
-              {"classes", {{cls, resolved.at("classes").at(cls)}}}};
+  c.config = single_class(resolved, preset, cls);
   c.space = space.for_class(cls);
   c.space.validate(c.config, "preset " + preset);
   return c;
@@ -319,8 +329,7 @@ PipelineCandidate given_candidate(const std::string& name, const std::string& fi
   c.name = "given:" + name;
   c.components = {{"given", file}};
   c.is_given = true;
-  c.config = {{"name", resolved.value("name", name)},
-              {"classes", {{cls, resolved.at("classes").at(cls)}}}};
+  c.config = single_class(resolved, name, cls);
   return c;
 }
 

@@ -20,6 +20,12 @@ Scores combined(const std::vector<ClassMetrics>& per_sequence) {
   return scores_of(combine_class_metrics(per_sequence));
 }
 
+// The candidates one-se always weighs and cv compares at their own configuration: presets and
+// given configurations.
+bool is_reference(const PipelineCandidate& c) {
+  return c.is_preset || c.is_given;
+}
+
 // Simpler first: a preset as shipped or a given configuration (nothing fitted to the training
 // sequences), a preset with tuned numbers, a new combination.
 int complexity(const PipelineCandidate& c, const CandidateRecord& r) {
@@ -50,7 +56,7 @@ class PipelineJob {
     c.pool = c.search.finalists;
     if (task_.selection != SelectionRule::Best)
       for (std::size_t i = 0; i < task_.candidates.size(); ++i)
-        if ((task_.candidates[i].is_preset || task_.candidates[i].is_given) &&
+        if (is_reference(task_.candidates[i]) &&
             std::find(c.pool.begin(), c.pool.end(), i) == c.pool.end())
           c.pool.push_back(i);
     std::vector<SelectionCandidate> pool;
@@ -79,8 +85,7 @@ class PipelineJob {
     cv.search_pooled = search_pooled;
     std::optional<std::size_t> fixed;
     for (std::size_t i = 0; i < task_.candidates.size(); ++i) {
-      const PipelineCandidate& candidate = task_.candidates[i];
-      if (!candidate.is_preset && !candidate.is_given) continue;
+      if (!is_reference(task_.candidates[i])) continue;
       const double v = own_scores("train", i, task_.train).get(metric);
       if (!fixed || v > cv.fixed_train) fixed = i, cv.fixed_train = v;
     }

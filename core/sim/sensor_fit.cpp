@@ -35,18 +35,19 @@ double bev_distance(const Box& a, const Box& b) {
   return std::hypot(a.x - b.x, a.y - b.y);
 }
 
-// Greedy one-to-one matching of the class-`c` detections and objects of a frame, nearest pairs
-// first, within `gate`. gt_to_det / det_to_gt hold the partner's index or -1.
+// Greedy one-to-one matching of a frame's detections and objects of each tracked class, nearest
+// pairs first, within `gate`. gt_to_det / det_to_gt hold the partner's index or -1. Pairs of
+// different classes share no object or detection, so sorting them together matches each class
+// as alone.
 void match_frame(const std::vector<GroundTruthObject>& gts, const std::vector<Detection>& dets,
-                 Category c, double gate, std::vector<int>& gt_to_det,
-                 std::vector<int>& det_to_gt) {
+                 double gate, std::vector<int>& gt_to_det, std::vector<int>& det_to_gt) {
   gt_to_det.assign(gts.size(), -1);
   det_to_gt.assign(dets.size(), -1);
   std::vector<std::tuple<double, int, int>> pairs;
   for (std::size_t i = 0; i < gts.size(); ++i) {
-    if (gts[i].category != c) continue;
+    if (!tracked(gts[i].category)) continue;
     for (std::size_t j = 0; j < dets.size(); ++j) {
-      if (dets[j].category != c) continue;
+      if (dets[j].category != gts[i].category) continue;
       // hypot >= max(|dx|, |dy|) (both representable, hypot faithfully rounded): the cheap test
       // drops only pairs the gate drops, so the matches are the same, to the bit.
       if (std::abs(gts[i].box.x - dets[j].box.x) > gate ||
@@ -118,23 +119,11 @@ class Collector {
     const GroundTruthMotion over_ground(seq, posed ? std::span<const Eigen::Matrix4d>(seq.ego_poses)
                                                    : std::span<const Eigen::Matrix4d>());
     const GroundTruthMotion relative(seq, {});
-    // Each frame's matches, every class's in one pair of arrays (a class pairs only its own
-    // objects and detections), and which objects are detected, for the false boxes beside them.
+    // Each frame's matches, every class at once; the classes' passes below read them (a false
+    // box's object is detected when it has a partner).
     std::vector<std::vector<int>> gt_to_det(seq.num_frames()), det_to_gt(seq.num_frames());
-    std::vector<std::vector<char>> seen(seq.num_frames());
-    for (std::size_t f = 0; f < seq.num_frames(); ++f) {
-      gt_to_det[f].assign(seq.ground_truth[f].size(), -1);
-      det_to_gt[f].assign(dets[f].size(), -1);
-      for (Category c : kTrackedCategories) {
-        match_frame(seq.ground_truth[f], dets[f], c, o_.match_distance, gt_to_det_, det_to_gt_);
-        for (std::size_t i = 0; i < gt_to_det_.size(); ++i)
-          if (gt_to_det_[i] >= 0) gt_to_det[f][i] = gt_to_det_[i];
-        for (std::size_t j = 0; j < det_to_gt_.size(); ++j)
-          if (det_to_gt_[j] >= 0) det_to_gt[f][j] = det_to_gt_[j];
-      }
-      seen[f].assign(gt_to_det[f].begin(), gt_to_det[f].end());
-      for (char& x : seen[f]) x = x >= 0;
-    }
+    for (std::size_t f = 0; f < seq.num_frames(); ++f)
+      match_frame(seq.ground_truth[f], dets[f], o_.match_distance, gt_to_det[f], det_to_gt[f]);
     for (Category c : kTrackedCategories) {
       Samples& s = samples(c);
       std::map<int, TrackHistory> history;
@@ -162,7 +151,7 @@ class Collector {
           note_extent(s, ds[j].box);
           if (det_to_gt[f][j] >= 0) continue;
           const Eigen::Vector2d p = over_ground.world(f, ds[j].box.x, ds[j].box.y);
-          if (const GroundTruthObject* host = add_false(s, gts, seen[f], ds[j]))
+          if (const GroundTruthObject* host = add_false(s, gts, gt_to_det[f], ds[j]))
             current_near.push_back({p,
                                     over_ground.world(f, host->box.x, host->box.y),
                                     {host->category, host->track_id}});
@@ -260,7 +249,7 @@ class Collector {
 
   // Counts a false detection; returns the object it lies near, if any.
   const GroundTruthObject* add_false(Samples& s, const std::vector<GroundTruthObject>& gts,
-                                     const std::vector<char>& seen, const Detection& d) {
+                                     const std::vector<int>& gt_to_det, const Detection& d) {
     ++s.stats.false_positives;
     s.false_scores.push_back(d.score);
     s.false_size_sum[0] += d.box.l, s.false_size_sum[1] += d.box.w, s.false_size_sum[2] += d.box.h;
@@ -272,13 +261,12 @@ class Collector {
     }
     if (!(nearest <= o_.near_object_distance)) return nullptr;
     s.false_near.push_back(nearest);
-    s.false_near_seen += seen[at];
+    s.false_near_seen += gt_to_det[at] >= 0;
     return &gts[at];
   }
 
   const SensorFitOptions& o_;
   Samples car_, pedestrian_, cyclist_;
-  std::vector<int> gt_to_det_, det_to_gt_;
 };
 
 Collector collect(std::span<const Sequence> sequences, const std::string& source,
