@@ -115,13 +115,19 @@ void set_bev_block(ConstantVelocityKf::CovarianceRef P, const Eigen::Matrix4d& b
 void ConstantVelocityKf::predict_bev_coupled(StateRef x, CovarianceRef P, double dt) const {
   if (!bev_coupled(P)) return predict(x, P, dt);
   const auto& q = noise_.process;
-  Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
-  F(0, 2) = F(1, 3) = dt;
   x(0) += dt * x(7);
   x(1) += dt * x(8);
-  Eigen::Matrix4d b = F * bev_block(P) * F.transpose();
-  for (int i = 0; i < 4; ++i) b(i, i) += q[kBev[i]];
-  set_bev_block(P, b);
+  // F b Fᵀ with F = [I dt·I; 0 I] on the block, written out: the same sums as the dense
+  // products (their other terms are exact zeros) without their 128 multiplications.
+  const Eigen::Matrix4d b = bev_block(P);
+  Eigen::Matrix4d fb = b;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 4; ++j) fb(i, j) = b(i, j) + dt * b(i + 2, j);
+  Eigen::Matrix4d out = fb;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 2; ++j) out(i, j) = fb(i, j) + fb(i, j + 2) * dt;
+  for (int i = 0; i < 4; ++i) out(i, i) += q[kBev[i]];
+  set_bev_block(P, out);
   predict_pair(x, P, 2, 9, dt, q[2], q[9]);
   if (yaw_rate_)
     predict_pair(x, P, kYaw, kYawRate, dt, q[kYaw], q[kYawRate]);
@@ -134,18 +140,26 @@ void ConstantVelocityKf::update_bev_coupled(StateRef x, CovarianceRef P,
                                             const Measurement& y) const {
   if (!bev_coupled(P)) return update(x, P, y);
   const auto& r = noise_.measurement;
-  // x and y measured with variances r0, r1: H = [I2 0] on the block, Joseph form.
+  // x and y measured with variances r0, r1: H = [I2 0] on the block b = [A B; Bᵀ C], Joseph
+  // form (I - K H) b (I - K H)ᵀ + K R Kᵀ in 2 × 2 blocks: with K = [K1; K2], I - K H =
+  // [G 0; -K2 I] for G = I - K1, so no product of the dense 4 × 4 form is needed.
   const Eigen::Matrix4d b = bev_block(P);
-  Eigen::Matrix2d S = b.topLeftCorner<2, 2>();
-  S(0, 0) += r[0];
-  S(1, 1) += r[1];
-  const Eigen::Matrix<double, 4, 2> K = b.leftCols<2>() * S.inverse();
+  const Eigen::Matrix2d A = b.topLeftCorner<2, 2>(), B = b.topRightCorner<2, 2>(),
+                        C = b.bottomRightCorner<2, 2>();
+  const Eigen::Matrix2d R = Eigen::Vector2d(r[0], r[1]).asDiagonal();
+  const Eigen::Matrix<double, 4, 2> K = b.leftCols<2>() * (A + R).inverse();
   const Eigen::Vector4d dx = K * y.head<2>();
   for (int i = 0; i < 4; ++i) x(kBev[i]) += dx(i);
-  Eigen::Matrix4d i_kh = Eigen::Matrix4d::Identity();
-  i_kh.leftCols<2>() -= K;
-  const Eigen::Matrix2d R = Eigen::Vector2d(r[0], r[1]).asDiagonal();
-  set_bev_block(P, i_kh * b * i_kh.transpose() + K * R * K.transpose());
+  const Eigen::Matrix2d K1 = K.topRows<2>(), K2 = K.bottomRows<2>();
+  const Eigen::Matrix2d G = Eigen::Matrix2d::Identity() - K1;
+  const Eigen::Matrix2d GA = G * A, U = B.transpose() - K2 * A;  // rows of (I - K H) b
+  const Eigen::Matrix2d K1R = K1 * R, K2R = K2 * R;
+  Eigen::Matrix4d out;
+  out.topLeftCorner<2, 2>() = GA * G.transpose() + K1R * K1.transpose();
+  out.topRightCorner<2, 2>() = G * B - GA * K2.transpose() + K1R * K2.transpose();
+  out.bottomLeftCorner<2, 2>() = out.topRightCorner<2, 2>().transpose();
+  out.bottomRightCorner<2, 2>() = C - K2 * B - U * K2.transpose() + K2R * K2.transpose();
+  set_bev_block(P, out);
   update_pair(x, P, 2, 9, y(2), r[2]);
   if (yaw_rate_)
     update_pair(x, P, kYaw, kYawRate, y(kYaw), r[kYaw]);

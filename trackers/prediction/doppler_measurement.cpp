@@ -18,7 +18,7 @@ std::optional<DopplerMeasurement::Linearisation> DopplerMeasurement::linearise(
   const double c = velocity_unit_;
   const double px = x(layout_.px), py = x(layout_.py);
   const double vx = c * x(layout_.vx), vy = c * x(layout_.vy);  // m/s
-  const double r = std::hypot(px, py);
+  const double r = std::sqrt(px * px + py * py);                // no overflow at tracking ranges
   if (!(r > 0)) return std::nullopt;  // at the sensor no line of sight is defined
   Linearisation l;
   const double ux = px / r, uy = py / r;
@@ -57,7 +57,7 @@ void DopplerMeasurement::init_velocity(Track& track, const Detection& detection)
   const std::optional<double> vr = of(detection);
   if (!s_.birth || !vr) return;
   const double px = track.x(layout_.px), py = track.x(layout_.py);
-  const double r = std::hypot(px, py);
+  const double r = std::sqrt(px * px + py * py);  // no overflow at tracking ranges
   if (!(r > 0)) return;
   const Eigen::Vector2d u(px / r, py / r), t(-u.y(), u.x());
   const double c = velocity_unit_;

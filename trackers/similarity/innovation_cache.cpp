@@ -6,6 +6,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "core/filters/spd_inverse.hpp"
+
 namespace motbench {
 
 double fold_half_turn(double a) {
@@ -40,13 +42,21 @@ double conditional_variance(double variance, const MeasurementVector& cross,
   return std::max(variance - cross.dot(s_inverse_cross), 1e-12);
 }
 
+// z - H x of a pair, heading folded; inlined so that the box-only hot path stays one loop.
+[[gnu::always_inline]] inline MeasurementVector residual(const MeasurementVector& z,
+                                                         const MeasurementVector& predicted) {
+  MeasurementVector y = z - predicted;
+  y(3) = fold_half_turn(y(3));
+  return y;
+}
+
 }  // namespace
 
 void InnovationCache::fill_entry(const MeasurementCovariance& S,
                                  const std::optional<DopplerInnovation>& doppler, Entry& e,
                                  std::optional<DopplerEntry>& de) {
   const Eigen::LLT<MeasurementCovariance> llt(S);
-  e.s_inverse = llt.solve(MeasurementCovariance::Identity());
+  e.s_inverse = inverse_from_cholesky(MeasurementCovariance(llt.matrixL()));
   e.log_det = log_determinant(llt);
   e.gate_scale = std::sqrt(largest_xy_eigenvalue(S));
   e.xy_information = xy_information(S, 0);
@@ -118,33 +128,30 @@ void InnovationCache::prepare_per_detection(std::span<const Track* const> tracks
   }
 }
 
-double InnovationCache::box_squared_distance(std::size_t t, std::size_t d) const {
+// Flattened: the hot path of every Mahalanobis / A-LL pair without Doppler (GCC otherwise
+// leaves Eigen's dot product out of line here, +0.6 % instructions a frame).
+[[gnu::flatten]] double InnovationCache::box_squared_distance(std::size_t t, std::size_t d) const {
   const Entry& e = entries_[t];
-  MeasurementVector y = measurements_[d] - e.predicted;
-  y(3) = fold_half_turn(y(3));
+  const MeasurementVector y = residual(measurements_[d], e.predicted);
   return y.dot(e.s_inverse * y);
 }
 
 double InnovationCache::joint_squared_distance(std::size_t t, std::size_t d,
                                                double* log_det) const {
   if (per_detection_) return pair_squared_distance(t, d, log_det);
-  // The box part through box_squared_distance: one copy of its quadratic form, which the
-  // compiler then inlines in the hot path.
-  const double d2 = box_squared_distance(t, d);
   const Entry& e = entries_[t];
   if (log_det) *log_det = e.log_det;
   const std::optional<DopplerEntry>& de = doppler_entries_[t];
-  if (!de || !dopplers_[d]) return d2;
-  MeasurementVector y = measurements_[d] - e.predicted;
-  y(3) = fold_half_turn(y(3));
+  if (!de || !dopplers_[d]) return box_squared_distance(t, d);
+  // The box residual once for both terms.
+  const MeasurementVector y = residual(measurements_[d], e.predicted);
   const double r = *dopplers_[d] - de->predicted - de->s_inverse_cross.dot(y);
   if (log_det) *log_det += de->log_term;
-  return d2 + r * r / de->conditional_variance;
+  return y.dot(e.s_inverse * y) + r * r / de->conditional_variance;
 }
 
 double InnovationCache::pair_squared_distance(std::size_t t, std::size_t d, double* log_det) const {
-  MeasurementVector y = measurements_[d] - entries_[t].predicted;
-  y(3) = fold_half_turn(y(3));
+  const MeasurementVector y = residual(measurements_[d], entries_[t].predicted);
   const Eigen::LLT<MeasurementCovariance> llt(track_covariances_[t] + extra_noise_[d]);
   double d2 = y.dot(llt.solve(y));
   if (log_det) *log_det = log_determinant(llt);
@@ -152,9 +159,9 @@ double InnovationCache::pair_squared_distance(std::size_t t, std::size_t d, doub
   if (!de || !dopplers_[d]) return d2;
   const MeasurementVector s_inverse_cross = llt.solve(de->cross);
   const double s = conditional_variance(de->variance, de->cross, s_inverse_cross);
-  const double residual = *dopplers_[d] - de->predicted - s_inverse_cross.dot(y);
+  const double r = *dopplers_[d] - de->predicted - s_inverse_cross.dot(y);
   if (log_det) *log_det += std::log(2 * std::numbers::pi * s);
-  return d2 + residual * residual / s;
+  return d2 + r * r / s;
 }
 
 }  // namespace motbench
