@@ -79,6 +79,7 @@ Json class_json(const PipelineTuningOutcome& o) {
         {"best_fixed", o.candidates[o.cv_choice->fixed].name},
         {"best_fixed_train", o.cv_choice->fixed_train},
         {"chosen", o.cv_choice->fixed_chosen ? "fixed" : "search"}};
+  j["offline"] = uses_offline_filter(o.choice.tuned_config);
   j["train"] = pair_json(o.choice.train_default, o.choice.train_tuned);
   if (o.holdout_tuned) {
     Json h = pair_json(*o.holdout_default, *o.holdout_tuned);
@@ -187,16 +188,25 @@ std::string pipeline_summary_markdown(const std::vector<PipelineTuningOutcome>& 
       "| class | chosen pipeline | default | train default | train tuned | "
       "holdout default | holdout tuned | tuned - default | tuned - best preset |\n"
       "|---|---|---|---|---|---|---|---|---|\n");
+  bool offline = false;
   for (const auto& o : outcomes) {
     const auto& c = o.choice;
+    const bool filtered = uses_offline_filter(c.tuned_config);
+    offline = offline || filtered;
     md += fmt::format(
-        "| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", o.cls, o.candidates[c.chosen].name,
-        o.candidates[c.default_candidate].name, percent(c.train_default.get(m)),
-        percent(c.train_tuned.get(m)), o.holdout_default ? percent(o.holdout_default->get(m)) : "-",
+        "| {} | {}{} | {} | {} | {} | {} | {} | {} | {} |\n", o.cls, o.candidates[c.chosen].name,
+        filtered ? " (offline)" : "", o.candidates[c.default_candidate].name,
+        percent(c.train_default.get(m)), percent(c.train_tuned.get(m)),
+        o.holdout_default ? percent(o.holdout_default->get(m)) : "-",
         o.holdout_tuned ? percent(o.holdout_tuned->get(m)) : "-",
         o.holdout_gain ? interval_text(*o.holdout_gain) : "-",
         o.holdout_gain_over_best_preset ? interval_text(*o.holdout_gain_over_best_preset) : "-");
   }
+  if (offline)
+    md +=
+        "\n(offline): the pipeline drops whole tracks by their mean score (AB3DMOT's "
+        "track-confidence filter), which needs the tracks' later frames — not comparable with "
+        "online results.\n";
   for (const auto& o : outcomes) {
     if (!o.cv_mean_tuned) continue;
     md += fmt::format(

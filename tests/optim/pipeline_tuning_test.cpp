@@ -16,6 +16,7 @@
 #include "core/eval/protocol.hpp"
 #include "core/io/input_error.hpp"
 #include "optim/paired_bootstrap.hpp"
+#include "optim/pipeline_report.hpp"
 #include "optim/pipeline_tuning.hpp"
 #include "optim/tracking_objective.hpp"
 #include "trackers/config/tracker_config.hpp"
@@ -340,6 +341,32 @@ TEST(PipelineTuning, OneSeRanksAGivenConfigurationAsSimpleAsAPresetAsShipped) {
   ASSERT_TRUE(out.holdout_tuned);
   EXPECT_EQ(*out.holdout_tuned, independent_scores(candidates[3].config, kHoldout));
   EXPECT_FALSE(out.cv_choice);
+}
+
+TEST(PipelineTuning, AChosenOfflineFilterIsLabelledInStudyJsonAndSummary) {
+  // The given configuration of the test above with AB3DMOT's offline track filter: every
+  // score is 1, so no track is dropped and it is chosen as before; what uses later frames is
+  // labelled offline in study.json (the class and the study) and in summary.md's table.
+  PipelineCandidate given = given_centre_distance(1);
+  given.config["classes"]["car"]["offline_filter"] = {{"min_mean_score", 0.5}};
+  std::vector<PipelineCandidate> candidates = combinations(nullptr);
+  candidates.push_back(given);
+  const PipelineTuningOutcome out = run_pipeline_tuning(cars_task(candidates), cars_objective());
+  ASSERT_EQ(out.choice.chosen, 3u);
+  const json study = pipeline_study_json({out}, json(), 0);
+  EXPECT_EQ(study["offline"], true);
+  EXPECT_EQ(study["classes"]["car"]["offline"], true);
+  const std::string md = pipeline_summary_markdown({out});
+  EXPECT_NE(md.find("| car | given:far (offline) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("(offline): the pipeline drops whole tracks by their mean score"),
+            std::string::npos)
+      << md;
+  // The same search without the filter: nothing labelled.
+  std::vector<PipelineCandidate> online = combinations(nullptr);
+  online.push_back(given_centre_distance(1));
+  const PipelineTuningOutcome plain = run_pipeline_tuning(cars_task(online), cars_objective());
+  EXPECT_EQ(pipeline_study_json({plain}, json(), 0)["classes"]["car"]["offline"], false);
+  EXPECT_EQ(pipeline_summary_markdown({plain}).find("offline"), std::string::npos);
 }
 
 TEST(PipelineTuning, TheCvRuleComparesGivenConfigurationsWithTheCrossValidatedSearch) {
