@@ -282,5 +282,36 @@ TEST(TunePipeline, TheCvRuleNeedsFoldsAndFoldsOtherwiseExcludeAHoldout) {
   EXPECT_TRUE(cls["holdout"].contains("tuned"));
 }
 
+TEST(TunePipeline, APresetInTheKittiLidarFrameIsRejectedWithoutACalibration) {
+  // The simulated folder declared in logits, so that castrack gets kitti-pointrcnn's parameter
+  // set, which tracks in the lidar frame of the sequence's KITTI calibration; the folder has no
+  // calib/ (before the check, the search died on castrack's first evaluation).
+  const Fixture& f = fixture();
+  ASSERT_TRUE(f.error.empty()) << f.error;
+  const fs::path data = *f.dir / "sim_logits";
+  fs::copy(f.data, data, fs::copy_options::recursive);
+  ASSERT_FALSE(fs::exists(data / "calib"));
+  std::ofstream(data / "dataset.json")
+      << R"({"sources": {"radar": {"score_units": "logits", "sensor": "radar"}}})";
+  const fs::path out = *f.dir / "uncalibrated";
+  std::string command = small_study_command(f, out);
+  command.replace(command.find(f.data.string()), f.data.string().size(), data.string());
+  command.replace(command.find("--presets ab3dmot"), std::string("--presets ab3dmot").size(),
+                  "--presets ab3dmot,castrack");
+  const auto r = run_motbench(command);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ordered_json cls = read_json(out / "study.json")["classes"]["pedestrian"];
+  const auto& rejected = cls["rejected"];
+  const auto it = std::find_if(rejected.begin(), rejected.end(), [](const ordered_json& c) {
+    return c["candidate"] == "preset:castrack";
+  });
+  ASSERT_NE(it, rejected.end()) << rejected.dump();
+  EXPECT_EQ((*it)["reason"],
+            "tracks in the KITTI lidar frame, which needs the KITTI calibration that sequence "
+            "0000 has not");
+  for (const auto& c : cls["combinations"]) EXPECT_NE(c["candidate"], "preset:castrack");
+  EXPECT_EQ(cls["combinations"].size(), 4u);  // preset:ab3dmot and the three combinations
+}
+
 }  // namespace
 }  // namespace motbench
