@@ -213,6 +213,11 @@ nlohmann::ordered_json to_json(const TunedOn& on) {
   if (on.simulation_of)
     j["simulation_of"] = {{"dataset", on.simulation_of->dataset},
                           {"detections", on.simulation_of->detections}};
+  if (!on.given.empty()) {
+    j["given"] = nlohmann::ordered_json::array();
+    for (const auto& [cls, candidate] : on.given)
+      j["given"].push_back({{"class", cls}, {"candidate", candidate}});
+  }
   return j;
 }
 
@@ -226,6 +231,10 @@ std::string row_label(const LeaderboardCell& cell) {
     notes.push_back(fmt::format("tuned on {}{} {} sequence{}", simulated ? "a simulation of " : "",
                                 simulated ? real->dataset : cell.tuned_on->dataset, n,
                                 n == 1 ? "" : "s"));
+    // A given configuration's numbers were not tuned there: name it (study.json's "given"
+    // says where they were).
+    for (const auto& [cls, candidate] : cell.tuned_on->given)
+      notes.push_back(fmt::format("{}: {}", cls, candidate));
   }
   if (cell.offline) notes.push_back("offline");
   if (notes.empty()) return cell.tracker;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/sim/sensor_model.hpp"
@@ -24,10 +25,14 @@ struct TunedOn {
   std::vector<std::string> sequences;
   // Tuned on detections simulated by a model of this real source: shown on its boards.
   std::optional<sim::FittedOn> simulation_of = std::nullopt;
+  // Classes for which the study chose a configuration given to it as it was (`tune
+  // --candidates`), whose numbers were tuned elsewhere: (class, candidate), e.g. ("pedestrian",
+  // "given:s_fp").
+  std::vector<std::pair<std::string, std::string>> given = {};
   bool operator==(const TunedOn&) const = default;
 };
-// {"dataset", "detections", "sequences"[, "simulation_of": {"dataset", "detections"}]}, as
-// leaderboard.json and run.json write it.
+// {"dataset", "detections", "sequences"[, "simulation_of": {"dataset", "detections"}][,
+// "given": [{"class", "candidate"}, ...]]}, as leaderboard.json and run.json write it.
 nlohmann::ordered_json to_json(const TunedOn& on);
 
 struct LeaderboardCell {

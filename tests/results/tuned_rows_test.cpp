@@ -7,6 +7,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/datasets/dataset_catalogue.hpp"
 #include "core/eval/results_json.hpp"
@@ -514,6 +517,32 @@ void expect_error(const std::string& folder, const std::string& file, const std:
     EXPECT_EQ(e.field(), field);
     EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
   }
+}
+
+TEST(TunedRows, AClassThatChoseAGivenConfigurationIsNamedInTheRowLabel) {
+  // A pipeline search whose pedestrian choice is another study's tracker (tune --candidates):
+  // its numbers were not tuned on the row's training data, so the label names it.
+  json study = study_json("labels", kTrain, false);
+  study["classes"] = {{"car", {{"candidate", "threshold+cv+bev_giou+hungarian+count"}}},
+                      {"pedestrian", {{"candidate", "given:s_fp"}}},
+                      {"cyclist", {{"candidate", "preset:castrack"}}}};
+  const TunedStudy s = read_tuned_study(write_study("with-given", tuned_ab3dmot(), study).string());
+  EXPECT_EQ(s.tuned_on.given,
+            (std::vector<std::pair<std::string, std::string>>{{"pedestrian", "given:s_fp"}}));
+  LeaderboardCell cell;
+  cell.tracker = s.name;
+  cell.tuned_on = s.tuned_on;
+  EXPECT_EQ(row_label(cell),
+            "tuned:with-given (tuned on synthetic 8 sequences; pedestrian: given:s_fp)");
+  EXPECT_EQ(
+      to_json(s.tuned_on)["given"],
+      nlohmann::ordered_json::parse(R"([{"class": "pedestrian", "candidate": "given:s_fp"}])"));
+  // Without a given choice nothing changes: no "given" key, the label as before.
+  study["classes"]["pedestrian"]["candidate"] = "preset:simpletrack";
+  const TunedStudy plain =
+      read_tuned_study(write_study("no-given", tuned_ab3dmot(), study).string());
+  EXPECT_TRUE(plain.tuned_on.given.empty());
+  EXPECT_FALSE(to_json(plain.tuned_on).contains("given"));
 }
 
 TEST(TunedRows, ABadStudyFolderIsAnInputErrorNamingFileAndField) {
