@@ -453,6 +453,11 @@ ClassDetectionStatistics finish(const Samples& s, const SensorFitOptions& o) {
   return st;
 }
 
+DetectionStatistics statistics_of(Collector& c, const SensorFitOptions& o) {
+  return {finish(c.samples(Category::Car), o), finish(c.samples(Category::Pedestrian), o),
+          finish(c.samples(Category::Cyclist), o)};
+}
+
 // The scores at probabilities 0, 0.05, ..., 1 (empty for fewer than two scores).
 std::vector<double> score_quantiles(std::vector<double> scores) {
   if (scores.size() < 2) return {};
@@ -627,9 +632,7 @@ const ClassDetectionStatistics& DetectionStatistics::for_category(Category c) co
 DetectionStatistics measure_detections(std::span<const Sequence> sequences,
                                        const std::string& source, const SensorFitOptions& options) {
   Collector c = collect(sequences, source, options);
-  return {finish(c.samples(Category::Car), options),
-          finish(c.samples(Category::Pedestrian), options),
-          finish(c.samples(Category::Cyclist), options)};
+  return statistics_of(c, options);
 }
 
 SensorFit fit_sensor_model(std::span<const Sequence> sequences, const std::string& source,
@@ -648,9 +651,7 @@ SensorFit fit_sensor_model(std::span<const Sequence> sequences, const std::strin
   }
   fit.model.max_range = std::max(1.0, std::ceil(range));
   fit.model.half_field_of_view = std::clamp(std::ceil(azimuth), 1.0, 180.0);
-  fit.measured = {finish(c.samples(Category::Car), options),
-                  finish(c.samples(Category::Pedestrian), options),
-                  finish(c.samples(Category::Cyclist), options)};
+  fit.measured = statistics_of(c, options);
   calibrate_rates(fit, sequences, options);
   return fit;
 }
@@ -658,22 +659,14 @@ SensorFit fit_sensor_model(std::span<const Sequence> sequences, const std::strin
 DetectionStatistics measure_simulated(std::span<const Sequence> sequences, const SensorModel& model,
                                       std::uint64_t seed, const SensorFitOptions& options,
                                       std::size_t replicas) {
-  std::vector<Sequence> simulated;
-  simulated.reserve(sequences.size() * replicas);
-  for (std::size_t r = 0; r < replicas; ++r) {
-    for (std::size_t i = 0; i < sequences.size(); ++i) {
-      const Sequence& in = sequences[i];
-      Sequence s;
-      s.name = in.name;
-      s.timestamps = in.timestamps;
-      s.ground_truth = in.ground_truth;
-      s.ego_poses = in.ego_poses;
-      s.detections["simulated"] =
-          simulate_detections(in, model, mix_seed(seed, r * sequences.size() + i));
-      simulated.push_back(std::move(s));
-    }
-  }
-  return measure_detections(simulated, "simulated", options);
+  // Each replica's detections are measured against the sequence itself as they are drawn: no
+  // copy of its ground truth per replica, no replica kept.
+  Collector c(options);
+  for (std::size_t r = 0; r < replicas; ++r)
+    for (std::size_t i = 0; i < sequences.size(); ++i)
+      c.add(sequences[i],
+            simulate_detections(sequences[i], model, mix_seed(seed, r * sequences.size() + i)));
+  return statistics_of(c, options);
 }
 
 }  // namespace motbench::sim
