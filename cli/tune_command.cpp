@@ -376,7 +376,9 @@ std::vector<PipelineCandidate> pipeline_candidates(const TuneOptions& o,
       rejected->push_back({name,
                            "tracks in the KITTI lidar frame, which needs the KITTI "
                            "calibration that sequence " +
-                               uncalibrated + " has not"});
+                               uncalibrated +
+                               " has not (a layer {\"pipeline\": {\"frame\": \"dataset\"}} "
+                               "tracks in the folder's own frame)"});
     return false;
   };
   const auto names = o.presets == "all" ? leaderboard_presets(preset_names())

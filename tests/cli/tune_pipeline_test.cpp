@@ -308,7 +308,8 @@ TEST(TunePipeline, APresetInTheKittiLidarFrameIsRejectedWithoutACalibration) {
   ASSERT_NE(it, rejected.end()) << rejected.dump();
   EXPECT_EQ((*it)["reason"],
             "tracks in the KITTI lidar frame, which needs the KITTI calibration that sequence "
-            "0000 has not");
+            "0000 has not (a layer {\"pipeline\": {\"frame\": \"dataset\"}} tracks in the "
+            "folder's own frame)");
   for (const auto& c : cls["combinations"]) EXPECT_NE(c["candidate"], "preset:castrack");
   EXPECT_EQ(cls["combinations"].size(), 4u);  // preset:ab3dmot and the three combinations
 }
