@@ -1,9 +1,11 @@
 // `motbench leaderboard --ego-motion-board`: the seed paper's Table 3 written beside the boards,
 // its stationary row the leaderboard's own cell, and bad noise values refused. And a study tuned
-// on a simulation of a real source (sensor-fit -> simulate --from -> tune) shown on that source's
-// board, marked, unless the simulation came from the board's own sequences.
+// on a simulation of a real source (a model fitted to it -> simulate --from -> tune) shown on that
+// source's board, marked, unless the simulation came from the board's own sequences.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "run_motbench.hpp"
@@ -12,6 +14,7 @@
 namespace motbench {
 namespace {
 
+namespace fs = std::filesystem;
 using nlohmann::json;
 using test::read_whole_file;
 using test::run_motbench;
@@ -50,10 +53,14 @@ TEST(LeaderboardCommand, AStudyTunedOnASimulationJoinsTheRealSourcesBoard) {
   const test::TempFolder dir("tuned_on_simulation");
   const std::string data = " --data " + test::data_dir() + " ";
   const auto at = [&](const char* name) { return (dir.path() / name).string(); };
-  ASSERT_EQ(run_motbench("sensor-fit --dataset vod --detections smurf --fidelity-seeds 0" + data +
-                         "--out " + at("fit.json"))
-                .exit_code,
-            0);
+  // A model fitted to vod / smurf as far as the chain cares: its name and `fitted_on`, which
+  // sensor-fit writes (SensorFitCommand.FitsSmurfAndTheModelDrivesSimulate checks both); the
+  // built-in radar model's numbers spare this test a minute of fitting under the sanitizers.
+  json model =
+      json::parse(read_whole_file(fs::path(MOTBENCH_SOURCE_DIR) / "core/sim/sensors/radar.json"));
+  model["name"] = "vod-smurf-fit";
+  model["fitted_on"] = {{"dataset", "vod"}, {"detections", "smurf"}};
+  std::ofstream(at("fit.json")) << model.dump(2);
   for (const char* split : {"train", "val"}) {
     const std::string sim = at(split), study = at((std::string("study-") + split).c_str());
     const auto s = run_motbench("simulate --from vod --split " + std::string(split) + data +

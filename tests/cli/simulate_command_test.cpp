@@ -288,6 +288,9 @@ TEST(SensorFitCommand, FitsSmurfAndTheModelDrivesSimulate) {
   EXPECT_NE(r.out.find("2 sequence(s) (0008 0018)"), std::string::npos) << r.out;
   const auto model = nlohmann::json::parse(read_whole_file(dir / "smurf.json"));
   EXPECT_EQ(model["name"], "vod-smurf-fit");
+  // Where it was fitted: simulate carries it into its folder, tune and the leaderboard on
+  // (LeaderboardCommand.AStudyTunedOnASimulationJoinsTheRealSourcesBoard).
+  EXPECT_EQ(model["fitted_on"], (nlohmann::json{{"dataset", "vod"}, {"detections", "smurf"}}));
   // shared/data/README.md: pedestrian recall 34 % (0008) and 48 % (0018), car 0 % and 10 %;
   // 2-4 detections per class and frame.
   const auto& ped = model["classes"]["pedestrian"];
