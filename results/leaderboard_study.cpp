@@ -71,10 +71,12 @@ TunedOn tuned_on_of(const std::string& file, const nlohmann::json& study) {
   }
   // A pipeline search's classes that chose a given configuration (candidate "given:<name>").
   if (const auto classes = study.find("classes"); classes != study.end() && classes->is_object())
-    for (const auto& [cls, c] : classes->items())
-      if (const auto it = c.find("candidate"); c.is_object() && it != c.end() && it->is_string() &&
-                                               it->get<std::string>().starts_with("given:"))
+    for (const auto& [cls, c] : classes->items()) {
+      if (!c.is_object()) continue;
+      const auto it = c.find("candidate");
+      if (it != c.end() && it->is_string() && it->get<std::string>().starts_with("given:"))
         on.given.emplace_back(cls, it->get<std::string>());
+    }
   return on;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // The inverse of a small symmetric positive-definite matrix from its Cholesky factor L (S = L Lᵀ)
-// with fixed-size loops: S⁻¹ = L⁻ᵀ L⁻¹. Eigen's LLT::solve(Identity) runs its blocked
-// general-size triangular kernels, about 5,000 instructions for a 7 × 7 S; this is about 600.
+// with fixed-size loops: S⁻¹ = L⁻ᵀ L⁻¹. Only L's lower triangle is read, so LLT::matrixLLT()
+// can be passed as it is. Eigen's LLT::solve(Identity) runs its blocked general-size triangular
+// kernels, about 5,300 instructions for a 7 × 7 S; this is about 650 (Callgrind, in a tracker
+// step).
 
 #include <Eigen/Core>
 

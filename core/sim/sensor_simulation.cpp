@@ -391,13 +391,16 @@ PerFrame<Detection> simulate_detections(const Sequence& sequence, const SensorMo
 
 SensorModel with_false_positives_per_object(SensorModel model, std::span<const Sequence> scene,
                                             const std::string& source) {
+  // The scene's frames and boxes of each class, in one pass.
   std::size_t frames = 0;
-  for (const Sequence& s : scene) frames += s.num_frames();
+  std::map<Category, std::size_t> boxes_of;
+  for (const Sequence& s : scene) {
+    frames += s.num_frames();
+    for (const auto& frame : s.ground_truth)
+      for (const GroundTruthObject& g : frame) ++boxes_of[g.category];
+  }
   for (Category c : kTrackedCategories) {
-    std::size_t boxes = 0;
-    for (const Sequence& s : scene)
-      for (const auto& frame : s.ground_truth)
-        for (const GroundTruthObject& g : frame) boxes += g.category == c;
+    const std::size_t boxes = boxes_of[c];
     if (boxes == 0 || frames == 0) continue;
     FalsePositiveModel& fp = model.for_category(c)->false_positives;
     if (fp.rate == 0) continue;  // no false box to scale

@@ -4,17 +4,16 @@
 // source's board, marked, unless the simulation came from the board's own sequences.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/sim/sensor_model.hpp"
 #include "run_motbench.hpp"
 #include "support/paths.hpp"
 
 namespace motbench {
 namespace {
 
-namespace fs = std::filesystem;
 using nlohmann::json;
 using test::read_whole_file;
 using test::run_motbench;
@@ -56,11 +55,10 @@ TEST(LeaderboardCommand, AStudyTunedOnASimulationJoinsTheRealSourcesBoard) {
   // A model fitted to vod / smurf as far as the chain cares: its name and `fitted_on`, which
   // sensor-fit writes (SensorFitCommand.FitsSmurfAndTheModelDrivesSimulate checks both); the
   // built-in radar model's numbers spare this test a minute of fitting under the sanitizers.
-  json model =
-      json::parse(read_whole_file(fs::path(MOTBENCH_SOURCE_DIR) / "core/sim/sensors/radar.json"));
-  model["name"] = "vod-smurf-fit";
-  model["fitted_on"] = {{"dataset", "vod"}, {"detections", "smurf"}};
-  std::ofstream(at("fit.json")) << model.dump(2);
+  sim::SensorModel model = sim::sensor_model_preset("radar");
+  model.name = "vod-smurf-fit";
+  model.fitted_on = sim::FittedOn{"vod", "smurf"};
+  std::ofstream(at("fit.json")) << sim::sensor_model_to_json(model).dump(2);
   for (const char* split : {"train", "val"}) {
     const std::string sim = at(split), study = at((std::string("study-") + split).c_str());
     const auto s = run_motbench("simulate --from vod --split " + std::string(split) + data +

@@ -32,7 +32,7 @@ BevForm xy_information(const MeasurementCovariance& m, double extra) {
 }
 
 double log_determinant(const Eigen::LLT<MeasurementCovariance>& llt) {
-  return 2 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
+  return 2 * llt.matrixLLT().diagonal().array().log().sum();  // L's diagonal, not copied
 }
 
 // s = variance - c^T S^-1 c, the Doppler residual's variance given the box residual: a Schur
@@ -56,7 +56,7 @@ void InnovationCache::fill_entry(const MeasurementCovariance& S,
                                  const std::optional<DopplerInnovation>& doppler, Entry& e,
                                  std::optional<DopplerEntry>& de) {
   const Eigen::LLT<MeasurementCovariance> llt(S);
-  e.s_inverse = inverse_from_cholesky(MeasurementCovariance(llt.matrixL()));
+  e.s_inverse = inverse_from_cholesky(llt.matrixLLT());
   e.log_det = log_determinant(llt);
   e.gate_scale = std::sqrt(largest_xy_eigenvalue(S));
   e.xy_information = xy_information(S, 0);
