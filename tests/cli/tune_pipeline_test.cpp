@@ -13,6 +13,7 @@
 #include <string>
 
 #include "cli/run_motbench.hpp"
+#include "support/similarity_catalogue.hpp"
 
 namespace motbench {
 namespace {
@@ -183,26 +184,11 @@ TEST(TunePipeline, AnUnknownSelectionRuleExits2WithOneLine) {
   EXPECT_FALSE(fs::exists(out / "study.json"));
 }
 
-// A catalogue of three combinations (the similarity: 3D IoU, BEV IoU or 3D centre distance),
-// for the tests that run whole studies again only to check how given candidates and the cv rule
-// are handled: vod-smurf's 1,575 combinations would cost a minute under the sanitizers.
+// The three-similarity catalogue, for the tests that run whole studies again only to check how
+// given candidates and the cv rule are handled.
 fs::path small_catalogue(const Fixture& f) {
   const fs::path path = *f.dir / "small-catalogue.json";
-  if (!fs::exists(path)) {
-    std::ofstream out(path);
-    out << R"({"fixed": {"gate": true, "ego_motion": false}, "stages": {
-      "preprocessing": [{"name": "none", "set": {}}],
-      "prediction": [{"name": "zero_velocity", "set": {"prediction": {"type": "detection_velocity", "velocity": "zero"}}}],
-      "similarity": [
-        {"name": "iou_3d", "set": {"similarity": {"type": "iou_3d", "threshold": 0.01}},
-         "parameters": [{"name": "iou_threshold", "path": "/similarity/threshold", "type": "real", "bounds": [0.01, 0.5]}]},
-        {"name": "bev_iou", "set": {"similarity": {"type": "bev_iou", "threshold": 0.01}}},
-        {"name": "center_distance_3d", "set": {"similarity": {"type": "center_distance_3d", "threshold": 2}},
-         "parameters": [{"name": "max_distance", "path": "/similarity/threshold", "type": "real", "bounds": [0.3, 5]}]}],
-      "association": [{"name": "hungarian", "set": {"association": {"type": "hungarian"}}}],
-      "life": [{"name": "count", "set": {"life": {"type": "count", "min_hits": 1, "max_age": 2}}}],
-      "report": [{"name": "every_row", "set": {}}]}})";
-  }
+  if (!fs::exists(path)) std::ofstream(path) << test::similarity_catalogue_json();
   return path;
 }
 

@@ -19,6 +19,7 @@
 #include "optim/pipeline_report.hpp"
 #include "optim/pipeline_tuning.hpp"
 #include "optim/tracking_objective.hpp"
+#include "support/similarity_catalogue.hpp"
 #include "trackers/config/tracker_config.hpp"
 #include "trackers/tracker_factory.hpp"
 
@@ -84,28 +85,8 @@ std::shared_ptr<const TrackingData> cars_data() {
   return data;
 }
 
-// One option in every stage but the similarity: the overlaps (thresholds kept above 0, so a
-// pair that does not overlap is never admissible) or the 3D centre distance. A track left
-// unmatched ends (max_age 1), so no coasted box is reported.
 json catalogue() {
-  return json::parse(R"({
-    "fixed": {"gate": true, "ego_motion": false},
-    "stages": {
-      "preprocessing": [{"name": "none", "set": {}}],
-      "prediction": [{"name": "zero_velocity", "set": {"prediction": {"type": "detection_velocity", "velocity": "zero"}}}],
-      "similarity": [
-        {"name": "iou_3d", "set": {"similarity": {"type": "iou_3d", "threshold": 0.01}},
-         "parameters": [{"name": "iou_threshold", "path": "/similarity/threshold", "type": "real", "bounds": [0.01, 0.5]}]},
-        {"name": "bev_iou", "set": {"similarity": {"type": "bev_iou", "threshold": 0.01}},
-         "parameters": [{"name": "iou_threshold", "path": "/similarity/threshold", "type": "real", "bounds": [0.01, 0.5]}]},
-        {"name": "center_distance_3d", "set": {"similarity": {"type": "center_distance_3d", "threshold": 2}},
-         "parameters": [{"name": "max_distance", "path": "/similarity/threshold", "type": "real", "bounds": [0.3, 5]}]}
-      ],
-      "association": [{"name": "hungarian", "set": {"association": {"type": "hungarian"}}}],
-      "life": [{"name": "count", "set": {"life": {"type": "count", "min_hits": 1, "max_age": 1}}}],
-      "report": [{"name": "every_row", "set": {}}]
-    }
-  })");
+  return json::parse(test::similarity_catalogue_json());
 }
 
 std::vector<PipelineCandidate> combinations(std::vector<RejectedCombination>* rejected) {
