@@ -10,6 +10,8 @@ option(MOTBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(MOTBENCH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(MOTBENCH_BUILD_BENCH "Build the Google Benchmark suites" ON)
 option(MOTBENCH_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+set(MOTBENCH_FUZZ_COVERAGE_IGNORELIST "" CACHE STRING
+    "With MOTBENCH_FUZZ: a SanitizerCoverage ignorelist (path in the source tree); empty = none")
 
 # ccache, when installed, makes rebuilds in several build folders cheap (ci/setup installs it).
 find_program(MOTBENCH_CCACHE ccache)
@@ -59,8 +61,9 @@ if(MOTBENCH_SANITIZE)
   target_link_options(motbench_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Fuzzing (clang only): every project target gets coverage instrumentation plus ASan and UBSan,
-# and fuzz/ adds one libFuzzer executable per parser (see fuzz/README.md and the `fuzz` preset).
+# Fuzzing (clang only): every project target gets ASan and UBSan and coverage instrumentation
+# (all code but what MOTBENCH_FUZZ_COVERAGE_IGNORELIST names), and fuzz/ adds one libFuzzer
+# executable per parser (see README "Fuzzing" and the `fuzz` preset).
 if(MOTBENCH_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "MOTBENCH_FUZZ=ON needs clang++ (libFuzzer), found ${CMAKE_CXX_COMPILER_ID}")
@@ -68,6 +71,16 @@ if(MOTBENCH_FUZZ)
   target_compile_options(motbench_warnings INTERFACE
     -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(motbench_warnings INTERFACE -fsanitize=address,undefined)
+  # An ignorelist keeps the coverage callbacks out of code no fuzz target reaches (the sanitizer
+  # preset: its test suites then run the simulation and evaluation without them).
+  # The list's hash is in the flags, so that editing it rebuilds what it changes.
+  if(MOTBENCH_FUZZ_COVERAGE_IGNORELIST)
+    set(ignorelist ${PROJECT_SOURCE_DIR}/${MOTBENCH_FUZZ_COVERAGE_IGNORELIST})
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ignorelist})
+    file(SHA1 ${ignorelist} ignorelist_sha1)
+    target_compile_options(motbench_warnings INTERFACE -fsanitize-coverage-ignorelist=${ignorelist}
+      -DMOTBENCH_COVERAGE_IGNORELIST_SHA1=${ignorelist_sha1})
+  endif()
 endif()
 
 # Installed headers keep their source-tree paths below include/motbench/
