@@ -74,6 +74,23 @@ std::string similarity_label(const EvalSimilarity& s) {
   return fmt::format("{} d0 {} m", similarity_name(s.kind), s.zero_distance);
 }
 
+// The lowest and highest percentile of a real value among its simulations: with few tracks a
+// row's spread says more than its difference.
+void print_percentile_range(const FidelityTable& table) {
+  if (table.seeds < 2 || table.rows.empty()) return;
+  const auto [low, high] = std::minmax_element(table.rows.begin(), table.rows.end(),
+                                               [](const FidelityRow& a, const FidelityRow& b) {
+                                                 return a.real_percentile() < b.real_percentile();
+                                               });
+  const auto label = [](const FidelityRow& r) {
+    return fmt::format("{:.0f} ({} {})", 100 * r.real_percentile(), category_name(r.cls), r.preset);
+  };
+  fmt::print(
+      "real HOTA's percentile among its {} simulations (ties count half): from {} to {}; each "
+      "row's in --fidelity-out\n",
+      table.seeds, label(*low), label(*high));
+}
+
 // Preset rows, per class HOTA (points) on the real detections, on the simulations (mean ± sd)
 // and their difference.
 void print_fidelity(const FidelityTable& table, const EvalSettings& evaluation) {
@@ -99,6 +116,7 @@ void print_fidelity(const FidelityTable& table, const EvalSettings& evaluation) 
                100 * r.simulated_sd, 100 * r.difference());
     if ((i + 1) % std::size(kTrackedCategories) == 0) fmt::print("\n");
   }
+  print_percentile_range(table);
 }
 
 // Every preset on the real detections and on the model's simulations; printed, and written to

@@ -109,6 +109,12 @@ std::optional<FidelityTable> measure_fidelity(const FidelityRequest& request,
   return table;
 }
 
+double FidelityRow::real_percentile() const {
+  double below = 0;
+  for (double v : simulated) below += v < real ? 1.0 : v == real ? 0.5 : 0.0;
+  return simulated.empty() ? 0.5 : below / static_cast<double>(simulated.size());
+}
+
 nlohmann::ordered_json fidelity_to_json(const FidelityTable& table) {
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (const FidelityRow& r : table.rows)
@@ -118,6 +124,7 @@ nlohmann::ordered_json fidelity_to_json(const FidelityTable& table) {
                     {"simulated_mean", r.simulated_mean},
                     {"simulated_sd", r.simulated_sd},
                     {"difference", r.difference()},
+                    {"real_percentile", r.real_percentile()},
                     {"simulated", r.simulated}});
   return {{"score", "HOTA"}, {"seed", table.seed}, {"seeds", table.seeds}, {"rows", rows}};
 }

@@ -42,6 +42,10 @@ struct FidelityRow {
   double simulated_mean = 0;      // their mean
   double simulated_sd = 0;        // and sample standard deviation (0 for one seed)
   double difference() const { return simulated_mean - real; }
+  // Where the real value falls among the simulations: the share below it, ties counting half
+  // (0.5 = their median). With few tracks one simulation's spread dwarfs a fixed tolerance, and
+  // a faithful model puts the real value anywhere within it.
+  double real_percentile() const;
 };
 
 struct FidelityTable {
@@ -64,7 +68,7 @@ std::optional<FidelityTable> measure_fidelity(const FidelityRequest& request,
                                               const RunControl& control);
 
 // {"seed", "seeds", "score": "HOTA", "rows": [{"preset", "class", "real", "simulated_mean",
-// "simulated_sd", "difference", "simulated": [...]}]} (HOTA as fractions).
+// "simulated_sd", "difference", "real_percentile", "simulated": [...]}]} (HOTA as fractions).
 nlohmann::ordered_json fidelity_to_json(const FidelityTable& table);
 
 }  // namespace motbench

@@ -381,7 +381,14 @@ TEST(SensorFitCommand, PrintsEveryPresetsHotaOnRealAndSimulatedDetections) {
                 (row["simulated"][0].get<double>() + row["simulated"][1].get<double>()) / 2, 1e-15);
     EXPECT_NEAR(row["difference"].get<double>(),
                 row["simulated_mean"].get<double>() - row["real"].get<double>(), 1e-15);
+    double below = 0;
+    for (const auto& v : row["simulated"])
+      below += v < row["real"] ? 1.0 : v == row["real"] ? 0.5 : 0.0;
+    EXPECT_EQ(row["real_percentile"].get<double>(), below / 2) << row;
   }
+  EXPECT_NE(r.out.find("real HOTA's percentile among its 2 simulations (ties count half): from "),
+            std::string::npos)
+      << r.out;
   fs::remove_all(dir);
 }
 

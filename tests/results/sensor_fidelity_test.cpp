@@ -133,5 +133,19 @@ TEST(SensorFidelity, ASequenceWithoutTheSourceIsAnError) {
   EXPECT_THROW(measure_fidelity(request_of(sequences, "radar", 1), {}), InputError);
 }
 
+TEST(SensorFidelity, TheRealValuesPercentileCountsTheSimulationsBelowItAndTiesHalf) {
+  FidelityRow row{"ab3dmot", Category::Cyclist, 0.3, {0.7, 0.1, 0.3, 0.5}, 0.4, 0};
+  EXPECT_DOUBLE_EQ(row.real_percentile(), 1.5 / 4);  // 0.1 below, 0.3 a tie
+  row.real = 0.05;
+  EXPECT_DOUBLE_EQ(row.real_percentile(), 0.0);
+  row.real = 0.9;
+  EXPECT_DOUBLE_EQ(row.real_percentile(), 1.0);
+  row.simulated = {0.9, 0.9};
+  EXPECT_DOUBLE_EQ(row.real_percentile(), 0.5);
+  FidelityTable table;
+  table.rows = {row};
+  EXPECT_EQ(fidelity_to_json(table)["rows"][0]["real_percentile"], 0.5);
+}
+
 }  // namespace
 }  // namespace motbench
