@@ -63,7 +63,7 @@ endif()
 
 # Fuzzing (clang only): every project target gets ASan and UBSan and coverage instrumentation
 # (all code but what MOTBENCH_FUZZ_COVERAGE_IGNORELIST names), and fuzz/ adds one libFuzzer
-# executable per parser (see README "Fuzzing" and the `fuzz` preset).
+# executable per parser (see the README's paragraph on fuzzing and the `fuzz` preset).
 if(MOTBENCH_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "MOTBENCH_FUZZ=ON needs clang++ (libFuzzer), found ${CMAKE_CXX_COMPILER_ID}")

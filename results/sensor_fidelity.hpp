@@ -43,8 +43,8 @@ struct FidelityRow {
   double simulated_sd = 0;        // and sample standard deviation (0 for one seed)
   double difference() const { return simulated_mean - real; }
   // Where the real value falls among the simulations: the share below it, ties counting half
-  // (0.5 = their median). With few tracks one simulation's spread dwarfs a fixed tolerance, and
-  // a faithful model puts the real value anywhere within it.
+  // (0.5 = their median; also 0.5 without simulations). With few tracks one simulation's
+  // spread dwarfs a fixed tolerance, and a faithful model puts the real value anywhere within it.
   double real_percentile() const;
 };
 
