@@ -68,6 +68,28 @@ void print_table(const sim::SensorFit& fit, const sim::DetectionStatistics& agai
   }
 }
 
+// What the radar saw inside the boxes, for the classes whose Doppler was fitted.
+void print_reflections(const sim::SensorFit& fit) {
+  bool any = false;
+  for (Category c : kTrackedCategories) any = any || fit.model.for_category(c)->doppler;
+  if (!any) return;
+  fmt::print(
+      "\nradar reflections: share of boxes with no point, mean points of the others, Doppler sd "
+      "of the true ones, share of the false ones standing still (|v_r| <= {} m/s):\n",
+      sim::kStaticRadialSpeed);
+  fmt::print("class       true: empty  points  sd (m/s)   false: empty  points  still\n");
+  for (Category c : kTrackedCategories) {
+    const auto& d = fit.model.for_category(c)->doppler;
+    if (!d) continue;
+    fmt::print("{:<11}{:>12.3f}{:>8.1f}{:>10.2f}", category_name(c), d->empty_fraction,
+               d->mean_points, d->sigma);
+    if (const auto& f = d->false_boxes)
+      fmt::print("{:>15.3f}{:>8.1f}{:>7.2f}", f->empty_fraction, f->mean_points,
+                 1 - f->moving_fraction);
+    fmt::print("\n");
+  }
+}
+
 // "center-dist d0 4 m", "3d-iou".
 std::string similarity_label(const EvalSimilarity& s) {
   if (s.kind != SimilarityKind::CenterDistance) return std::string(similarity_name(s.kind));
@@ -210,6 +232,7 @@ void run(const SensorFitCommandOptions& o) {
   fmt::print("{} / {}: {} sequence(s) ({}), match within {} m (BEV centre)\n\n", dataset->name(),
              o.detections, sequences.size(), list, o.match_distance);
   print_table(fit, again, radar, lidar, o);
+  print_reflections(fit);
   write_file_atomically(o.out, sim::sensor_model_to_json(fit.model).dump(2) + "\n");
   fmt::print("\nwrote {} (use it as motbench simulate --sensor {})\n", o.out, o.out);
   if (o.fidelity_seeds > 0) run_fidelity(o, *dataset, profile, sequences, fit.model);

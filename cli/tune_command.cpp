@@ -34,6 +34,7 @@ namespace {
 struct TuneOptions {
   std::string preset = "ab3dmot";
   std::string params = "auto";
+  std::string config;  // a JSON layer on the preset and its parameter set, as track's --config
   std::string dataset = "synthetic";
   std::string detections;
   std::vector<std::string> classes;
@@ -67,6 +68,10 @@ void check_validation_flags(const TuneOptions& o) {
     throw UsageError("--folds excludes --holdout (but with --search pipeline --selection cv)");
   if (o.selection == "cv" && o.folds < 2)
     throw UsageError("--selection cv needs --folds K (the search is cross-validated on --train)");
+  if (o.search == "pipeline" && !o.config.empty())
+    throw UsageError(
+        "--config layers the preset of --search preset; the pipeline search takes complete "
+        "configurations with --candidates");
 }
 
 // A split name of the dataset, or a comma-separated list of its sequences.
@@ -265,13 +270,19 @@ void print_outcomes(const std::vector<TuningOutcome>& outcomes, Metric metric) {
   }
 }
 
+// What was layered on the preset, for the tuned files' description.
+std::string layers_described(const std::string& params, const std::string& config) {
+  if (config.empty()) return params;
+  return (params.empty() ? "none" : params) + ", config " + config;
+}
+
 void run(const TuneOptions& o) {
   install_stop_handler();
   const auto started = std::chrono::steady_clock::now();
   const StudyInputs in = open_inputs(o);
   const std::string params =
       o.params == "auto" ? params_for(o.preset, in.source_profile) : o.params;
-  const TrackerConfig config = load_tracker_config(o.preset, params);
+  const TrackerConfig config = load_tracker_config(o.preset, params, o.config);
   const std::vector<Category> classes = tuned_classes(o, config.classes(), "preset " + o.preset);
   const TuningTask common = common_task(o, in, config, params, classes);
   const std::string out = study_folder(o, std::filesystem::path(o.preset).stem().string(), classes);
@@ -289,8 +300,8 @@ void run(const TuneOptions& o) {
       });
 
   const double wall = seconds_since(started);
-  const std::vector<std::string> conflicts =
-      write_tuning_folder(out, outcomes, config, params, in.origin(o.train, wall));
+  const std::vector<std::string> conflicts = write_tuning_folder(
+      out, outcomes, config, layers_described(params, o.config), in.origin(o.train, wall));
   print_outcomes(outcomes, common.settings.metric);
   for (const auto& c : conflicts)
     fmt::print(stderr,
@@ -526,6 +537,11 @@ void add_tune_command(CLI::App& app) {
                   "radar, lidar, labels, a folder's dataset.json), none for unknown units; a "
                   "catalogue preset without that set is refused; '' = none")
       ->capture_default_str();
+  cmd->add_option("--config", o->config,
+                  "your JSON layer on the preset and --params (as track's), e.g. "
+                  "{\"pipeline\": {\"frame\": \"dataset\"}} to tune castrack on a folder "
+                  "without KITTI calibration; the study tunes the layered configuration, and "
+                  "params.json and tracker.json hold it");
   cmd->add_option("--dataset", o->dataset, "synthetic, kitti, vod or a KITTI-layout folder")
       ->capture_default_str();
   cmd->add_option("--detections", o->detections,

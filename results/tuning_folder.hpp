@@ -31,9 +31,10 @@ struct StudyOrigin {
   nlohmann::json tuned_on() const;
 };
 
-// A preset's study: `preset` is the configuration tuned (its defaults and name), `params` the
-// parameter set layered on it ('' none). Returns the paths that several classes tuned to
-// different values (params.json and tracker.json hold the last class's value).
+// A preset's study: `preset` is the configuration tuned (its defaults and name), `params` what
+// was layered on it, for the description (the parameter set, '' none, and any config layer).
+// Returns the paths that several classes tuned to different values (params.json and tracker.json
+// hold the last class's value).
 std::vector<std::string> write_tuning_folder(const std::string& folder,
                                              const std::vector<TuningOutcome>& outcomes,
                                              const TrackerConfig& preset, const std::string& params,

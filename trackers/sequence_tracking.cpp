@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/io/input_error.hpp"
 #include "trackers/tracker_factory.hpp"
 
 namespace motbench {
@@ -21,10 +22,16 @@ PerFrame<TrackedObject> track_sequence(const TrackerConfig& config, const Sequen
   if (only && !tracks_class(config, *only)) return PerFrame<TrackedObject>(sequence.num_frames());
   if (const ExternalTracker* external = config.external())
     return run_external_tracker(*external, sequence, source, only, convention);
-  if (!only) return build_tracker(config).run(sequence, source);
-  std::vector<ClassTracker> one;
-  one.emplace_back(*only, build_pipeline(config.class_node(*only)));
-  return MultiClassTracker(std::move(one)).run(sequence, source);
+  try {
+    if (!only) return build_tracker(config).run(sequence, source);
+    std::vector<ClassTracker> one;
+    one.emplace_back(*only, build_pipeline(config.class_node(*only)));
+    return MultiClassTracker(std::move(one)).run(sequence, source);
+  } catch (const InputError& e) {
+    // What a sequence lacks (a calibration, say) is found while tracking it: name it.
+    if (!e.file().empty()) throw;
+    throw InputError("sequence " + sequence.name, e.where(), e.field(), e.message());
+  }
 }
 
 void check_runnable(const TrackerConfig& config) {

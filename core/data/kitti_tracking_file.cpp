@@ -41,11 +41,12 @@ constexpr std::string_view kColumns[] = {"frame",
                                          "rcs",
                                          "relative_radial_velocity"};
 
-// Columns 19-21 (22) of a detections row, checked.
+// Columns 19-21 (22) of a detections row, checked. A box may hold no point (SMURF's often do):
+// then it carries no Doppler, whatever its other columns say.
 RadarSummary radar_columns(const TextTable& t) {
   RadarSummary r;
   const long points = t.integer(18, "radar_points");
-  if (points < 1 || points > INT_MAX) t.fail("radar_points", "must be a positive count");
+  if (points < 0 || points > INT_MAX) t.fail("radar_points", "must be a count (0 or more)");
   r.num_points = static_cast<int>(points);
   r.mean_radial_velocity = t.number(19, "radial_velocity");
   r.mean_rcs = t.number(20, "rcs");

@@ -106,8 +106,13 @@ struct Samples {
   std::array<double, 3> false_size_sum{0, 0, 0};
   double max_range = 0, max_azimuth = 0;  // degrees
   // Matched detections with radar points: the error of their mean radial velocity against the
-  // ground truth's, their point counts and mean RCS.
+  // ground truth's, their point counts and mean RCS; and those whose box holds no point.
   std::vector<double> doppler_error, radar_points, radar_rcs;
+  std::size_t radar_empty = 0;
+  // False detections from a radar: their compensated radial velocities and point counts, and
+  // those whose box holds no point.
+  std::vector<double> false_radial, false_points;
+  std::size_t false_radar_empty = 0;
 };
 
 class Collector {
@@ -237,7 +242,11 @@ class Collector {
   // gives it (it needs no poses); else the compensated one against the velocity over ground.
   static void add_radar(Samples& s, const Detection& d, const Eigen::Vector2d& over_ground,
                         const Eigen::Vector2d& relative) {
-    if (!d.radar || d.radar->num_points < 1) return;
+    if (!d.radar) return;
+    if (d.radar->num_points < 1) {
+      ++s.radar_empty;
+      return;
+    }
     const RadarSummary& r = *d.radar;
     s.doppler_error.push_back(
         r.mean_relative_radial_velocity
@@ -252,6 +261,11 @@ class Collector {
                                      const std::vector<int>& gt_to_det, const Detection& d) {
     ++s.stats.false_positives;
     s.false_scores.push_back(d.score);
+    if (d.radar && d.radar->num_points < 1) ++s.false_radar_empty;
+    if (d.radar && d.radar->num_points >= 1) {
+      s.false_radial.push_back(d.radar->mean_radial_velocity);
+      s.false_points.push_back(d.radar->num_points);
+    }
     s.false_size_sum[0] += d.box.l, s.false_size_sum[1] += d.box.w, s.false_size_sum[2] += d.box.h;
     double nearest = INFINITY;
     std::size_t at = 0;
@@ -496,17 +510,47 @@ std::vector<ScoreDistribution::RangeBin> scores_by_range(
 
 // Doppler from the matched detections that hold radar points: the spread of the bulk of their
 // radial-velocity errors (robust, as the box errors: a few matches are another object), their
-// mean point count and the median and spread of their mean RCS. None below kMinRadarMatches.
+// mean point count and the median and spread of their mean RCS; the share of matches whose box
+// holds no point; the false boxes' own reflections. None below kMinRadarSamples.
+constexpr std::size_t kMinRadarSamples = 10;
+
+double mean_of(const std::vector<double>& v) {
+  double sum = 0;
+  for (double x : v) sum += x;
+  return v.empty() ? 0.0 : sum / double(v.size());
+}
+
+// Reflections in false boxes (none below kMinRadarSamples boxes with points). A box is static
+// when its compensated radial velocity is within kStaticRadialSpeed of zero: on SMURF's clips
+// 0008 + 0018 it is within 0.02 m/s for three quarters of the pedestrian and car false boxes
+// with points, while a walking pedestrian's radial speed is near 1 m/s. The static ones'
+// spread is robust (as the true errors'); the moving ones' is their root mean square about
+// zero, a broad population.
+std::optional<FalseDopplerModel> fit_false_doppler(const Samples& s) {
+  if (s.false_radial.size() < kMinRadarSamples) return std::nullopt;
+  FalseDopplerModel f;
+  const std::size_t n = s.false_radial.size();
+  f.empty_fraction = double(s.false_radar_empty) / double(s.false_radar_empty + n);
+  f.mean_points = std::max(1.0, mean_of(s.false_points));
+  std::vector<double> still, moving;
+  for (double v : s.false_radial) (std::abs(v) <= kStaticRadialSpeed ? still : moving).push_back(v);
+  f.static_sigma = robust_sigma(still);
+  f.moving_fraction = double(moving.size()) / double(n);
+  double squares = 0;
+  for (double v : moving) squares += v * v;
+  f.moving_sigma = moving.empty() ? 0.0 : std::sqrt(squares / double(moving.size()));
+  return f;
+}
+
 std::optional<DopplerModel> fit_doppler(const Samples& s) {
-  constexpr std::size_t kMinRadarMatches = 10;
-  if (s.doppler_error.size() < kMinRadarMatches) return std::nullopt;
+  if (s.doppler_error.size() < kMinRadarSamples) return std::nullopt;
   DopplerModel m;
   m.sigma = std::max(1e-3, robust_sigma(s.doppler_error));
-  double points = 0;
-  for (double p : s.radar_points) points += p;
-  m.mean_points = std::max(1.0, points / double(s.radar_points.size()));
+  m.mean_points = std::max(1.0, mean_of(s.radar_points));
   m.mean_rcs = quantile(s.radar_rcs, 0.5);
   m.rcs_sigma = robust_sigma(s.radar_rcs);
+  m.empty_fraction = double(s.radar_empty) / double(s.radar_empty + s.doppler_error.size());
+  m.false_boxes = fit_false_doppler(s);
   return m;
 }
 

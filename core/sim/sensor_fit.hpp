@@ -13,6 +13,9 @@
 
 namespace motbench::sim {
 
+// A false box whose compensated radial velocity is within this of zero stands still (m/s).
+inline constexpr double kStaticRadialSpeed = 0.25;
+
 struct SensorFitOptions {
   // A detection matches a ground-truth object of its class within this BEV centre distance
   // (greedy, nearest pairs first): the View-of-Delft tracking convention, alpha = 0.5 of

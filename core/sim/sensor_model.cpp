@@ -210,6 +210,29 @@ FalsePositiveModel read_false_positives(const Reader& r) {
   return f;
 }
 
+FalseDopplerModel read_false_doppler(const Reader& r) {
+  r.only({"empty_fraction", "mean_points", "static_sigma", "moving_fraction", "moving_sigma"});
+  FalseDopplerModel m;
+  r.number("empty_fraction", m.empty_fraction, 0, 1);
+  r.number("mean_points", m.mean_points, 1, 10000);
+  r.number("static_sigma", m.static_sigma, 0, 100);
+  r.number("moving_fraction", m.moving_fraction, 0, 1);
+  r.number("moving_sigma", m.moving_sigma, 0, 100);
+  return m;
+}
+
+DopplerModel read_doppler(const Reader& r) {
+  r.only({"sigma", "mean_points", "mean_rcs", "rcs_sigma", "empty_fraction", "false_boxes"});
+  DopplerModel m;
+  r.number("sigma", m.sigma, 0, 100);
+  r.number("mean_points", m.mean_points, 1, 10000);
+  r.number("mean_rcs", m.mean_rcs, -kHuge, kHuge);
+  r.number("rcs_sigma", m.rcs_sigma, 0, kHuge);
+  r.number("empty_fraction", m.empty_fraction, 0, 1);
+  if (r.has("false_boxes")) m.false_boxes = read_false_doppler(r.child("false_boxes"));
+  return m;
+}
+
 ClassSensorModel read_class(const Reader& r) {
   r.only({"detection_probability", "mean_miss_burst", "position_sigma", "size_sigma", "yaw_sigma",
           "yaw_flip_probability", "true_score", "false_score", "false_positives", "velocity_sigma",
@@ -235,16 +258,7 @@ ClassSensorModel read_class(const Reader& r) {
   r.number("detectability_sigma", c.detectability_sigma, 0, 10);
   r.number("position_error_correlation", c.position_error_correlation, 0, 0.999);
   r.number("score_detectability_correlation", c.score_detectability_correlation, 0, 1);
-  if (r.has("doppler")) {
-    const Reader d = r.child("doppler");
-    d.only({"sigma", "mean_points", "mean_rcs", "rcs_sigma"});
-    DopplerModel m;
-    d.number("sigma", m.sigma, 0, 100);
-    d.number("mean_points", m.mean_points, 1, 10000);
-    d.number("mean_rcs", m.mean_rcs, -kHuge, kHuge);
-    d.number("rcs_sigma", m.rcs_sigma, 0, kHuge);
-    c.doppler = m;
-  }
+  if (r.has("doppler")) c.doppler = read_doppler(r.child("doppler"));
   return c;
 }
 
@@ -255,6 +269,21 @@ nlohmann::json score_json(const ScoreDistribution& s) {
   if (!s.quantiles.empty()) j["quantiles"] = s.quantiles;
   for (const auto& b : s.by_range)
     j["by_range"].push_back({{"max_range", b.max_range}, {"quantiles", b.quantiles}});
+  return j;
+}
+
+nlohmann::json doppler_json(const DopplerModel& m) {
+  nlohmann::json j = {{"sigma", m.sigma},
+                      {"mean_points", m.mean_points},
+                      {"mean_rcs", m.mean_rcs},
+                      {"rcs_sigma", m.rcs_sigma}};
+  if (m.empty_fraction > 0) j["empty_fraction"] = m.empty_fraction;
+  if (const auto& f = m.false_boxes)
+    j["false_boxes"] = {{"empty_fraction", f->empty_fraction},
+                        {"mean_points", f->mean_points},
+                        {"static_sigma", f->static_sigma},
+                        {"moving_fraction", f->moving_fraction},
+                        {"moving_sigma", f->moving_sigma}};
   return j;
 }
 
@@ -290,11 +319,7 @@ nlohmann::json class_json(const ClassSensorModel& c) {
     j["position_error_correlation"] = c.position_error_correlation;
   if (c.score_detectability_correlation > 0)
     j["score_detectability_correlation"] = c.score_detectability_correlation;
-  if (c.doppler)
-    j["doppler"] = {{"sigma", c.doppler->sigma},
-                    {"mean_points", c.doppler->mean_points},
-                    {"mean_rcs", c.doppler->mean_rcs},
-                    {"rcs_sigma", c.doppler->rcs_sigma}};
+  if (c.doppler) j["doppler"] = doppler_json(*c.doppler);
   return j;
 }
 

@@ -62,11 +62,26 @@ struct FalsePositiveModel {
   double objects_per_frame = 0;
 };
 
+// Reflections inside false boxes, when fitted apart from the true ones'. On SMURF most false
+// boxes are clutter: many hold no point (pedestrians' 44 %), and most of those that do stand
+// still over ground (compensated radial velocity within a few cm/s).
+struct FalseDopplerModel {
+  double empty_fraction = 0;   // share of false boxes holding no point (no Doppler then)
+  double mean_points = 1;      // Poisson mean of reflections of the others (at least one)
+  double static_sigma = 0;     // m/s spread of the compensated radial velocity of static ones
+  double moving_fraction = 0;  // share of the others that move: their object's radial velocity
+                               // with `sigma` when the box follows one, else N(0, moving_sigma)
+  double moving_sigma = 0;     // m/s
+};
+
 // Radial velocity of radar reflections inside a detection (View-of-Delft's 4D radar).
 struct DopplerModel {
   double sigma = 0.2;                  // m/s noise of the mean compensated radial velocity
   double mean_points = 5;              // Poisson mean of reflections per detection (at least one)
   double mean_rcs = 0, rcs_sigma = 0;  // dBsm
+  double empty_fraction = 0;           // share of true detections whose box holds no point
+  // Without it false boxes reflect as true ones do: their object's velocity or none.
+  std::optional<FalseDopplerModel> false_boxes = std::nullopt;
 };
 
 struct ClassSensorModel {

@@ -66,24 +66,73 @@ Eigen::Vector2d to_ego(const Eigen::Matrix4d& pose, const Eigen::Vector2d& world
   return pose.block<2, 2>(0, 0).transpose() * (world - pose.block<2, 1>(0, 3));
 }
 
-// Velocity / Doppler fields of a detection of an object moving at `velocity` (over ground) and
-// `relative` (in the moving ego frame), both in ego axes. The radar's relative radial velocity
-// differs from the compensated one by the ego's own motion only: it carries the same noise, and
+// A box's radar fields: `points` reflections whose mean compensated radial velocity is `radial`
+// (noise included), and RCS as fitted. The radar's relative radial velocity differs from the
+// compensated one by the ego's own motion only (`ego_part`): it carries the same noise, and
 // takes no draw of its own (so the draws stay those of the models without it).
-void add_motion(Detection& d, const ClassSensorModel& m, const Eigen::Vector2d& velocity,
-                const Eigen::Vector2d& relative, Rng& rng) {
+RadarSummary reflections(int points, double radial, double ego_part, const DopplerModel& m,
+                         Rng& rng) {
+  RadarSummary r;
+  r.num_points = points;
+  r.mean_radial_velocity = radial;
+  r.mean_rcs = rng.normal(m.mean_rcs, m.rcs_sigma);
+  r.mean_relative_radial_velocity = radial + ego_part;
+  return r;
+}
+
+// Whether a box holds no reflection at all; draws only when the model says some do, so that the
+// draws stay those of the models without it. An empty box carries no Doppler, as a real one.
+bool empty_box(double empty_fraction, Rng& rng) {
+  return empty_fraction > 0 && rng.bernoulli(empty_fraction);
+}
+
+// A velocity estimate, for the sources that give one (CenterPoint's head).
+void add_velocity(Detection& d, const ClassSensorModel& m, const Eigen::Vector2d& velocity,
+                  Rng& rng) {
   if (m.velocity_sigma)
     d.velocity = std::array<double, 2>{rng.normal(velocity.x(), *m.velocity_sigma),
                                        rng.normal(velocity.y(), *m.velocity_sigma)};
-  if (m.doppler) {
-    const double radial = radial_velocity(velocity, d.box.x, d.box.y);
-    RadarSummary r;
-    r.num_points = 1 + rng.poisson(m.doppler->mean_points - 1);
-    r.mean_radial_velocity = rng.normal(radial, m.doppler->sigma);
-    r.mean_rcs = rng.normal(m.doppler->mean_rcs, m.doppler->rcs_sigma);
-    r.mean_relative_radial_velocity =
-        r.mean_radial_velocity + radial_velocity(relative, d.box.x, d.box.y) - radial;
-    d.radar = r;
+}
+
+// Velocity / Doppler fields of a detection of an object moving at `velocity` (over ground) and
+// `relative` (in the moving ego frame), both in ego axes.
+void add_motion(Detection& d, const ClassSensorModel& m, const Eigen::Vector2d& velocity,
+                const Eigen::Vector2d& relative, Rng& rng) {
+  add_velocity(d, m, velocity, rng);
+  if (!m.doppler) return;
+  if (empty_box(m.doppler->empty_fraction, rng)) {
+    d.radar = RadarSummary{};
+    return;
+  }
+  const double radial = radial_velocity(velocity, d.box.x, d.box.y);
+  const int points = 1 + rng.poisson(m.doppler->mean_points - 1);
+  const double measured = rng.normal(radial, m.doppler->sigma);
+  d.radar = reflections(points, measured, radial_velocity(relative, d.box.x, d.box.y) - radial,
+                        *m.doppler, rng);
+}
+
+// Velocity / Doppler fields of a false box by the false boxes' own reflection model: clutter
+// standing still over ground (`clutter_relative`: its velocity in the moving ego frame) or, as
+// often as fitted, a moving reflector — the object it follows, if any, else one of unknown motion.
+void add_false_motion(Detection& d, const ClassSensorModel& m, const GroundTruthObject* host,
+                      const Eigen::Vector2d& velocity, const Eigen::Vector2d& relative,
+                      const Eigen::Vector2d& clutter_relative, Rng& rng) {
+  add_velocity(d, m, velocity, rng);
+  const FalseDopplerModel& f = *m.doppler->false_boxes;
+  if (empty_box(f.empty_fraction, rng)) {
+    d.radar = RadarSummary{};
+    return;
+  }
+  const int points = 1 + rng.poisson(f.mean_points - 1);
+  const bool moving = f.moving_fraction > 0 && rng.bernoulli(f.moving_fraction);
+  const double x = d.box.x, y = d.box.y;
+  if (moving && host) {
+    const double radial = radial_velocity(velocity, x, y);
+    d.radar = reflections(points, rng.normal(radial, m.doppler->sigma),
+                          radial_velocity(relative, x, y) - radial, *m.doppler, rng);
+  } else {
+    d.radar = reflections(points, rng.normal(0.0, moving ? f.moving_sigma : f.static_sigma),
+                          radial_velocity(clutter_relative, x, y), *m.doppler, rng);
   }
 }
 
@@ -318,10 +367,13 @@ class Simulation {
       d.alpha = observation_angle(d.box);
       // Clutter stands still over ground, and so moves in the ego frame as the ego does; a box
       // that follows an object holds the object's reflections and moves as it does.
-      if (host)
-        add_motion(d, m, motion_.velocity(f, *host), relative_motion_.velocity(f, *host), rng);
+      const Eigen::Vector2d clutter = ego_frame_velocity(f, g.world);
+      const Eigen::Vector2d velocity = host ? motion_.velocity(f, *host) : Eigen::Vector2d::Zero();
+      const Eigen::Vector2d relative = host ? relative_motion_.velocity(f, *host) : clutter;
+      if (m.doppler && m.doppler->false_boxes)
+        add_false_motion(d, m, host, velocity, relative, clutter, rng);
       else
-        add_motion(d, m, Eigen::Vector2d::Zero(), ego_frame_velocity(f, g.world), rng);
+        add_motion(d, m, velocity, relative, rng);
       out.push_back(std::move(d));
       --g.frames_left;
     }

@@ -311,6 +311,23 @@ TEST(SensorFitCommand, FitsSmurfAndTheModelDrivesSimulate) {
   EXPECT_GT(ped["false_positives"]["near_detected_fraction"].get<double>(), 0.5);
   EXPECT_EQ(ped["true_score"]["quantiles"].size(), 21u);
   EXPECT_EQ(ped["false_score"]["quantiles"].size(), 21u);
+  // The radar inside the boxes (README, "The false boxes' own reflections"): false boxes hold
+  // no point far more often than true ones, fewer points when they do, and mostly stand still.
+  const auto& doppler = ped["doppler"];
+  const auto& clutter = doppler["false_boxes"];
+  EXPECT_GT(clutter["empty_fraction"].get<double>(), 0.3);
+  EXPECT_GT(clutter["empty_fraction"].get<double>(), 2 * doppler["empty_fraction"].get<double>());
+  EXPECT_LT(clutter["mean_points"].get<double>(), doppler["mean_points"].get<double>());
+  EXPECT_LT(clutter["moving_fraction"].get<double>(), 0.3);
+  // ... and the table printed says the same, to its digits.
+  EXPECT_NE(
+      r.out.find(fmt::format(
+          "pedestrian{:>13.3f}{:>8.1f}{:>10.2f}{:>15.3f}{:>8.1f}{:>7.2f}",
+          doppler["empty_fraction"].get<double>(), doppler["mean_points"].get<double>(),
+          doppler["sigma"].get<double>(), clutter["empty_fraction"].get<double>(),
+          clutter["mean_points"].get<double>(), 1 - clutter["moving_fraction"].get<double>())),
+      std::string::npos)
+      << r.out;
   const auto sim = run_motbench("simulate --sensor " + (dir / "smurf.json").string() +
                                 " --sequences 1 --frames 20 --out " + (dir / "sim").string());
   EXPECT_EQ(sim.exit_code, 0) << sim.err;

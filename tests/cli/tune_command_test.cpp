@@ -178,6 +178,64 @@ TEST(TuneCommand, ParamsJsonThroughTrackAndEvalGivesTheTunedHoldoutScores) {
   EXPECT_GT(s["HOTA"].get<double>(), 0.05);
 }
 
+// --config layers a JSON file on the preset, as track's does, and the layered configuration is
+// what is tuned: castrack with the KITTI parameter set tracks in KITTI's lidar frame, which a
+// simulated folder (no calibration) cannot give, and runs with the layer {"frame": "dataset"};
+// a layer's association is kept in tracker.json and params.json, and tracker.json through
+// track and eval gives the study's held-out score exactly.
+TEST(TuneCommand, AConfigLayerIsWhatIsTunedAndTheTunedFilesHoldIt) {
+  const test::TempFolder dir("tune_config_layer");
+  const std::string data = (dir / "sim").string(), study = (dir / "study").string();
+  ASSERT_EQ(
+      run_motbench("simulate --sequences 3 --val-sequences 1 --frames 100 --out " + data).exit_code,
+      0);
+  const std::string frame = (dir / "frame.json").string(), hungarian = (dir / "h.json").string();
+  std::ofstream(frame) << R"({"pipeline": {"frame": "dataset"}})";
+  std::ofstream(hungarian) << R"({"pipeline": {"association": {"type": "hungarian"}}})";
+  const std::string evaluation = " --protocol kitti --min-height -1 --similarity center-dist";
+  const std::string on_data = " --dataset " + data +
+                              " --detections radar --class pedestrian --train 0000,0001 "
+                              "--holdout val --algo LN_SBPLX --budget 6 --no-baseline" +
+                              evaluation;
+  const auto lidar_frame =
+      run_motbench("tune --preset castrack --params kitti-pointrcnn" + on_data + " --out " + study);
+  EXPECT_EQ(lidar_frame.exit_code, 2);
+  EXPECT_NE(lidar_frame.err.find("sequence 0000: field 'calibration'"), std::string::npos)
+      << lidar_frame.err;
+  const auto own_frame = run_motbench("tune --preset castrack --params kitti-pointrcnn --config " +
+                                      frame + on_data + " --out " + study + "-frame");
+  ASSERT_EQ(own_frame.exit_code, 0) << own_frame.err;
+  EXPECT_EQ(read_json(study + "-frame/tracker.json")["classes"]["pedestrian"]["frame"], "dataset");
+
+  const auto tuned = run_motbench("tune --preset castrack --params vod-smurf --config " +
+                                  hungarian + on_data + " --out " + study);
+  ASSERT_EQ(tuned.exit_code, 0) << tuned.err;
+  const nlohmann::json tracker = read_json(study + "/tracker.json");
+  EXPECT_EQ(tracker["classes"]["pedestrian"]["association"]["type"], "hungarian");
+  EXPECT_EQ(read_json(study + "/params.json")["classes"]["pedestrian"]["association"]["type"],
+            "hungarian");
+  EXPECT_NE(tracker["description"].get<std::string>().find("vod-smurf, config " + hungarian),
+            std::string::npos)
+      << tracker["description"];
+  const auto tracked = run_motbench("track --dataset " + data + " --detections radar --preset " +
+                                    study + "/tracker.json --split val --out " + study + "/tracks");
+  ASSERT_EQ(tracked.exit_code, 0) << tracked.err;
+  const auto evaluated =
+      run_motbench("eval --dataset " + data + " --split val --tracker " + study +
+                   "/tracks --classes pedestrian --out " + study + "/eval.json" + evaluation);
+  ASSERT_EQ(evaluated.exit_code, 0) << evaluated.err;
+  const nlohmann::json e = read_json(study + "/eval.json")["classes"]["pedestrian"];
+  const nlohmann::json s = read_json(study + "/study.json")["holdout"]["tuned"];
+  for (const char* m : {"HOTA", "DetA", "AssA", "MOTA", "IDF1"})
+    EXPECT_EQ(e[m].get<double>(), s[m].get<double>()) << m;
+  EXPECT_GT(s["HOTA"].get<double>(), 0.05);
+  // The pipeline search takes complete configurations instead.
+  const auto pipeline = run_motbench("tune --search pipeline --config " + frame + " --dataset " +
+                                     data + " --class pedestrian --out " + study + "-pipeline");
+  EXPECT_EQ(pipeline.exit_code, 2);
+  EXPECT_NE(pipeline.err.find("--candidates"), std::string::npos) << pipeline.err;
+}
+
 TEST(TuneCommand, BadSpaceFilesExit2NamingTheJsonPath) {
   const test::TempFolder dir("tune_bad_space");
   const auto run_with = [&](const std::string& space_json) {

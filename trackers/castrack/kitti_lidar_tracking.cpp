@@ -30,7 +30,8 @@ const KittiLidarFrame& KittiLidarTrackingFrame::frame_of(const FrameContext& con
   if (!context.calibration)
     throw InputError("", "", "calibration",
                      "tracking in the KITTI lidar frame (\"frame\": \"kitti_lidar\") needs the "
-                     "sequence's KITTI calibration");
+                     "sequence's KITTI calibration; to track in the dataset's own frame, layer "
+                     "{\"pipeline\": {\"frame\": \"dataset\"}} on it (--config FILE)");
   const CameraCalibration& c = *context.calibration;
   if (!calibration_ || calibration_->p2 != c.p2 || calibration_->velo_to_cam != c.velo_to_cam) {
     calibration_ = c;

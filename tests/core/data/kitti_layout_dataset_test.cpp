@@ -314,13 +314,22 @@ TEST(TrackingResultsFile, DetectionsCarryRadarColumnsAfterTheScore) {
   r.radar = RadarSummary{3, 0.5, -4, -2.75, std::nullopt};
   EXPECT_EQ(format_kitti_tracking_row(r, NumberFormat::Shortest),
             "0 -1 Car 0 0 -10 0 0 0 0 1 1 1 0 0 0 0 0.5 3 0.5 -4 -2.75\n");
-  // Tracks carry none; a detection's point count is at least one; three or four columns.
+  // A box without points (written so by simulate for a box the radar did not reflect from).
+  const auto empty = parse_tracking_results_as_detections(
+      "r", "0 -1 Car 0 0 -1 1 2 3 4 1.5 1.6 3.9 2 1 10 0 0.9 0 0 0\n", 1,
+      FileConvention::KittiCamera);
+  ASSERT_TRUE(empty[0][0].radar.has_value());
+  EXPECT_EQ(empty[0][0].radar->num_points, 0);
+  r.radar = RadarSummary{};
+  EXPECT_EQ(format_kitti_tracking_row(r, NumberFormat::Shortest),
+            "0 -1 Car 0 0 -10 0 0 0 0 1 1 1 0 0 0 0 0.5 0 0 0\n");
+  // Tracks carry none; a detection's point count is a count; three or four columns.
   const test::TempFolder dir("radar_columns");
   const std::string tracks = (dir.path() / "tracks.txt").string();
   std::ofstream(tracks) << "0 1 Car 0 0 -1 1 2 3 4 1.5 1.6 3.9 2 1 10 0 0.9 7 -1.25 -12.5\n";
   EXPECT_THROW(read_tracking_results(tracks, 1, FileConvention::KittiCamera), InputError);
   for (const auto& [row, field] :
-       {std::pair{"0 -1 Car 0 0 -1 1 2 3 4 1 1 1 2 1 10 0 0.9 0 1 1\n", "radar_points"},
+       {std::pair{"0 -1 Car 0 0 -1 1 2 3 4 1 1 1 2 1 10 0 0.9 -1 1 1\n", "radar_points"},
         std::pair{"0 -1 Car 0 0 -1 1 2 3 4 1 1 1 2 1 10 0 0.9 2.5 1 1\n", "radar_points"},
         std::pair{"0 -1 Car 0 0 -1 1 2 3 4 1 1 1 2 1 10 0 0.9 2 1\n", "column 19"},
         std::pair{"0 -1 Car 0 0 -1 1 2 3 4 1 1 1 2 1 10 0 0.9 2 1 nan\n", "rcs"}}) {

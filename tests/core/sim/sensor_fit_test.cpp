@@ -36,6 +36,8 @@ TEST(SensorFit, RecoversAKnownModel) {
   c.false_score = {0.25, 0.1, 0.1, 1.0};
   c.false_positives = {1.2, 3.0, 0.0, {1, 5}, {4.0, 1.8, 1.6}};
   c.doppler = DopplerModel{0.3, 6, -8, 3};
+  c.doppler->empty_fraction = 0.2;
+  c.doppler->false_boxes = FalseDopplerModel{0.5, 3, 0.05, 0.3, 2.0};
   truth.pedestrian = truth.car;
   truth.pedestrian.false_positives.rate = 0.3;
   truth.pedestrian.doppler.reset();
@@ -93,6 +95,17 @@ TEST(SensorFit, RecoversAKnownModel) {
   EXPECT_NEAR(f.doppler->mean_points, 6, 0.1);
   EXPECT_NEAR(f.doppler->mean_rcs, -8, 0.2);
   EXPECT_NEAR(f.doppler->rcs_sigma, 3, 0.15);
+  EXPECT_NEAR(f.doppler->empty_fraction, 0.2, 0.02);
+  // The false boxes' reflections. A moving one (no object to follow: N(0, 2)) within 0.25 m/s
+  // of zero counts as static: the moving share is 0.3 x P(|N(0, 2)| > 0.25) = 0.3 x 0.9005 =
+  // 0.270, their root mean square sqrt(4 (0.9005 + 2 x 0.125 x phi(0.125)) / 0.9005) = 2.107.
+  ASSERT_TRUE(f.doppler->false_boxes.has_value());
+  const FalseDopplerModel& fd = *f.doppler->false_boxes;
+  EXPECT_NEAR(fd.empty_fraction, 0.5, 0.04);
+  EXPECT_NEAR(fd.mean_points, 3.0, 0.1);
+  EXPECT_NEAR(fd.static_sigma, 0.05, 0.01);
+  EXPECT_NEAR(fd.moving_fraction, 0.270, 0.035);
+  EXPECT_NEAR(fd.moving_sigma, 2.107, 0.2);
   EXPECT_FALSE(fit.model.pedestrian.doppler.has_value());
 }
 

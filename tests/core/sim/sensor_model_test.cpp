@@ -135,6 +135,42 @@ TEST(SensorModel, BadPerObjectTermsNameTheJsonPath) {
                "/classes/car/true_score/by_range/0/range");
 }
 
+TEST(SensorModel, EmptyBoxesAndTheFalseBoxesOwnReflectionsRoundTripAndAreOffByDefault) {
+  const nlohmann::json j = nlohmann::json::parse(R"({"classes": {"pedestrian": {"doppler": {
+      "sigma": 0.5, "mean_points": 4.7, "empty_fraction": 0.1,
+      "false_boxes": {"empty_fraction": 0.44, "mean_points": 2.2, "static_sigma": 0.008,
+                      "moving_fraction": 0.19, "moving_sigma": 1.4}}},
+      "car": {"doppler": {"sigma": 0.1}}}})");
+  const SensorModel m = sensor_model_from_json(j, "f");
+  const DopplerModel& d = *m.pedestrian.doppler;
+  EXPECT_EQ(d.empty_fraction, 0.1);
+  ASSERT_TRUE(d.false_boxes.has_value());
+  EXPECT_EQ(d.false_boxes->empty_fraction, 0.44);
+  EXPECT_EQ(d.false_boxes->mean_points, 2.2);
+  EXPECT_EQ(d.false_boxes->static_sigma, 0.008);
+  EXPECT_EQ(d.false_boxes->moving_fraction, 0.19);
+  EXPECT_EQ(d.false_boxes->moving_sigma, 1.4);
+  const nlohmann::json out = sensor_model_to_json(m);
+  EXPECT_EQ(sensor_model_to_json(sensor_model_from_json(out, "g")), out);
+  EXPECT_EQ(out["classes"]["pedestrian"]["doppler"]["false_boxes"]["moving_sigma"], 1.4);
+  // Off: not written, so a model without them writes the JSON it always did.
+  EXPECT_EQ(m.car.doppler->empty_fraction, 0.0);
+  EXPECT_FALSE(m.car.doppler->false_boxes.has_value());
+  EXPECT_FALSE(out["classes"]["car"]["doppler"].contains("empty_fraction"));
+  EXPECT_FALSE(out["classes"]["car"]["doppler"].contains("false_boxes"));
+}
+
+TEST(SensorModel, BadReflectionTermsNameTheJsonPath) {
+  expect_error(R"({"classes": {"car": {"doppler": {"empty_fraction": 1.5}}}})",
+               "/classes/car/doppler/empty_fraction");
+  expect_error(R"({"classes": {"car": {"doppler": {"false_boxes": {"mean_points": 0.5}}}}})",
+               "/classes/car/doppler/false_boxes/mean_points");
+  expect_error(R"({"classes": {"car": {"doppler": {"false_boxes": {"moving_fraction": -1}}}}})",
+               "/classes/car/doppler/false_boxes/moving_fraction");
+  expect_error(R"({"classes": {"car": {"doppler": {"false_boxes": {"sigma": 1}}}}})",
+               "/classes/car/doppler/false_boxes/sigma");
+}
+
 TEST(SensorModel, QuantileTablesInterpolateLinearly) {
   const std::vector<double> q{0.1, 0.2, 0.9};  // at probabilities 0, 0.5, 1
   EXPECT_DOUBLE_EQ(quantile_at(q, 0.0), 0.1);

@@ -133,6 +133,8 @@ void expect_same_class(const ClassSensorModel& a, const ClassSensorModel& b) {
     EXPECT_EQ(a.doppler->mean_points, b.doppler->mean_points);
     EXPECT_EQ(a.doppler->mean_rcs, b.doppler->mean_rcs);
     EXPECT_EQ(a.doppler->rcs_sigma, b.doppler->rcs_sigma);
+    EXPECT_EQ(a.doppler->empty_fraction, b.doppler->empty_fraction);
+    EXPECT_EQ(a.doppler->false_boxes.has_value(), b.doppler->false_boxes.has_value());
   }
 }
 

@@ -219,13 +219,11 @@ TEST(SensorSimulation, FalsePositiveRateLifetimeAndPlacement) {
   EXPECT_NEAR(double(pedestrian_detections) / double(ghosts.size()), 5.0, 0.3);
 }
 
-TEST(SensorSimulation, FalseBoxesBesideAnObjectMoveWithItWhenTheyFollow) {
-  // One car driving 1 m a frame along x, no poses; clutter of two classes only beside it, exact
-  // positions, lasting 10 frames on average: the car class's boxes follow it, the pedestrian
-  // class's stand still.
+// One car driving 1 m a frame along x (jumping back every 60 frames), no poses.
+Sequence car_driving_along_x(std::size_t frames) {
   Sequence s;
   s.name = "moving";
-  for (std::size_t f = 0; f < 2000; ++f) {
+  for (std::size_t f = 0; f < frames; ++f) {
     s.timestamps.push_back(0.1 * double(f));
     GroundTruthObject g;
     g.track_id = 1;
@@ -233,15 +231,28 @@ TEST(SensorSimulation, FalseBoxesBesideAnObjectMoveWithItWhenTheyFollow) {
     g.box = Box{10.0 + std::fmod(double(f), 60.0), 2.0, 0.8, 4.0, 1.8, 1.6, 0.0};
     s.ground_truth.push_back({g});
   }
+  return s;
+}
+
+// Clutter of the car and pedestrian classes only beside objects, exact positions, lasting 10
+// frames on average, with radar summaries of no noise; the car class's boxes follow the object.
+SensorModel clutter_beside_objects() {
   SensorModel m;
   for (Category c : {Category::Car, Category::Pedestrian}) {
     ClassSensorModel& k = *m.for_category(c);
     k = clutter_only(1.0, 10);
     k.false_positives.near_object_fraction = 1.0;
     k.false_positives.near_object_distance = {1.0, 3.0};
+    k.doppler = DopplerModel{0, 1, 0, 0};
   }
   m.car.false_positives.near_follow_fraction = 1.0;
-  for (ClassSensorModel* k : {&m.car, &m.pedestrian}) k->doppler = DopplerModel{0, 1, 0, 0};
+  return m;
+}
+
+TEST(SensorSimulation, FalseBoxesBesideAnObjectMoveWithItWhenTheyFollow) {
+  // The car class's boxes follow the car, the pedestrian class's stand still.
+  const Sequence s = car_driving_along_x(2000);
+  const SensorModel m = clutter_beside_objects();
   const PerFrame<Detection> dets = simulate_detections(s, m, 12);
   // Per class: boxes that keep their offset from the car, or their position, from the previous
   // frame (a box born in this frame does neither; the car jumps back every 60 frames).
@@ -277,6 +288,97 @@ TEST(SensorSimulation, FalseBoxesBesideAnObjectMoveWithItWhenTheyFollow) {
   EXPECT_EQ(kept[Category::Pedestrian][0], 0u);
 }
 
+TEST(SensorSimulation, FalseBoxesReflectByTheirOwnModelWhenItIsFitted) {
+  // The scene above, longer: the car class's false boxes follow the car, the pedestrian class's
+  // stand still. By the false boxes' own model 0.4 of them hold no point; of the others 0.5 move:
+  // the car's with its radial velocity (sigma 0 here), the pedestrians' (no object to follow)
+  // with N(0, 3); the rest are clutter at exactly 0.
+  const Sequence s = car_driving_along_x(12000);
+  SensorModel m = clutter_beside_objects();
+  for (ClassSensorModel* k : {&m.car, &m.pedestrian})
+    k->doppler->false_boxes = FalseDopplerModel{0.4, 3, 0, 0.5, 3};
+  const PerFrame<Detection> dets = simulate_detections(s, m, 12);
+  std::map<Category, std::array<std::size_t, 4>> n;  // all, empty, at the host's radial, at 0
+  std::map<Category, std::vector<double>> points, moving;
+  for (std::size_t f = 1; f + 1 < dets.size(); ++f) {
+    if (f % 60 == 0 || f % 60 == 59) continue;  // the car jumps back: no central difference
+    for (const Detection& d : dets[f]) {
+      ASSERT_TRUE(d.radar.has_value());
+      auto& k = n[d.category];
+      ++k[0];
+      if (d.radar->num_points == 0) {
+        ++k[1];
+        EXPECT_EQ(d.radar->mean_radial_velocity, 0.0);  // as a real empty box: no Doppler
+        EXPECT_FALSE(d.radar->mean_relative_radial_velocity.has_value());
+        continue;
+      }
+      points[d.category].push_back(d.radar->num_points);
+      const double v = d.radar->mean_radial_velocity;
+      const double host = 10.0 * d.box.x / std::hypot(d.box.x, d.box.y);
+      if (std::abs(v - host) < 1e-9)
+        ++k[2];
+      else if (v == 0.0)
+        ++k[3];
+      else
+        moving[d.category].push_back(v);
+      EXPECT_EQ(*d.radar->mean_relative_radial_velocity, v);  // no poses: no ego motion
+    }
+  }
+  for (Category c : {Category::Car, Category::Pedestrian}) {
+    const auto& k = n[c];
+    ASSERT_GT(k[0], 10000u);
+    EXPECT_NEAR(double(k[1]) / double(k[0]), 0.4, 0.015);
+    EXPECT_NEAR(mean(points[c]), 3.0, 0.05);
+  }
+  const auto& car = n[Category::Car];
+  EXPECT_NEAR(double(car[2]) / double(car[0] - car[1]), 0.5, 0.015);
+  EXPECT_NEAR(double(car[3]) / double(car[0] - car[1]), 0.5, 0.015);
+  EXPECT_TRUE(moving[Category::Car].empty());
+  const auto& ped = n[Category::Pedestrian];
+  EXPECT_EQ(ped[2], 0u);
+  EXPECT_NEAR(double(ped[3]) / double(ped[0] - ped[1]), 0.5, 0.015);
+  EXPECT_NEAR(stddev(moving[Category::Pedestrian]), 3.0, 0.1);
+}
+
+// A car driving away along +x from (10, 3), `step` metres a frame at 10 Hz, from a still sensor.
+Sequence car_driving_away(std::size_t frames, double step) {
+  Sequence s;
+  s.ground_truth.assign(frames, {});
+  for (std::size_t f = 0; f < frames; ++f) {
+    s.timestamps.push_back(0.1 * double(f));
+    GroundTruthObject g;
+    g.track_id = 1;
+    g.category = Category::Car;
+    g.box = Box{10 + step * double(f), 3.0, 0.8, 4, 1.8, 1.6, 0};
+    s.ground_truth[f].push_back(g);
+  }
+  return s;
+}
+
+TEST(SensorSimulation, TrueBoxesWithoutReflectionsCarryNoDoppler) {
+  // A car driving away at 0.5 m/s; a quarter of its boxes hold no radar point.
+  const Sequence s = car_driving_away(2000, 0.05);
+  SensorModel m;
+  m.car.doppler = DopplerModel{0.2, 5, 10, 2};
+  m.car.doppler->empty_fraction = 0.25;
+  const PerFrame<Detection> dets = simulate_detections(s, m, 5);
+  std::size_t empty = 0;
+  std::vector<double> points;
+  for (std::size_t f = 0; f < 2000; ++f) {
+    ASSERT_EQ(dets[f].size(), 1u);
+    const RadarSummary& r = *dets[f][0].radar;
+    if (r.num_points == 0) {
+      ++empty;
+      EXPECT_EQ(r.mean_radial_velocity, 0.0);
+      EXPECT_FALSE(r.mean_relative_radial_velocity.has_value());
+    } else {
+      points.push_back(r.num_points);
+    }
+  }
+  EXPECT_NEAR(double(empty) / 2000.0, 0.25, 0.03);  // 3 standard errors
+  EXPECT_NEAR(mean(points), 5.0, 0.2);
+}
+
 TEST(SensorSimulation, ClutterDoesNotChangeTrueDetectionsAndSeedsReproduce) {
   const Sequence s = still_scene(300, 4);
   SensorModel a;
@@ -304,16 +406,7 @@ TEST(SensorSimulation, ClutterDoesNotChangeTrueDetectionsAndSeedsReproduce) {
 
 TEST(SensorSimulation, DopplerAndVelocityOfAMovingObject) {
   // A car driving away along +x at 5 m/s, seen by a still sensor.
-  Sequence s;
-  s.ground_truth.assign(400, {});
-  for (std::size_t f = 0; f < 400; ++f) {
-    s.timestamps.push_back(0.1 * double(f));
-    GroundTruthObject g;
-    g.track_id = 1;
-    g.category = Category::Car;
-    g.box = Box{10 + 0.5 * double(f), 3.0, 0.8, 4, 1.8, 1.6, 0};
-    s.ground_truth[f].push_back(g);
-  }
+  const Sequence s = car_driving_away(400, 0.5);
   SensorModel m;
   m.car.velocity_sigma = 0.3;
   m.car.doppler = DopplerModel{0.2, 5, 10, 2};
