@@ -1,6 +1,7 @@
 // motbench: the command line. Thin: parses arguments, calls the libraries, owns the terminal.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -87,6 +88,25 @@ int fail(const motbench::ClusterSession& session, int code, const std::string& m
   return code;
 }
 
+// The command run: the deepest subcommand parsed ("data info", "tune").
+const CLI::App& command_run(const CLI::App& app) {
+  const CLI::App* command = &app;
+  for (auto subs = command->get_subcommands(); !subs.empty(); subs = command->get_subcommands())
+    command = subs.front();
+  return *command;
+}
+
+// An input error of no file and no place is about a value of the command line when its field
+// is one of the command's flags (field "split": --split): say so, as for a file.
+std::string naming_the_flag(const CLI::App& app, const motbench::InputError& e) {
+  if (!e.file().empty() || !e.where().empty() || e.field().empty()) return e.what();
+  std::string flag = "--" + e.field();
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  for (const CLI::Option* o : command_run(app).get_options())
+    if (o->check_name(flag)) return motbench::InputError(flag, "", e.field(), e.message()).what();
+  return e.what();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -110,7 +130,7 @@ int main(int argc, char** argv) {
     if (motbench::Cluster::world().is_root()) fmt::print(stderr, "motbench: {}\n", e.what());
     return e.exit_code;
   } catch (const motbench::InputError& e) {
-    return fail(session, 2, e.what());
+    return fail(session, 2, naming_the_flag(app, e));
   } catch (const motbench::cli::UsageError& e) {
     return fail(session, 2, e.what());
   } catch (const motbench::ExternalTrackerFailure& e) {

@@ -99,6 +99,9 @@ TEST(DataCommand, ErrorsExitTwoNamingFileLineAndField) {
   const auto source = run_motbench("data info --detections sonar");
   EXPECT_EQ(source.exit_code, 2);
   EXPECT_TRUE(contains(source.err, "unknown detection source 'sonar'")) << source.err;
+  // A value of the command line is named by its flag, as a file by its name.
+  EXPECT_TRUE(contains(source.err, "motbench: --detections: field 'detections': unknown"))
+      << source.err;
 
   // A KITTI-layout folder whose label file has a zero width on line 2.
   const test::TempFolder dir("data_info_bad");
