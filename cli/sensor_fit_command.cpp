@@ -70,9 +70,9 @@ void print_table(const sim::SensorFit& fit, const sim::DetectionStatistics& agai
 
 // What the radar saw inside the boxes, for the classes whose Doppler was fitted.
 void print_reflections(const sim::SensorFit& fit) {
-  bool any = false;
-  for (Category c : kTrackedCategories) any = any || fit.model.for_category(c)->doppler;
-  if (!any) return;
+  if (std::none_of(std::begin(kTrackedCategories), std::end(kTrackedCategories),
+                   [&](Category c) { return fit.model.for_category(c)->doppler.has_value(); }))
+    return;
   fmt::print(
       "\nradar reflections: share of boxes with no point, mean points of the others, Doppler sd "
       "of the true ones, share of the false ones standing still (|v_r| <= {} m/s):\n",

@@ -201,12 +201,11 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The library names a study's settings by their field; this command line by its flags.
+// The library names a study's settings by their field; this command line by its flags. A field
+// spelt as its flag (train: --train) is named by main for every command; here are the others.
 [[noreturn]] void rethrow_naming_flag(const InputError& e) {
   constexpr std::pair<std::string_view, const char*> kFlags[] = {
-      {"algorithm", "--algo"}, {"local_algorithm", "--local-algo"},
-      {"train", "--train"},    {"holdout", "--holdout"},
-      {"folds", "--folds"},    {"params", "--params"}};
+      {"algorithm", "--algo"}, {"local_algorithm", "--local-algo"}};
   if (e.file().empty() && e.where().empty())
     for (const auto& [field, flag] : kFlags)
       if (e.field() == field) throw InputError(flag, "", e.field(), e.message());

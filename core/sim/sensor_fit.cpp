@@ -261,8 +261,9 @@ class Collector {
                                      const std::vector<int>& gt_to_det, const Detection& d) {
     ++s.stats.false_positives;
     s.false_scores.push_back(d.score);
-    if (d.radar && d.radar->num_points < 1) ++s.false_radar_empty;
-    if (d.radar && d.radar->num_points >= 1) {
+    if (d.radar && d.radar->num_points < 1) {
+      ++s.false_radar_empty;
+    } else if (d.radar) {
       s.false_radial.push_back(d.radar->mean_radial_velocity);
       s.false_points.push_back(d.radar->num_points);
     }
@@ -514,12 +515,6 @@ std::vector<ScoreDistribution::RangeBin> scores_by_range(
 // holds no point; the false boxes' own reflections. None below kMinRadarSamples.
 constexpr std::size_t kMinRadarSamples = 10;
 
-double mean_of(const std::vector<double>& v) {
-  double sum = 0;
-  for (double x : v) sum += x;
-  return v.empty() ? 0.0 : sum / double(v.size());
-}
-
 // Reflections in false boxes (none below kMinRadarSamples boxes with points). A box is static
 // when its compensated radial velocity is within kStaticRadialSpeed of zero: on SMURF's clips
 // 0008 + 0018 it is within 0.02 m/s for three quarters of the pedestrian and car false boxes
@@ -531,7 +526,7 @@ std::optional<FalseDopplerModel> fit_false_doppler(const Samples& s) {
   FalseDopplerModel f;
   const std::size_t n = s.false_radial.size();
   f.empty_fraction = double(s.false_radar_empty) / double(s.false_radar_empty + n);
-  f.mean_points = std::max(1.0, mean_of(s.false_points));
+  f.mean_points = std::max(1.0, mean(s.false_points));
   std::vector<double> still, moving;
   for (double v : s.false_radial) (std::abs(v) <= kStaticRadialSpeed ? still : moving).push_back(v);
   f.static_sigma = robust_sigma(still);
@@ -546,7 +541,7 @@ std::optional<DopplerModel> fit_doppler(const Samples& s) {
   if (s.doppler_error.size() < kMinRadarSamples) return std::nullopt;
   DopplerModel m;
   m.sigma = std::max(1e-3, robust_sigma(s.doppler_error));
-  m.mean_points = std::max(1.0, mean_of(s.radar_points));
+  m.mean_points = std::max(1.0, mean(s.radar_points));
   m.mean_rcs = quantile(s.radar_rcs, 0.5);
   m.rcs_sigma = robust_sigma(s.radar_rcs);
   m.empty_fraction = double(s.radar_empty) / double(s.radar_empty + s.doppler_error.size());

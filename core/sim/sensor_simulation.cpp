@@ -94,8 +94,17 @@ void add_velocity(Detection& d, const ClassSensorModel& m, const Eigen::Vector2d
                                        rng.normal(velocity.y(), *m.velocity_sigma)};
 }
 
-// Velocity / Doppler fields of a detection of an object moving at `velocity` (over ground) and
-// `relative` (in the moving ego frame), both in ego axes.
+// The reflections of an object moving at `velocity` (over ground) and `relative` (in the moving
+// ego frame), both in ego axes, seen in a box at `b`: its radial velocity with the model's noise.
+RadarSummary object_reflections(int points, const Eigen::Vector2d& velocity,
+                                const Eigen::Vector2d& relative, const Box& b,
+                                const DopplerModel& m, Rng& rng) {
+  const double radial = radial_velocity(velocity, b.x, b.y);
+  const double measured = rng.normal(radial, m.sigma);
+  return reflections(points, measured, radial_velocity(relative, b.x, b.y) - radial, m, rng);
+}
+
+// Velocity / Doppler fields of a detection of an object moving at `velocity` and `relative`.
 void add_motion(Detection& d, const ClassSensorModel& m, const Eigen::Vector2d& velocity,
                 const Eigen::Vector2d& relative, Rng& rng) {
   add_velocity(d, m, velocity, rng);
@@ -104,11 +113,8 @@ void add_motion(Detection& d, const ClassSensorModel& m, const Eigen::Vector2d& 
     d.radar = RadarSummary{};
     return;
   }
-  const double radial = radial_velocity(velocity, d.box.x, d.box.y);
   const int points = 1 + rng.poisson(m.doppler->mean_points - 1);
-  const double measured = rng.normal(radial, m.doppler->sigma);
-  d.radar = reflections(points, measured, radial_velocity(relative, d.box.x, d.box.y) - radial,
-                        *m.doppler, rng);
+  d.radar = object_reflections(points, velocity, relative, d.box, *m.doppler, rng);
 }
 
 // Velocity / Doppler fields of a false box by the false boxes' own reflection model: clutter
@@ -125,14 +131,11 @@ void add_false_motion(Detection& d, const ClassSensorModel& m, const GroundTruth
   }
   const int points = 1 + rng.poisson(f.mean_points - 1);
   const bool moving = f.moving_fraction > 0 && rng.bernoulli(f.moving_fraction);
-  const double x = d.box.x, y = d.box.y;
   if (moving && host) {
-    const double radial = radial_velocity(velocity, x, y);
-    d.radar = reflections(points, rng.normal(radial, m.doppler->sigma),
-                          radial_velocity(relative, x, y) - radial, *m.doppler, rng);
+    d.radar = object_reflections(points, velocity, relative, d.box, *m.doppler, rng);
   } else {
     d.radar = reflections(points, rng.normal(0.0, moving ? f.moving_sigma : f.static_sigma),
-                          radial_velocity(clutter_relative, x, y), *m.doppler, rng);
+                          radial_velocity(clutter_relative, d.box.x, d.box.y), *m.doppler, rng);
   }
 }
 
