@@ -46,6 +46,7 @@ struct Track {
 
   double confidence = 1;  // prediction confidence (CasTrack); 1 when unused
   double life_score = 0;  // life-cycle score, meaning owned by the life-cycle component
+  double life_peak = 0;   // its highest value so far, for life cycles that keep it
   int life_state = 0;     // life-cycle phase, meaning owned by the life-cycle component
 };
 

@@ -158,7 +158,7 @@ TEST(TunePipeline, WithoutPresetsTheDefaultIsTheFirstCombination) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const ordered_json cls = read_json(out / "study.json")["classes"]["pedestrian"];
   EXPECT_EQ(cls["default"], "threshold+cv+iou_3d+hungarian+count+every_row");
-  EXPECT_EQ(cls["combinations"].size(), 1575u);  // vod-smurf's, nothing else
+  EXPECT_EQ(cls["combinations"].size(), 2169u);  // vod-smurf's, nothing else
   const auto& h = cls["holdout"];
   EXPECT_TRUE(h["presets"].empty());
   EXPECT_FALSE(h.contains("gain_over_best_preset"));

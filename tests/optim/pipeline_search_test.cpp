@@ -619,10 +619,10 @@ void expect_same_combinations(const PipelineSpace& a, const PipelineSpace& b,
   std::vector<RejectedCombination> rejected_a, rejected_b;
   const auto accepted_a = a.combinations(cls, &rejected_a);
   const auto accepted_b = b.combinations(cls, &rejected_b);
-  ASSERT_EQ(accepted_a.size(), 1575u) << cls;
-  ASSERT_EQ(accepted_b.size(), 1575u) << cls;
-  ASSERT_EQ(rejected_a.size(), 3645u - 1575) << cls;
-  ASSERT_EQ(rejected_b.size(), 3645u - 1575) << cls;
+  ASSERT_EQ(accepted_a.size(), 2169u) << cls;
+  ASSERT_EQ(accepted_b.size(), 2169u) << cls;
+  ASSERT_EQ(rejected_a.size(), 4860u - 2169) << cls;
+  ASSERT_EQ(rejected_b.size(), 4860u - 2169) << cls;
   for (std::size_t i = 0; i < accepted_a.size(); ++i) {
     EXPECT_EQ(accepted_a[i].name, accepted_b[i].name);
     EXPECT_EQ(accepted_a[i].components, accepted_b[i].components);
@@ -643,8 +643,8 @@ TEST(PipelineSpaceCombinations, VodSmurfCvDopplerByExtendsIsTheCopyItReplaced) {
   const PipelineSpace a = PipelineSpace::parse(shipped, "vod-smurf.json");
   const PipelineSpace b = PipelineSpace::parse(written_out, "vod-smurf.json");
   EXPECT_EQ(a.fixed(), b.fixed());
-  ASSERT_EQ(a.options().size(), 26u);
-  ASSERT_EQ(b.options().size(), 26u);
+  ASSERT_EQ(a.options().size(), 27u);
+  ASSERT_EQ(b.options().size(), 27u);
   for (std::size_t i = 0; i < a.options().size(); ++i) {
     const StageOption &x = a.options()[i], &y = b.options()[i];
     EXPECT_EQ(x.stage + "/" + x.name, y.stage + "/" + y.name);
@@ -762,23 +762,24 @@ TEST(PipelineSpaceCombinations, ARequirementRejectsBeforeTheFactory) {
 }
 
 TEST(PipelineSpaceCombinations, TheEmbeddedCataloguesCountAsByHand) {
-  // kitti-pointrcnn: 3 x 3 x 8 x 3 x 3 x 3 = 1944. Preprocessing/life pairs that meet the
-  // requirements: threshold or nms with count or confidence (4), nms_secondary with two_stage
-  // (1). Prediction/similarity pairs for any life: 4 overlap/distance similarities x 3
+  // kitti-pointrcnn: 3 x 3 x 8 x 3 x 4 x 3 = 2592. Preprocessing/life pairs that meet the
+  // requirements: threshold or nms with count, confidence or track_score (6), nms_secondary with
+  // two_stage (1). Prediction/similarity pairs for any life: 4 overlap/distance similarities x 3
   // predictions + mahalanobis and a_ll with cv or ca (2 + 2) + velocity_distance with
   // zero_velocity (1) = 17; confidence_distance (3 predictions) only with the confidence life
-  // (2 pairs). Accepted: (5 x 17 + 2 x 3) x 3 associations x 3 reports = 819.
+  // (2 pairs). Accepted: (7 x 17 + 2 x 3) x 3 associations x 3 reports = 1125.
   std::vector<RejectedCombination> rejected;
-  EXPECT_EQ(PipelineSpace::embedded("kitti-pointrcnn").combinations("car", &rejected).size(), 819u);
-  EXPECT_EQ(rejected.size(), 1944u - 819);
+  EXPECT_EQ(PipelineSpace::embedded("kitti-pointrcnn").combinations("car", &rejected).size(),
+            1125u);
+  EXPECT_EQ(rejected.size(), 2592u - 1125);
   // vod-smurf adds center_distance_bev, the finite_difference prediction (which also serves
   // velocity_distance) and cv_doppler (a Kalman filter for mahalanobis and a_ll too):
-  // 3 x 5 x 9 x 3 x 3 x 3 = 3645; per life 5 x 5 + 3 + 3 + 2 = 33 pairs, confidence_distance 5:
-  // (5 x 33 + 2 x 5) x 9 = 1575.
+  // 3 x 5 x 9 x 3 x 4 x 3 = 4860; per life 5 x 5 + 3 + 3 + 2 = 33 pairs, confidence_distance 5:
+  // (7 x 33 + 2 x 5) x 9 = 2169.
   rejected.clear();
   EXPECT_EQ(PipelineSpace::embedded("vod-smurf").combinations("pedestrian", &rejected).size(),
-            1575u);
-  EXPECT_EQ(rejected.size(), 3645u - 1575);
+            2169u);
+  EXPECT_EQ(rejected.size(), 4860u - 2169);
   test::expect_named_error([] { (void)PipelineSpace::embedded("nuscenes"); }, "", "", "params",
                            "no pipeline space for parameter set 'nuscenes'");
 }

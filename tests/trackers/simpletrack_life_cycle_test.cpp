@@ -4,19 +4,13 @@
 #include <gtest/gtest.h>
 
 #include "trackers/life/two_stage_life_cycle.hpp"
+#include "trackers/life_cycle_case.hpp"
 
 namespace motbench {
 namespace {
 
-FrameContext frame(int index) {
-  return FrameContext{index, 0.1 * index, 0.1, {}, {}};
-}
-
-Detection detection(double score) {
-  Detection d;
-  d.score = score;
-  return d;
-}
+using test::frame;
+using test::scored;
 
 class TwoStageLifeCycleTest : public ::testing::Test {
  protected:
@@ -28,8 +22,8 @@ class TwoStageLifeCycleTest : public ::testing::Test {
 
 TEST_F(TwoStageLifeCycleTest, FirstFramesConfirmAtBirthLaterOnesAreTentative) {
   Track early, late;
-  life.on_birth(early, detection(5), frame(2));  // frame 3 counting from 1 <= min_hits
-  life.on_birth(late, detection(5), frame(3));
+  life.on_birth(early, scored(5), frame(2));  // frame 3 counting from 1 <= min_hits
+  life.on_birth(late, scored(5), frame(3));
   EXPECT_EQ(early.life_state, TwoStageLifeCycle::Confirmed);
   EXPECT_EQ(late.life_state, TwoStageLifeCycle::Tentative);
   EXPECT_TRUE(reported(early, 2));
@@ -38,10 +32,10 @@ TEST_F(TwoStageLifeCycleTest, FirstFramesConfirmAtBirthLaterOnesAreTentative) {
 
 TEST_F(TwoStageLifeCycleTest, SecondaryMatchesConfirmButAreNotReported) {
   Track t;
-  life.on_birth(t, detection(5), frame(10));
+  life.on_birth(t, scored(5), frame(10));
   for (int f = 11; f <= 12; ++f) {
     life.on_predicted(t, frame(f));
-    life.on_secondary_match(t, detection(-1), frame(f));
+    life.on_secondary_match(t, scored(-1), frame(f));
   }
   // Three hits: the birth and two secondary matches.
   EXPECT_EQ(t.hits, 3);
@@ -52,14 +46,14 @@ TEST_F(TwoStageLifeCycleTest, SecondaryMatchesConfirmButAreNotReported) {
   EXPECT_EQ(t.detection.score, 5);
 
   life.on_predicted(t, frame(13));
-  life.on_matched(t, detection(7), frame(13));
+  life.on_matched(t, scored(7), frame(13));
   ASSERT_TRUE(reported(t, 13));
   EXPECT_EQ(out.score, 7);
 }
 
 TEST_F(TwoStageLifeCycleTest, TentativeTracksAreReportedWhileCoastingWithDecayedScore) {
   Track t;
-  life.on_birth(t, detection(5), frame(10));
+  life.on_birth(t, scored(5), frame(10));
   life.on_predicted(t, frame(11));
   life.on_missed(t, frame(11));
   ASSERT_TRUE(reported(t, 11));
@@ -73,7 +67,7 @@ TEST_F(TwoStageLifeCycleTest, TentativeTracksAreReportedWhileCoastingWithDecayed
 
 TEST_F(TwoStageLifeCycleTest, ConfirmedTracksDieAfterMaxAgeMisses) {
   Track t;
-  life.on_birth(t, detection(5), frame(0));
+  life.on_birth(t, scored(5), frame(0));
   life.on_predicted(t, frame(1));
   life.on_missed(t, frame(1));
   EXPECT_EQ(t.life_state, TwoStageLifeCycle::Confirmed);
@@ -86,7 +80,7 @@ TEST_F(TwoStageLifeCycleTest, ConfirmedTracksDieAfterMaxAgeMisses) {
 TEST_F(TwoStageLifeCycleTest, TentativeReportingCanBeSwitchedOff) {
   TwoStageLifeCycle quiet(TwoStageLifeCycleParams{3, 2, false});
   Track t;
-  quiet.on_birth(t, detection(5), frame(10));
+  quiet.on_birth(t, scored(5), frame(10));
   EXPECT_FALSE(quiet.report(t, frame(10), out));
 }
 
