@@ -20,6 +20,7 @@
 #include "core/io/json_document.hpp"
 #include "core/io/text_file.hpp"
 #include "optim/default_space.hpp"
+#include "optim/parallel_runner.hpp"
 #include "optim/pipeline_tuning.hpp"
 #include "optim/tracking_tuning.hpp"
 #include "results/leaderboard_run.hpp"
@@ -433,6 +434,7 @@ PipelineTuningTask pipeline_task(const TuneOptions& o, const StudyInputs& in,
   t.settings.finalists = o.finalists;
   t.settings.study = o.study;
   t.settings.study.max_seconds = 0;  // --time-budget limits a preset's study only
+  t.settings.threads = resolve_threads(o.threads);
   t.settings.study.metric = parse_metric(o.metric);
   t.selection = parse_selection_rule(o.selection, "--selection");
   t.bootstrap.seed = o.study.seed;

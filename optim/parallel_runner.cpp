@@ -40,8 +40,7 @@ bool run_parallel(std::size_t n, const std::function<void(std::size_t)>& work,
   std::atomic<bool> stopped{false};
   std::exception_ptr error;
   std::mutex error_mutex;
-  tbb::task_arena arena(resolve_threads(control.threads));
-  arena.execute([&] {
+  const auto body = [&] {
     // Grain size 1: units are coarse (a whole tracked sequence), and their costs differ a lot.
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1),
                       [&](const tbb::blocked_range<std::size_t>& r) {
@@ -62,7 +61,18 @@ bool run_parallel(std::size_t n, const std::function<void(std::size_t)>& work,
                           if (control.progress) control.progress(d, n);
                         }
                       });
-  });
+  };
+  // Inside an arena of the size asked for (the jobs of run_isolated_jobs, a batch run here),
+  // the units join it: a thread of it that waits for other work, such as the thread that has
+  // finished its own job and waits for the last one, can then run them. In an arena of their
+  // own it could not, and the last job would run on one thread.
+  const int threads = resolve_threads(control.threads);
+  if (tbb::this_task_arena::max_concurrency() == threads) {
+    body();
+  } else {
+    tbb::task_arena arena(threads);
+    arena.execute(body);
+  }
   if (error) std::rethrow_exception(error);
   return !stopped.load();
 }

@@ -101,11 +101,13 @@ PipelineSearchResult run_pipeline_search(const std::vector<PipelineCandidate>& c
   for (std::size_t k = 0; k < sizes.size(); ++k) {
     const std::size_t budget = budgets[k];
     out.rungs.push_back({budget, alive.size()});
-    // The rung's candidates are independent studies: on the ranks of a job, side by side.
-    evaluate_side_by_side(alive.size(), cache, [&](std::size_t j, EvaluationCache& copy) {
-      CandidateRecord scratch;
-      advance(candidates[alive[j]], scratch, budget, settings, stage, copy, evaluate);
-    });
+    // The rung's candidates are independent studies: side by side on the ranks of a job, or
+    // on the threads of one process.
+    evaluate_side_by_side(
+        alive.size(), cache, settings.threads, [&](std::size_t j, EvaluationCache& copy) {
+          CandidateRecord scratch;
+          advance(candidates[alive[j]], scratch, budget, settings, stage, copy, evaluate);
+        });
     for (std::size_t i : alive) {
       advance(candidates[i], out.records[i], budget, settings, stage, cache, evaluate);
       out.records[i].rung = k;

@@ -22,6 +22,9 @@ struct PipelineSearchSettings {
   std::size_t eta = 3;                 // kept fraction 1/eta per rung, budget growth eta
   std::size_t finalists = 3;           // halving stops once at most this many are left
   StudySettings study;                 // algorithm, seed and metric of every candidate's study
+  // A rung's candidates evaluated side by side on this many threads of one process (an
+  // evaluation alone keeps them busy only while its longest sequence runs); same results.
+  int threads = 1;
 };
 
 struct CandidateRecord {

@@ -1,11 +1,14 @@
 #include "optim/side_by_side.hpp"
 
+#include <tbb/task_arena.h>
+
 #include <string>
 #include <vector>
 
 #include "core/io/input_error.hpp"
 #include "optim/distributed/bytes.hpp"
 #include "optim/distributed/cluster.hpp"
+#include "optim/parallel_runner.hpp"
 #include "optim/tracking_objective.hpp"
 #include "trackers/external/external_tracker.hpp"
 
@@ -51,6 +54,23 @@ std::vector<JournalEntry> entries_from(std::string_view bytes) {
   return entries;
 }
 
+// Runs task(i) on a detached copy of `cache` and returns what it evaluated. Errors the
+// sequential code meets again alike (bad input, a failing external tracker, a stop, an agreed
+// failure) are dropped: what the task evaluated before still counts.
+std::vector<JournalEntry> recorded_by(
+    std::size_t i, const EvaluationCache& cache,
+    const std::function<void(std::size_t, EvaluationCache&)>& task) {
+  EvaluationCache copy = cache.detached();
+  try {
+    task(i, copy);
+  } catch (const InputError&) {
+  } catch (const ExternalTrackerFailure&) {
+  } catch (const TrackingStopped&) {
+  } catch (const AgreedFailure&) {
+  }
+  return copy.recorded();
+}
+
 }  // namespace
 
 void evaluate_side_by_side(std::size_t n,
@@ -62,19 +82,9 @@ void evaluate_side_by_side(std::size_t n,
   run_side_by_side(
       n,
       [&](std::size_t i) {
-        EvaluationCache copy = cache_of(i).detached();
-        // Errors every rank of the group meets alike (bad input, a failing external tracker,
-        // a stop, an agreed failure) are dropped: what the task evaluated before still counts,
-        // and the sequential code meets the error again on every rank of the job. Any other
-        // error is this rank's alone and ends the job (main's abort_job), as outside batches.
-        try {
-          task(i, copy);
-        } catch (const InputError&) {
-        } catch (const ExternalTrackerFailure&) {
-        } catch (const TrackingStopped&) {
-        } catch (const AgreedFailure&) {
-        }
-        return entries_bytes(copy.recorded());
+        // Any error but those every rank of the group meets alike is this rank's alone and
+        // ends the job (main's abort_job), as outside batches.
+        return entries_bytes(recorded_by(i, cache_of(i), task));
       },
       [&](std::size_t i, const std::string& bytes) { cache_of(i).absorb(entries_from(bytes)); });
 }
@@ -83,6 +93,23 @@ void evaluate_side_by_side(std::size_t n, EvaluationCache& cache,
                            const std::function<void(std::size_t, EvaluationCache&)>& task) {
   evaluate_side_by_side(
       n, [&](std::size_t) -> EvaluationCache& { return cache; }, task);
+}
+
+void evaluate_side_by_side(std::size_t n, EvaluationCache& cache, int threads,
+                           const std::function<void(std::size_t, EvaluationCache&)>& task) {
+  if (Cluster::world().size() > 1 || threads <= 1 || n <= 1)
+    return evaluate_side_by_side(n, cache, task);
+  // The copies read `cache` through while the tasks run; it changes only after all have ended.
+  // Each task is isolated: a thread waiting for its task's units must not start another task
+  // (the stack would grow by a task each time).
+  std::vector<std::vector<JournalEntry>> recorded(n);
+  run_parallel(
+      n,
+      [&](std::size_t i) {
+        tbb::this_task_arena::isolate([&] { recorded[i] = recorded_by(i, cache, task); });
+      },
+      RunControl{threads, nullptr, {}});
+  for (const std::vector<JournalEntry>& entries : recorded) cache.absorb(entries);
 }
 
 }  // namespace motbench

@@ -29,6 +29,15 @@ void evaluate_side_by_side(std::size_t n,
 void evaluate_side_by_side(std::size_t n, EvaluationCache& cache,
                            const std::function<void(std::size_t, EvaluationCache&)>& task);
 
+// The same, and outside an MPI job with threads > 1 the tasks run side by side on that many
+// threads of this process instead, each on a detached copy of `cache`, absorbed in task order
+// once all have ended: the journal gets the entries the sequential code would have written, in
+// its order, and the sequential code that follows finds them. For work whose single evaluations
+// cannot keep the threads busy (a rung of small pipeline studies). A kill loses the batch's
+// evaluations (a stop does not: each task's evaluations until then are kept).
+void evaluate_side_by_side(std::size_t n, EvaluationCache& cache, int threads,
+                           const std::function<void(std::size_t, EvaluationCache&)>& task);
+
 // Jobs that each own a cache — the classes of --all-classes, each with its journal — on the
 // ranks of a job: opened in turn on every rank (`open(i)`, a value whose `cache` points to the
 // job's EvaluationCache), their cached work (`warm(i, opened, copy)`) side by side, then each

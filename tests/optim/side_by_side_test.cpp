@@ -1,13 +1,19 @@
 // Side-by-side batches in one process: a detached cache copy reads through its original and
 // records only what it learns; absorbing another rank's evaluations journals the new ones in
 // order and counts them fresh; in one process run_side_by_side hands each task's bytes on in
-// turn and evaluate_side_by_side leaves the work to the sequential code.
+// turn and evaluate_side_by_side leaves the work to the sequential code, unless it is given
+// threads.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "core/io/input_error.hpp"
 #include "optim/distributed/cluster.hpp"
 #include "optim/evaluation_cache.hpp"
 #include "optim/journal.hpp"
@@ -92,6 +98,53 @@ TEST(SideBySide, OneProcessLeavesTheWorkToTheSequentialCode) {
   evaluate_side_by_side(4, cache, [&](std::size_t, EvaluationCache&) { ++tasks; });
   EXPECT_EQ(tasks, 0);
   EXPECT_EQ(cache.size(), 0u);
+}
+
+// On threads: every task runs, on its own copy, and the evaluations reach the cache (and its
+// journal) in task order whatever order the threads finished in; an error the sequential code
+// meets again keeps what its task evaluated before it, any other error is rethrown.
+TEST(SideBySide, OnThreadsTheTasksResultsAreAbsorbedInTaskOrder) {
+  const fs::path dir = fs::temp_directory_path() / "motbench_side_by_side_threads";
+  fs::remove_all(dir);
+  const std::string path = (dir / "journal.jsonl").string();
+  const nlohmann::json identity = {{"class", "car"}};
+  {
+    auto journal = Journal::create(path, identity);
+    EvaluationCache cache(&journal);
+    cache.get("a", kP, [] { return scores(0.1); });
+    std::atomic<int> calls{0};
+    evaluate_side_by_side(4, cache, 2, [&](std::size_t i, EvaluationCache& copy) {
+      const std::string stage = "s" + std::to_string(i);
+      // Task 0 waits, so that the later tasks end first.
+      if (i == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      copy.get("a", kP, [&] { return ++calls, scores(0.9); });  // known: not evaluated
+      copy.get(stage, kQ, [&] { return ++calls, scores(static_cast<double>(i) / 4); });
+      if (i == 2) throw InputError("f.json", "", "x", "bad");  // met again by sequential code
+      copy.get(stage, kR, [&] { return ++calls, scores(0.5); });
+    });
+    EXPECT_EQ(calls.load(), 7);  // q of every task, r of all but task 2
+    EXPECT_EQ(cache.fresh_evaluations(), 8u);
+    EXPECT_EQ(cache.get("s3", kQ, [] { return scores(0.9); }).scores, scores(0.75));
+    EXPECT_THROW(evaluate_side_by_side(3, cache, 2,
+                                       [](std::size_t i, EvaluationCache&) {
+                                         if (i == 1) throw std::logic_error("a bug");
+                                       }),
+                 std::logic_error);
+  }
+  const auto resumed = Journal::resume(path, identity);
+  std::vector<std::string> order;
+  for (const JournalEntry& e : resumed.entries())
+    order.push_back(e.stage + (e.point == kQ ? "q" : e.point == kR ? "r" : "p"));
+  EXPECT_EQ(order,
+            (std::vector<std::string>{"ap", "s0q", "s0r", "s1q", "s1r", "s2q", "s3q", "s3r"}));
+  fs::remove_all(dir);
+}
+
+TEST(SideBySide, OneThreadLeavesTheWorkToTheSequentialCode) {
+  EvaluationCache cache;
+  int tasks = 0;
+  evaluate_side_by_side(4, cache, 1, [&](std::size_t, EvaluationCache&) { ++tasks; });
+  EXPECT_EQ(tasks, 0);
 }
 
 }  // namespace
