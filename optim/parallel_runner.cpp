@@ -38,6 +38,9 @@ bool run_parallel(std::size_t n, const std::function<void(std::size_t)>& work,
                   const RunControl& control) {
   std::atomic<std::size_t> done{0};
   std::atomic<bool> stopped{false};
+  // After a unit throws, only the units before it still run, and the lowest failing unit's
+  // error is the one rethrown: which error a user reads does not depend on the threads.
+  std::atomic<std::size_t> failed_at{n};
   std::exception_ptr error;
   std::mutex error_mutex;
   const auto body = [&] {
@@ -45,16 +48,19 @@ bool run_parallel(std::size_t n, const std::function<void(std::size_t)>& work,
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                          if ((control.stop && control.stop->load()) || stopped.load()) {
+                          if (control.stop && control.stop->load()) {
                             stopped = true;
                             return;
                           }
+                          if (i > failed_at.load()) return;
                           try {
                             work(i);
                           } catch (...) {
                             std::lock_guard lock(error_mutex);
-                            if (!error) error = std::current_exception();
-                            stopped = true;
+                            if (i < failed_at.load()) {
+                              error = std::current_exception();
+                              failed_at = i;
+                            }
                             return;
                           }
                           const std::size_t d = ++done;

@@ -16,7 +16,8 @@ struct RunControl {
 };
 
 // Calls work(i) for i in [0, n), in parallel. Returns false when stopped before all ran.
-// Exceptions from units are rethrown (the first one) after the others have finished.
+// When units throw, the units after the lowest failing one are skipped (those running finish)
+// and its exception is rethrown once the others have ended: the same one for any thread count.
 bool run_parallel(std::size_t n, const std::function<void(std::size_t)>& work,
                   const RunControl& control);
 

@@ -1,9 +1,11 @@
-// Units run exactly once whatever the thread count; a stop flag stops early; the first
-// exception comes back to the caller.
+// Units run exactly once whatever the thread count; a stop flag stops early; the lowest
+// failing unit's exception comes back to the caller, whichever unit failed first.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "optim/parallel_runner.hpp"
@@ -48,6 +50,31 @@ TEST(ParallelRunner, RethrowsTheUnitsException) {
                    },
                    control),
                std::runtime_error);
+}
+
+// Unit 90 fails at once, unit 10 only after a while: unit 10's error is the one reported,
+// every time and for any thread count, and no unit after 90 that starts after its failure runs.
+TEST(ParallelRunner, TheLowestFailingUnitsErrorIsRethrownWhateverFailedFirst) {
+  for (int threads : {1, 2, 4}) {
+    for (int repeat = 0; repeat < 5; ++repeat) {
+      RunControl control{threads, nullptr, {}};
+      try {
+        run_parallel(
+            100,
+            [](std::size_t i) {
+              if (i == 10) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(20));
+                throw std::runtime_error("unit 10");
+              }
+              if (i == 90) throw std::runtime_error("unit 90");
+            },
+            control);
+        ADD_FAILURE() << "no exception";
+      } catch (const std::runtime_error& e) {
+        EXPECT_STREQ(e.what(), "unit 10") << threads;
+      }
+    }
+  }
 }
 
 }  // namespace
