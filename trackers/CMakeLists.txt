@@ -9,7 +9,7 @@ motbench_library(trackers motbench::core INTERNAL_HEADERS
   castrack/kitti_lidar_frame.hpp castrack/kitti_lidar_tracking.hpp
   castrack/prediction_confidence.hpp
   life/life_cycle_factory.hpp life/confidence_life_cycle.hpp life/count_life_cycle.hpp
-  life/track_score_life_cycle.hpp life/two_stage_life_cycle.hpp
+  life/score_logit.hpp life/track_score_life_cycle.hpp life/two_stage_life_cycle.hpp
   prediction/motion_model_factory.hpp prediction/constant_acceleration.hpp
   prediction/constant_velocity.hpp prediction/detection_velocity.hpp
   prediction/doppler_measurement.hpp

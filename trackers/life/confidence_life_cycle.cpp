@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "trackers/life/score_logit.hpp"
+
 namespace motbench {
 
 void ConfidenceLifeCycle::on_birth(Track& track, const Detection& detection,
@@ -22,7 +24,7 @@ void ConfidenceLifeCycle::on_matched(Track& track, const Detection& detection,
   const double score = p_.float32_scores ? static_cast<double>(static_cast<float>(detection.score))
                                          : detection.score;
   // σ(logit(p)) = p: a probability enters the gain as it is.
-  const double logit = p_.score_is_probability ? std::log(score / (1 - score)) : score;
+  const double logit = score_as_logit(score, p_.score_is_probability);
   track.confidence = p_.confidence.updated(track.confidence, track.time_since_update, logit);
   LifeCycle::on_matched(track, detection, frame);
 }

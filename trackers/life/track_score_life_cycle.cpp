@@ -4,16 +4,21 @@
 #include <cmath>
 #include <limits>
 
+#include "trackers/life/score_logit.hpp"
+
 namespace motbench {
 
+TrackScoreLifeCycle::TrackScoreLifeCycle(const TrackScoreLifeCycleParams& p)
+    : p_(p),
+      log_hit_(std::log(p.detection_probability)),
+      log_miss_(std::log(1 - p.detection_probability)) {}
+
 double TrackScoreLifeCycle::hit_gain(const Detection& detection) const {
-  double logit = detection.score;
-  if (p_.score_is_probability) {
-    // A probability of 1 (or 0) would make the evidence infinite.
-    const double p = std::clamp(detection.score, 1e-6, 1 - 1e-6);
-    logit = std::log(p / (1 - p));
-  }
-  return std::log(p_.detection_probability) + p_.score_weight * logit + p_.score_offset;
+  // A probability of 1 (or 0) would make the evidence infinite.
+  const double score =
+      p_.score_is_probability ? std::clamp(detection.score, 1e-6, 1 - 1e-6) : detection.score;
+  return log_hit_ + p_.score_weight * score_as_logit(score, p_.score_is_probability) +
+         p_.score_offset;
 }
 
 void TrackScoreLifeCycle::add(Track& track, double gain) const {
@@ -39,7 +44,7 @@ void TrackScoreLifeCycle::on_matched(Track& track, const Detection& detection,
 
 void TrackScoreLifeCycle::on_missed(Track& track, const FrameContext& frame) const {
   LifeCycle::on_missed(track, frame);
-  add(track, std::log(1 - p_.detection_probability));
+  add(track, log_miss_);
 }
 
 bool TrackScoreLifeCycle::is_dead(const Track& track, const FrameContext&) const {

@@ -38,7 +38,7 @@ class TrackScoreLifeCycle : public LifeCycle {
   // Values of Track::life_state.
   enum Phase : int { Tentative = 0, Confirmed = 1 };
 
-  explicit TrackScoreLifeCycle(const TrackScoreLifeCycleParams& p) : p_(p) {}
+  explicit TrackScoreLifeCycle(const TrackScoreLifeCycleParams& p);
 
   void on_birth(Track& track, const Detection& detection, const FrameContext& frame) const override;
   void on_matched(Track& track, const Detection& detection,
@@ -55,6 +55,7 @@ class TrackScoreLifeCycle : public LifeCycle {
   void add(Track& track, double gain) const;
 
   TrackScoreLifeCycleParams p_;
+  double log_hit_, log_miss_;  // log P_D and log(1 − P_D), once
 };
 
 std::unique_ptr<LifeCycle> make_track_score_life_cycle(const ConfigNode& node);
