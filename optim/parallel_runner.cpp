@@ -14,17 +14,78 @@
 
 namespace motbench {
 
-void run_isolated_jobs(std::size_t n, const std::function<void(std::size_t)>& job) {
+namespace {
+
+// The error of the lowest failing unit, whichever failed first in time: after a unit throws,
+// only the units before it still start, so which error a user reads does not depend on the
+// threads.
+class LowestFailure {
+ public:
+  explicit LowestFailure(std::size_t n) : failed_at_(n) {}
+
+  bool skips(std::size_t i) const { return i > failed_at_.load(); }
+
+  // Runs unit(); false when it threw (its error kept when it is the lowest so far).
+  template <class Unit>
+  bool run(std::size_t i, Unit&& unit) {
+    try {
+      unit();
+      return true;
+    } catch (...) {
+      std::lock_guard lock(mutex_);
+      if (i < failed_at_.load()) {
+        error_ = std::current_exception();
+        failed_at_ = i;
+      }
+      return false;
+    }
+  }
+
+  void rethrow() const {
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  std::atomic<std::size_t> failed_at_;
+  std::exception_ptr error_;
+  std::mutex mutex_;
+};
+
+// Runs body in an arena of `threads` threads. Inside an arena of that size already (the jobs
+// of run_isolated_jobs, a batch run here) it joins it: a thread of it that waits for other
+// work, such as the thread that has finished its own job and waits for the last one, can then
+// run its units. In an arena of their own it could not, and the last job would run on one
+// thread.
+template <class Body>
+void in_arena(int threads, Body&& body) {
+  if (tbb::this_task_arena::max_concurrency() == threads) {
+    body();
+  } else {
+    tbb::task_arena arena(threads);
+    arena.execute(body);
+  }
+}
+
+}  // namespace
+
+void run_isolated_jobs(std::size_t n, int threads, const std::function<void(std::size_t)>& job) {
   // In an MPI job every rank must make its collective calls in the same order: the jobs run one
   // after another (each still spreads its units over every rank and thread).
   if (Cluster::current().size() > 1) {
     for (std::size_t i = 0; i < n; ++i) job(i);
     return;
   }
-  tbb::task_group group;
-  for (std::size_t i = 0; i < n; ++i)
-    group.run([&, i] { tbb::this_task_arena::isolate([&] { job(i); }); });
-  group.wait();
+  LowestFailure failure(n);
+  in_arena(resolve_threads(threads), [&] {
+    tbb::task_group group;
+    for (std::size_t i = 0; i < n; ++i)
+      group.run([&, i] {
+        if (failure.skips(i)) return;
+        tbb::this_task_arena::isolate([&] { failure.run(i, [&] { job(i); }); });
+      });
+    group.wait();
+  });
+  failure.rethrow();
 }
 
 int resolve_threads(int threads) {
@@ -38,12 +99,8 @@ bool run_parallel(std::size_t n, const std::function<void(std::size_t)>& work,
                   const RunControl& control) {
   std::atomic<std::size_t> done{0};
   std::atomic<bool> stopped{false};
-  // After a unit throws, only the units before it still run, and the lowest failing unit's
-  // error is the one rethrown: which error a user reads does not depend on the threads.
-  std::atomic<std::size_t> failed_at{n};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  const auto body = [&] {
+  LowestFailure failure(n);
+  in_arena(resolve_threads(control.threads), [&] {
     // Grain size 1: units are coarse (a whole tracked sequence), and their costs differ a lot.
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1),
                       [&](const tbb::blocked_range<std::size_t>& r) {
@@ -52,34 +109,14 @@ bool run_parallel(std::size_t n, const std::function<void(std::size_t)>& work,
                             stopped = true;
                             return;
                           }
-                          if (i > failed_at.load()) return;
-                          try {
-                            work(i);
-                          } catch (...) {
-                            std::lock_guard lock(error_mutex);
-                            if (i < failed_at.load()) {
-                              error = std::current_exception();
-                              failed_at = i;
-                            }
-                            return;
-                          }
+                          if (failure.skips(i)) return;
+                          if (!failure.run(i, [&] { work(i); })) return;
                           const std::size_t d = ++done;
                           if (control.progress) control.progress(d, n);
                         }
                       });
-  };
-  // Inside an arena of the size asked for (the jobs of run_isolated_jobs, a batch run here),
-  // the units join it: a thread of it that waits for other work, such as the thread that has
-  // finished its own job and waits for the last one, can then run them. In an arena of their
-  // own it could not, and the last job would run on one thread.
-  const int threads = resolve_threads(control.threads);
-  if (tbb::this_task_arena::max_concurrency() == threads) {
-    body();
-  } else {
-    tbb::task_arena arena(threads);
-    arena.execute(body);
-  }
-  if (error) std::rethrow_exception(error);
+  });
+  failure.rethrow();
   return !stopped.load();
 }
 

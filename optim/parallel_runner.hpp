@@ -21,10 +21,13 @@ struct RunControl {
 bool run_parallel(std::size_t n, const std::function<void(std::size_t)>& work,
                   const RunControl& control);
 
-// Calls job(i) for i in [0, n) as parallel oneTBB tasks, each isolated so that its own nested
-// parallel work never runs another job's (a study waiting on its units must not pick up a
-// second study). Each job fills its own slot, so results do not depend on the scheduling.
-void run_isolated_jobs(std::size_t n, const std::function<void(std::size_t)>& job);
+// Calls job(i) for i in [0, n) as parallel oneTBB tasks in an arena of `threads` threads (0: all
+// cores), each isolated so that its own nested parallel work never runs another job's (a study
+// waiting on its units must not pick up a second study); run_parallel inside a job with the same
+// thread count joins that arena, so the whole call uses `threads` threads. Each job fills its own
+// slot, so results do not depend on the scheduling. Failures as in run_parallel: jobs after the
+// lowest failing one that have not started are skipped, and its exception is rethrown.
+void run_isolated_jobs(std::size_t n, int threads, const std::function<void(std::size_t)>& job);
 
 // The number of threads `threads` stands for (0 -> the cores this process may run on).
 int resolve_threads(int threads);

@@ -315,8 +315,8 @@ PipelineTuningOutcome run_pipeline_tuning(const PipelineTuningTask& task,
 }
 
 std::vector<PipelineTuningOutcome> run_pipeline_tunings(
-    const std::vector<PipelineTuningTask>& tasks,
-    const std::vector<SequenceObjective>& objectives) {
+    const std::vector<PipelineTuningTask>& tasks, const std::vector<SequenceObjective>& objectives,
+    int threads) {
   if (objectives.size() != tasks.size())
     throw std::invalid_argument("run_pipeline_tunings: one objective per task");
   if (Cluster::current().size() > 1) {
@@ -335,7 +335,7 @@ std::vector<PipelineTuningOutcome> run_pipeline_tunings(
         });
   }
   std::vector<std::optional<PipelineTuningOutcome>> slots(tasks.size());
-  run_isolated_jobs(tasks.size(), [&](std::size_t i) {
+  run_isolated_jobs(tasks.size(), threads, [&](std::size_t i) {
     slots[i] = run_pipeline_tuning(tasks[i], objectives[i]);
   });
   std::vector<PipelineTuningOutcome> out;

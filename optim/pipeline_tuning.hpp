@@ -112,9 +112,10 @@ std::size_t planned_evaluations(const PipelineTuningTask& task);
 PipelineTuningOutcome run_pipeline_tuning(const PipelineTuningTask& task,
                                           const SequenceObjective& objective);
 
-// Several classes as parallel jobs (each isolated), outcomes in task order; in an MPI job their
-// searches run side by side on the ranks (optim/side_by_side.hpp).
+// Several classes as parallel jobs on `threads` threads (each isolated), outcomes in task order;
+// in an MPI job their searches run side by side on the ranks (optim/side_by_side.hpp).
 std::vector<PipelineTuningOutcome> run_pipeline_tunings(
-    const std::vector<PipelineTuningTask>& tasks, const std::vector<SequenceObjective>& objectives);
+    const std::vector<PipelineTuningTask>& tasks, const std::vector<SequenceObjective>& objectives,
+    int threads);
 
 }  // namespace motbench

@@ -35,7 +35,7 @@ std::vector<TuningOutcome> run_tracking_tunings(const std::vector<TuningTask>& t
           return objective.per_sequence(cfg, seqs);
         });
   }
-  return run_tunings(tasks, objectives, per_sequence);
+  return run_tunings(tasks, objectives, control.threads, per_sequence);
 }
 
 std::vector<PipelineTuningOutcome> run_tracking_pipeline_tunings(
@@ -51,7 +51,7 @@ std::vector<PipelineTuningOutcome> run_tracking_pipeline_tunings(
       return s;
     });
   }
-  return run_pipeline_tunings(tasks, objectives);
+  return run_pipeline_tunings(tasks, objectives, control.threads);
 }
 
 }  // namespace motbench

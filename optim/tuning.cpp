@@ -258,7 +258,7 @@ TuningOutcome run_tuning(const TuningTask& task, const Objective& objective,
 }
 
 std::vector<TuningOutcome> run_tunings(const std::vector<TuningTask>& tasks,
-                                       const std::vector<Objective>& objectives,
+                                       const std::vector<Objective>& objectives, int threads,
                                        const std::vector<SequenceObjective>& per_sequence) {
   if (objectives.size() != tasks.size())
     throw std::invalid_argument("run_tunings: one objective per task");
@@ -281,7 +281,7 @@ std::vector<TuningOutcome> run_tunings(const std::vector<TuningTask>& tasks,
         });
   }
   std::vector<std::optional<TuningOutcome>> slots(tasks.size());
-  run_isolated_jobs(tasks.size(), [&](std::size_t i) {
+  run_isolated_jobs(tasks.size(), threads, [&](std::size_t i) {
     slots[i] = run_tuning(tasks[i], objectives[i], sequence_objective(i));
   });
   std::vector<TuningOutcome> out;

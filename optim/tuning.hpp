@@ -93,11 +93,12 @@ ParameterSpace class_space(const ParameterSpace& space, const std::string& cls,
 TuningOutcome run_tuning(const TuningTask& task, const Objective& objective,
                          const SequenceObjective& per_sequence = nullptr);
 
-// The tasks as parallel studies (oneTBB), each isolated so that its nested parallel work
-// never runs another study's; outcomes in task order, identical to running them one by one.
-// In an MPI job the classes run side by side on the ranks (optim/side_by_side.hpp).
+// The tasks as parallel studies (oneTBB) on `threads` threads (0: all cores), each isolated so
+// that its nested parallel work never runs another study's; outcomes in task order, identical
+// to running them one by one. In an MPI job the classes run side by side on the ranks
+// (optim/side_by_side.hpp).
 std::vector<TuningOutcome> run_tunings(const std::vector<TuningTask>& tasks,
-                                       const std::vector<Objective>& objectives,
+                                       const std::vector<Objective>& objectives, int threads,
                                        const std::vector<SequenceObjective>& per_sequence = {});
 
 // The base configuration with every outcome's tuned values written into it. A path tuned by
