@@ -34,6 +34,7 @@ struct SensorFitCommandOptions {
   std::size_t replicas = 50;
   std::size_t fidelity_seeds = 5;
   std::string fidelity_out;
+  double fidelity_tolerance = 3;  // HOTA points
   int threads = 0;
   std::string data;
 };
@@ -113,9 +114,32 @@ void print_percentile_range(const FidelityTable& table) {
       table.seeds, label(*low), label(*high));
 }
 
+// How often a faithful model would have every preset within the tolerance, and how the real
+// count of presets within it compares with a faithful model's (FaithfulReference).
+void print_faithful_references(const FidelityTable& table, double tolerance) {
+  const std::vector<FaithfulReference> refs = faithful_references(table, tolerance);
+  if (refs.empty()) return;
+  fmt::print(
+      "\npresets within {:g} points of the simulations' mean, real and for a faithful model (each "
+      "of the {} simulations in turn as the real run, against the mean of the others):\n",
+      100 * tolerance, table.seeds);
+  fmt::print(
+      "class        real   faithful: median   all within   at most the real count   largest "
+      "|diff|: real, faithful median\n");
+  const auto median = [](auto values) {
+    std::sort(values.begin(), values.end());
+    return values[values.size() / 2];
+  };
+  for (const FaithfulReference& f : refs)
+    fmt::print("{:<11}{:>6}{:>18}{:>12.0f} %{:>23.0f} %{:>19.1f}{:>8.1f}\n", category_name(f.cls),
+               fmt::format("{}/{}", f.real_within, f.presets), median(f.within),
+               100 * f.share_all_within(), 100 * f.share_at_most_real(), 100 * f.real_largest,
+               100 * median(f.largest));
+}
+
 // Preset rows, per class HOTA (points) on the real detections, on the simulations (mean ± sd)
 // and their difference.
-void print_fidelity(const FidelityTable& table, const EvalSettings& evaluation) {
+void print_fidelity(const FidelityTable& table, const EvalSettings& evaluation, double tolerance) {
   fmt::print(
       "\nHOTA (%) on the real detections and on the fitted model simulated from the same ground "
       "truth ({} protocol, {}; simulated: mean ± sd of {} seed(s) from seed {}; diff = "
@@ -139,6 +163,7 @@ void print_fidelity(const FidelityTable& table, const EvalSettings& evaluation) 
     if ((i + 1) % std::size(kTrackedCategories) == 0) fmt::print("\n");
   }
   print_percentile_range(table);
+  print_faithful_references(table, tolerance);
 }
 
 // Every preset on the real detections and on the model's simulations; printed, and written to
@@ -179,7 +204,8 @@ void run_fidelity(const SensorFitCommandOptions& o, const Dataset& dataset,
     if (table) progress.finish();
   }
   if (!table) throw UsageError("interrupted");
-  print_fidelity(*table, request.evaluation);
+  const double tolerance = o.fidelity_tolerance / 100;
+  print_fidelity(*table, request.evaluation, tolerance);
   if (o.fidelity_out.empty()) return;
   std::vector<std::string> names;
   for (const Sequence& s : sequences) names.push_back(s.name);
@@ -191,7 +217,7 @@ void run_fidelity(const SensorFitCommandOptions& o, const Dataset& dataset,
                            {"protocol", request.evaluation.protocol.name},
                            {"similarity", similarity_name(request.evaluation.similarity.kind)},
                            {"zero_distance", request.evaluation.similarity.zero_distance}};
-  j.update(fidelity_to_json(*table));
+  j.update(fidelity_to_json(*table, tolerance));
   write_file_atomically(o.fidelity_out, j.dump(2) + "\n");
   fmt::print("\nwrote {}\n", o.fidelity_out);
 }
@@ -284,6 +310,12 @@ void add_sensor_fit_command(CLI::App& app) {
                   "preset's HOTA per class on the real detections against the mean ± sd over "
                   "these seeds, from --seed, on the same ground truth); 0 = no table")
       ->capture_default_str();
+  cmd->add_option("--fidelity-tolerance", o->fidelity_tolerance,
+                  "HOTA points: how often a faithful model would have every preset of a class "
+                  "within this of the real value (each simulation in turn as the real run, "
+                  "against the mean of the others), printed with the table")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--fidelity-out", o->fidelity_out,
                   "JSON file to write the fidelity table to (HOTA as fractions)");
   cmd->add_option("--threads", o->threads, "worker threads of the fidelity table (0 = all cores)")

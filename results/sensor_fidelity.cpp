@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <numeric>
+#include <stdexcept>
 
 #include "core/io/input_error.hpp"
 #include "core/sim/random.hpp"
@@ -115,7 +118,48 @@ double FidelityRow::real_percentile() const {
   return simulated.empty() ? 0.5 : below / static_cast<double>(simulated.size());
 }
 
-nlohmann::ordered_json fidelity_to_json(const FidelityTable& table) {
+double FaithfulReference::share_all_within() const {
+  const auto all = static_cast<double>(std::count(within.begin(), within.end(), presets));
+  return within.empty() ? 0.0 : all / static_cast<double>(within.size());
+}
+
+double FaithfulReference::share_at_most_real() const {
+  const auto at_most = static_cast<double>(
+      std::count_if(within.begin(), within.end(), [&](std::size_t n) { return n <= real_within; }));
+  return within.empty() ? 0.0 : at_most / static_cast<double>(within.size());
+}
+
+std::vector<FaithfulReference> faithful_references(const FidelityTable& table, double tolerance) {
+  if (!(tolerance >= 0)) throw std::invalid_argument("faithful_references: negative tolerance");
+  std::vector<FaithfulReference> out;
+  if (table.seeds < 2) return out;
+  for (Category c : kFidelityClasses) {
+    FaithfulReference ref{c,
+                          tolerance,
+                          0,
+                          0,
+                          std::vector<std::size_t>(table.seeds, 0),
+                          0,
+                          std::vector<double>(table.seeds, 0.0)};
+    for (const FidelityRow& r : table.rows) {
+      if (r.cls != c || r.simulated.size() != table.seeds) continue;
+      ++ref.presets;
+      ref.real_within += std::abs(r.difference()) <= tolerance;
+      ref.real_largest = std::max(ref.real_largest, std::abs(r.difference()));
+      const double sum = std::accumulate(r.simulated.begin(), r.simulated.end(), 0.0);
+      const auto others = static_cast<double>(table.seeds - 1);
+      for (std::size_t k = 0; k < table.seeds; ++k) {
+        const double d = std::abs((sum - r.simulated[k]) / others - r.simulated[k]);
+        ref.within[k] += d <= tolerance;
+        ref.largest[k] = std::max(ref.largest[k], d);
+      }
+    }
+    out.push_back(std::move(ref));
+  }
+  return out;
+}
+
+nlohmann::ordered_json fidelity_to_json(const FidelityTable& table, double tolerance) {
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (const FidelityRow& r : table.rows)
     rows.push_back({{"preset", r.preset},
@@ -126,7 +170,23 @@ nlohmann::ordered_json fidelity_to_json(const FidelityTable& table) {
                     {"difference", r.difference()},
                     {"real_percentile", r.real_percentile()},
                     {"simulated", r.simulated}});
-  return {{"score", "HOTA"}, {"seed", table.seed}, {"seeds", table.seeds}, {"rows", rows}};
+  nlohmann::ordered_json j{
+      {"score", "HOTA"}, {"seed", table.seed}, {"seeds", table.seeds}, {"rows", rows}};
+  const std::vector<FaithfulReference> refs = faithful_references(table, tolerance);
+  if (refs.empty()) return j;
+  nlohmann::ordered_json faithful = nlohmann::ordered_json::array();
+  for (const FaithfulReference& f : refs)
+    faithful.push_back({{"class", category_name(f.cls)},
+                        {"tolerance", f.tolerance},
+                        {"presets", f.presets},
+                        {"real_within", f.real_within},
+                        {"within", f.within},
+                        {"share_all_within", f.share_all_within()},
+                        {"share_at_most_real", f.share_at_most_real()},
+                        {"real_largest", f.real_largest},
+                        {"largest", f.largest}});
+  j["faithful"] = std::move(faithful);
+  return j;
 }
 
 }  // namespace motbench

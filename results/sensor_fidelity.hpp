@@ -54,6 +54,30 @@ struct FidelityTable {
   std::uint64_t seed = 0;
 };
 
+// What a faithful model would score against the goal "every preset within `tolerance` of the
+// real value": each simulation in turn stands for the real detections and is compared with the
+// mean of the other simulations (leave one out), as the real value is compared with the mean of
+// all. A faithful model's real run is one more such draw, so the shares below are how often it
+// would meet the goal, and where the real count falls among them says whether the model is
+// worse than that. Per class, over its presets.
+struct FaithfulReference {
+  Category cls = Category::Car;
+  double tolerance = 0;             // HOTA fraction (0.03: 3 points)
+  std::size_t presets = 0;          // rows of the class
+  std::size_t real_within = 0;      // presets whose real value is within tolerance of the mean
+  std::vector<std::size_t> within;  // per simulation k: presets whose simulation k is within
+                                    // tolerance of the mean of the others
+  double real_largest = 0;          // the largest |difference| of the real values
+  std::vector<double> largest;      // per simulation k: its largest |difference|
+  double share_all_within() const;  // simulations with every preset within
+  // Simulations with at most the real count within: small when the model is unfaithful.
+  double share_at_most_real() const;
+};
+
+// One FaithfulReference per class of the table (car, pedestrian, cyclist); empty with fewer than
+// two seeds. Throws std::invalid_argument for a negative tolerance.
+std::vector<FaithfulReference> faithful_references(const FidelityTable& table, double tolerance);
+
 // The evaluation of a fidelity table on a dataset: the first of its profile's (leaderboard)
 // evaluations that needs no image boxes, which simulated detections lack — vod: centre distance,
 // d0 4 m, as `motbench eval --dataset vod`; kitti: 3D IoU. Nothing when every one needs them.
@@ -68,7 +92,10 @@ std::optional<FidelityTable> measure_fidelity(const FidelityRequest& request,
                                               const RunControl& control);
 
 // {"seed", "seeds", "score": "HOTA", "rows": [{"preset", "class", "real", "simulated_mean",
-// "simulated_sd", "difference", "real_percentile", "simulated": [...]}]} (HOTA as fractions).
-nlohmann::ordered_json fidelity_to_json(const FidelityTable& table);
+// "simulated_sd", "difference", "real_percentile", "simulated": [...]}], "faithful": [{"class",
+// "tolerance", "presets", "real_within", "within": [...], "share_all_within",
+// "share_at_most_real", "real_largest", "largest": [...]}]} (HOTA as fractions; "faithful" only
+// with two seeds or more).
+nlohmann::ordered_json fidelity_to_json(const FidelityTable& table, double tolerance = 0.03);
 
 }  // namespace motbench

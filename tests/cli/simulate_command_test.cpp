@@ -406,6 +406,25 @@ TEST(SensorFitCommand, PrintsEveryPresetsHotaOnRealAndSimulatedDetections) {
   EXPECT_NE(r.out.find("real HOTA's percentile among its 2 simulations (ties count half): from "),
             std::string::npos)
       << r.out;
+  // A faithful model's reference: with two seeds each simulation's "others" are the other one,
+  // so both count the presets whose two simulations lie within 3 points of each other.
+  EXPECT_NE(r.out.find("presets within 3 points of the simulations' mean"), std::string::npos)
+      << r.out;
+  ASSERT_EQ(j["faithful"].size(), 3u);
+  for (const auto& f : j["faithful"]) {
+    std::size_t close = 0, real_within = 0, presets = 0;
+    for (const auto& row : j["rows"]) {
+      if (row["class"] != f["class"]) continue;
+      ++presets;
+      close +=
+          std::abs(row["simulated"][0].get<double>() - row["simulated"][1].get<double>()) <= 0.03;
+      real_within += std::abs(row["difference"].get<double>()) <= 0.03;
+    }
+    EXPECT_EQ(f["presets"], presets) << f;
+    EXPECT_EQ(f["within"], nlohmann::json::array({close, close})) << f;
+    EXPECT_EQ(f["real_within"], real_within) << f;
+    EXPECT_EQ(f["tolerance"], 0.03);
+  }
   fs::remove_all(dir);
 }
 
@@ -466,9 +485,9 @@ TEST(SimulateCommand, HelpDocumentsEveryOption) {
                              "--split", "--false-positives", "--data", "--out"})
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
   const auto fit = run_motbench("sensor-fit --help");
-  for (const char* option :
-       {"--dataset", "--detections", "--split", "--out", "--name", "--match-distance", "--seed",
-        "--replicas", "--fidelity-seeds", "--fidelity-out", "--threads", "--data"})
+  for (const char* option : {"--dataset", "--detections", "--split", "--out", "--name",
+                             "--match-distance", "--seed", "--replicas", "--fidelity-seeds",
+                             "--fidelity-tolerance", "--fidelity-out", "--threads", "--data"})
     EXPECT_NE(fit.out.find(option), std::string::npos) << option;
 }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/io/input_error.hpp"
 #include "core/sim/synthetic_dataset.hpp"
@@ -62,6 +63,15 @@ TEST(SensorFidelity, APerfectSensorForTheLabelsScoresAsTheLabels) {
     for (double s : r.simulated) EXPECT_NEAR(s, r.real, 1e-12) << r.preset;
     EXPECT_NEAR(r.difference(), 0.0, 1e-12) << r.preset;
     EXPECT_NEAR(r.simulated_sd, 0.0, 1e-12) << r.preset;
+  }
+  // Every simulation equals the real run: a faithful model, every preset within 0.1 point.
+  const std::vector<FaithfulReference> refs = faithful_references(t, 0.001);
+  ASSERT_EQ(refs.size(), 3u);
+  for (const FaithfulReference& f : refs) {
+    EXPECT_EQ(f.presets, 7u);
+    EXPECT_EQ(f.real_within, 7u);
+    EXPECT_EQ(f.within, std::vector<std::size_t>(2, 7u));
+    EXPECT_EQ(f.share_all_within(), 1.0);
   }
 }
 
@@ -145,6 +155,58 @@ TEST(SensorFidelity, TheRealValuesPercentileCountsTheSimulationsBelowItAndTiesHa
   FidelityTable table;
   table.rows = {row};
   EXPECT_EQ(fidelity_to_json(table)["rows"][0]["real_percentile"], 0.5);
+}
+
+// Three seeds, tolerance 3 points. Car: A's simulations 0.50 / 0.53 / 0.60 against the others'
+// means 0.565 / 0.55 / 0.515 (only seed 1 within), its real 0.55 against the mean 0.5433
+// (within); B's 0.30 / 0.31 / 0.36 against 0.335 / 0.33 / 0.305 (seed 1), real 0.40 against
+// 0.3233 (not within). Pedestrian: C equal everywhere. Cyclist: D's 0.2 / 0.4 / 0.6 against
+// 0.5 / 0.4 / 0.3 (seed 1), real 0.9 (not within).
+TEST(SensorFidelity, AFaithfulModelsReferenceTakesEachSimulationAsTheRealRun) {
+  const auto row = [](const char* preset, Category c, double real, std::vector<double> sims) {
+    FidelityRow r{preset, c, real, sims, 0, 0};
+    r.simulated_mean = (sims[0] + sims[1] + sims[2]) / 3;
+    return r;
+  };
+  FidelityTable table;
+  table.seeds = 3;
+  table.rows = {row("A", Category::Car, 0.55, {0.50, 0.53, 0.60}),
+                row("B", Category::Car, 0.40, {0.30, 0.31, 0.36}),
+                row("C", Category::Pedestrian, 0.10, {0.10, 0.10, 0.10}),
+                row("D", Category::Cyclist, 0.90, {0.2, 0.4, 0.6})};
+  const std::vector<FaithfulReference> refs = faithful_references(table, 0.03);
+  ASSERT_EQ(refs.size(), 3u);
+  EXPECT_EQ(refs[0].cls, Category::Car);
+  EXPECT_EQ(refs[0].presets, 2u);
+  EXPECT_EQ(refs[0].real_within, 1u);
+  EXPECT_EQ(refs[0].within, (std::vector<std::size_t>{0, 2, 0}));
+  EXPECT_DOUBLE_EQ(refs[0].share_all_within(), 1.0 / 3);
+  EXPECT_DOUBLE_EQ(refs[0].share_at_most_real(), 2.0 / 3);
+  EXPECT_NEAR(refs[0].real_largest, 0.40 - 0.97 / 3, 1e-12);  // B's
+  ASSERT_EQ(refs[0].largest.size(), 3u);
+  EXPECT_NEAR(refs[0].largest[0], 0.065, 1e-12);  // A's; B's 0.035
+  EXPECT_NEAR(refs[0].largest[1], 0.02, 1e-12);   // A's and B's
+  EXPECT_NEAR(refs[0].largest[2], 0.085, 1e-12);  // A's; B's 0.055
+  EXPECT_EQ(refs[1].within, (std::vector<std::size_t>{1, 1, 1}));
+  EXPECT_EQ(refs[1].real_within, 1u);
+  EXPECT_DOUBLE_EQ(refs[1].share_all_within(), 1.0);
+  EXPECT_DOUBLE_EQ(refs[1].share_at_most_real(), 1.0);
+  EXPECT_EQ(refs[2].within, (std::vector<std::size_t>{0, 1, 0}));
+  EXPECT_EQ(refs[2].real_within, 0u);
+  EXPECT_DOUBLE_EQ(refs[2].share_all_within(), 1.0 / 3);
+  EXPECT_DOUBLE_EQ(refs[2].share_at_most_real(), 2.0 / 3);
+  const nlohmann::ordered_json j = fidelity_to_json(table, 0.03);
+  ASSERT_EQ(j["faithful"].size(), 3u);
+  EXPECT_EQ(j["faithful"][0]["class"], "car");
+  EXPECT_EQ(j["faithful"][0]["within"], nlohmann::json::array({0, 2, 0}));
+  EXPECT_EQ(j["faithful"][0]["real_within"], 1);
+  EXPECT_EQ(j["faithful"][2]["share_at_most_real"].get<double>(), 2.0 / 3);
+  // One seed has no others to compare with; a negative tolerance is a caller's error.
+  table.seeds = 1;
+  for (FidelityRow& r : table.rows) r.simulated.resize(1);
+  EXPECT_TRUE(faithful_references(table, 0.03).empty());
+  EXPECT_FALSE(fidelity_to_json(table).contains("faithful"));
+  EXPECT_THROW(faithful_references(table, -0.01), std::invalid_argument);
 }
 
 }  // namespace
