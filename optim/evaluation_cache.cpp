@@ -42,16 +42,22 @@ EvaluationCache::Result EvaluationCache::get(const std::string& stage,
 
 void EvaluationCache::add(JournalEntry entry) {
   if (journal_) journal_->append(entry);
+  if (in_flight_) in_flight_->append_in_flight(entry);
   ++fresh_;
   known_.emplace(Key{entry.stage, entry.point}, Result{entry.scores, entry.seconds, false});
   if (records_) recorded_.push_back(std::move(entry));
 }
 
-EvaluationCache EvaluationCache::detached() const {
+EvaluationCache EvaluationCache::detached(bool in_flight) const {
   EvaluationCache copy;
   copy.original_ = this;
   copy.records_ = true;
+  if (in_flight) copy.in_flight_ = journal_;
   return copy;
+}
+
+void EvaluationCache::settle_in_flight() {
+  if (journal_) journal_->settle_in_flight();
 }
 
 void EvaluationCache::absorb(const std::vector<JournalEntry>& entries) {

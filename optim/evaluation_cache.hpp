@@ -34,13 +34,17 @@ class EvaluationCache {
 
   // A copy knowing the same evaluations (this cache's, read through: it must outlive the copy
   // and not change meanwhile) that journals nothing and records what it learns: a task run on
-  // another rank of a job works on one and sends back `recorded()`.
-  EvaluationCache detached() const;
+  // another rank of a job works on one and sends back `recorded()`. With `in_flight`, what it
+  // evaluates also goes to this cache's journal's side file (a task on a thread of this
+  // process: a kill before its batch is absorbed then loses nothing).
+  EvaluationCache detached(bool in_flight = false) const;
   // What a detached copy evaluated or absorbed, in that order.
   const std::vector<JournalEntry>& recorded() const { return recorded_; }
   // Evaluations made elsewhere (a task on another rank), in order: each one not known yet is
   // taken as if evaluated here — journaled (or recorded), and counted as fresh.
   void absorb(const std::vector<JournalEntry>& entries);
+  // The in-flight copies' evaluations have been absorbed: their side file goes.
+  void settle_in_flight();
 
  private:
   using Key = std::pair<std::string, std::optional<std::vector<double>>>;
@@ -52,6 +56,7 @@ class EvaluationCache {
   // batch would cost more than the task's small evaluations); it must outlive the copy.
   const EvaluationCache* original_ = nullptr;
   Journal* journal_;
+  Journal* in_flight_ = nullptr;  // a detached copy's original's journal, for its side file
   std::size_t fresh_ = 0;
   bool records_ = false;
   std::vector<JournalEntry> recorded_;

@@ -59,8 +59,8 @@ std::vector<JournalEntry> entries_from(std::string_view bytes) {
 // failure) are dropped: what the task evaluated before still counts.
 std::vector<JournalEntry> recorded_by(
     std::size_t i, const EvaluationCache& cache,
-    const std::function<void(std::size_t, EvaluationCache&)>& task) {
-  EvaluationCache copy = cache.detached();
+    const std::function<void(std::size_t, EvaluationCache&)>& task, bool in_flight = false) {
+  EvaluationCache copy = cache.detached(in_flight);
   try {
     task(i, copy);
   } catch (const InputError&) {
@@ -106,10 +106,12 @@ void evaluate_side_by_side(std::size_t n, EvaluationCache& cache, int threads,
   run_parallel(
       n,
       [&](std::size_t i) {
-        tbb::this_task_arena::isolate([&] { recorded[i] = recorded_by(i, cache, task); });
+        tbb::this_task_arena::isolate(
+            [&] { recorded[i] = recorded_by(i, cache, task, /*in_flight=*/true); });
       },
       RunControl{threads, nullptr, {}});
   for (const std::vector<JournalEntry>& entries : recorded) cache.absorb(entries);
+  cache.settle_in_flight();
 }
 
 }  // namespace motbench

@@ -33,8 +33,9 @@ void evaluate_side_by_side(std::size_t n, EvaluationCache& cache,
 // threads of this process instead, each on a detached copy of `cache`, absorbed in task order
 // once all have ended: the journal gets the entries the sequential code would have written, in
 // its order, and the sequential code that follows finds them. For work whose single evaluations
-// cannot keep the threads busy (a rung of small pipeline studies). A kill loses the batch's
-// evaluations (a stop does not: each task's evaluations until then are kept).
+// cannot keep the threads busy (a rung of small pipeline studies). Meanwhile each evaluation
+// goes to the journal's side file as it is made, so a kill loses only those in progress (the
+// next resume takes the side file in); a stop keeps each task's evaluations until then.
 void evaluate_side_by_side(std::size_t n, EvaluationCache& cache, int threads,
                            const std::function<void(std::size_t, EvaluationCache&)>& task);
 

@@ -1,5 +1,6 @@
 // Journal: entries survive a reopen; a truncated last line is dropped and the file cut back;
-// a damaged line elsewhere and a journal of another study are errors naming the line or field.
+// a damaged line elsewhere and a journal of another study are errors naming the line or field;
+// the side file of a killed batch is taken in on resume, without repeating what is journaled.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -110,6 +111,59 @@ TEST_F(JournalTest, ResumeWithoutAJournalStartsOne) {
     j.append(first_);
   }
   EXPECT_EQ(Journal::resume(path_, identity_).entries().size(), 1u);
+}
+
+TEST_F(JournalTest, AKilledBatchsSideFileIsTakenInOnResume) {
+  const JournalEntry third{
+      "holdout", std::vector<double>{1}, {{0.2, 0.2, 0.2, 0.2, 0.2}, {}}, 0.03};
+  const std::string side = Journal::in_flight_path(path_);
+  {
+    auto j = Journal::create(path_, identity_);
+    j.append(first_);
+    j.append_in_flight(first_);  // also absorbed before the kill: not repeated
+    j.append_in_flight(second_);
+    j.append_in_flight(third);
+    EXPECT_TRUE(fs::exists(side));
+  }
+  fs::resize_file(side, fs::file_size(side) - 10);  // killed while writing `third`
+  {
+    auto j = Journal::resume(path_, identity_);
+    ASSERT_EQ(j.entries().size(), 2u);
+    EXPECT_EQ(j.entries()[0], first_);
+    EXPECT_EQ(j.entries()[1], second_);
+    EXPECT_FALSE(fs::exists(side));
+  }
+  auto j = Journal::resume(path_, identity_);  // the journal itself now holds second_
+  ASSERT_EQ(j.entries().size(), 2u);
+  EXPECT_EQ(j.entries()[1], second_);
+  // A settled batch leaves no side file.
+  j.append_in_flight(third);
+  j.settle_in_flight();
+  EXPECT_FALSE(fs::exists(side));
+  EXPECT_EQ(Journal::resume(path_, identity_).entries().size(), 2u);
+}
+
+TEST_F(JournalTest, ASideFileOfAnotherStudyIsRefusedAndANewJournalRemovesIt) {
+  const std::string side = Journal::in_flight_path(path_);
+  {
+    auto j = Journal::create(path_, identity_);
+    j.append(first_);
+  }
+  {
+    auto other = Journal::create((dir_ / "other.jsonl").string(), {{"class", "cyclist"}});
+    other.append_in_flight(second_);
+    fs::rename(Journal::in_flight_path((dir_ / "other.jsonl").string()), side);
+  }
+  try {
+    Journal::resume(path_, identity_);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), side);
+    EXPECT_EQ(e.where(), "1");
+    EXPECT_EQ(e.field(), "class");
+  }
+  Journal::create(path_, identity_);
+  EXPECT_FALSE(fs::exists(side));
 }
 
 }  // namespace

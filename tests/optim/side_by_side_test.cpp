@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -18,6 +19,7 @@
 #include "optim/evaluation_cache.hpp"
 #include "optim/journal.hpp"
 #include "optim/side_by_side.hpp"
+#include "support/temp_folder.hpp"
 
 namespace motbench {
 namespace {
@@ -30,7 +32,23 @@ Scores scores(double hota) {
 
 const std::vector<double> kP{1, 0.25}, kQ{2, 0.5}, kR{3, 0.75};
 
-TEST(SideBySide, ADetachedCopyKnowsTheOriginalAndRecordsOnlyWhatItLearns) {
+// A journal to resume, in a fresh folder.
+class SideBySide : public ::testing::Test {
+ protected:
+  const test::TempFolder dir_{"side_by_side"};
+  const std::string path_ = (dir_ / "journal.jsonl").string();
+  const nlohmann::json identity_ = {{"class", "car"}};
+};
+
+// The resumed journal's entries as stage + p, q or r.
+std::vector<std::string> entries_of(const Journal& journal) {
+  std::vector<std::string> out;
+  for (const JournalEntry& e : journal.entries())
+    out.push_back(e.stage + (e.point == kQ ? "q" : e.point == kR ? "r" : "p"));
+  return out;
+}
+
+TEST_F(SideBySide, ADetachedCopyKnowsTheOriginalAndRecordsOnlyWhatItLearns) {
   EvaluationCache original;
   int calls = 0;
   original.get("train", kP, [&] { return ++calls, scores(0.1); });
@@ -45,13 +63,9 @@ TEST(SideBySide, ADetachedCopyKnowsTheOriginalAndRecordsOnlyWhatItLearns) {
   EXPECT_TRUE(original.recorded().empty());
 }
 
-TEST(SideBySide, AbsorbedEvaluationsAreJournaledInOrderOnceAndCountedFresh) {
-  const fs::path dir = fs::temp_directory_path() / "motbench_side_by_side_absorb";
-  fs::remove_all(dir);
-  const std::string path = (dir / "journal.jsonl").string();
-  const nlohmann::json identity = {{"class", "car"}};
+TEST_F(SideBySide, AbsorbedEvaluationsAreJournaledInOrderOnceAndCountedFresh) {
   {
-    auto journal = Journal::create(path, identity);
+    auto journal = Journal::create(path_, identity_);
     EvaluationCache cache(&journal);
     cache.get("train", kP, [] { return scores(0.1); });
     // Another rank evaluated q, p (already known here) and r.
@@ -68,16 +82,15 @@ TEST(SideBySide, AbsorbedEvaluationsAreJournaledInOrderOnceAndCountedFresh) {
     EXPECT_FALSE(r.fresh);
     EXPECT_EQ(cache.get("train", kP, [] { return scores(0.9); }).scores, scores(0.1));
   }
-  const auto resumed = Journal::resume(path, identity);
+  const auto resumed = Journal::resume(path_, identity_);
   ASSERT_EQ(resumed.entries().size(), 3u);
   EXPECT_EQ(resumed.entries()[0].point, kP);
   EXPECT_EQ(resumed.entries()[1].point, kQ);
   EXPECT_EQ(resumed.entries()[2].point, kR);
   EXPECT_EQ(resumed.entries()[2].scores, scores(0.3));
-  fs::remove_all(dir);
 }
 
-TEST(SideBySide, OneProcessRunsEachTaskThenTakesItsBytesInTurn) {
+TEST_F(SideBySide, OneProcessRunsEachTaskThenTakesItsBytesInTurn) {
   ASSERT_EQ(Cluster::current().size(), 1);
   std::string order;
   run_side_by_side(
@@ -92,7 +105,7 @@ TEST(SideBySide, OneProcessRunsEachTaskThenTakesItsBytesInTurn) {
   EXPECT_EQ(order, "run0 take0:x run1 take1:xx run2 take2:xxx ");
 }
 
-TEST(SideBySide, OneProcessLeavesTheWorkToTheSequentialCode) {
+TEST_F(SideBySide, OneProcessLeavesTheWorkToTheSequentialCode) {
   EvaluationCache cache;
   int tasks = 0;
   evaluate_side_by_side(4, cache, [&](std::size_t, EvaluationCache&) { ++tasks; });
@@ -103,13 +116,9 @@ TEST(SideBySide, OneProcessLeavesTheWorkToTheSequentialCode) {
 // On threads: every task runs, on its own copy, and the evaluations reach the cache (and its
 // journal) in task order whatever order the threads finished in; an error the sequential code
 // meets again keeps what its task evaluated before it, any other error is rethrown.
-TEST(SideBySide, OnThreadsTheTasksResultsAreAbsorbedInTaskOrder) {
-  const fs::path dir = fs::temp_directory_path() / "motbench_side_by_side_threads";
-  fs::remove_all(dir);
-  const std::string path = (dir / "journal.jsonl").string();
-  const nlohmann::json identity = {{"class", "car"}};
+TEST_F(SideBySide, OnThreadsTheTasksResultsAreAbsorbedInTaskOrder) {
   {
-    auto journal = Journal::create(path, identity);
+    auto journal = Journal::create(path_, identity_);
     EvaluationCache cache(&journal);
     cache.get("a", kP, [] { return scores(0.1); });
     std::atomic<int> calls{0};
@@ -124,6 +133,7 @@ TEST(SideBySide, OnThreadsTheTasksResultsAreAbsorbedInTaskOrder) {
     });
     EXPECT_EQ(calls.load(), 7);  // q of every task, r of all but task 2
     EXPECT_EQ(cache.fresh_evaluations(), 8u);
+    EXPECT_FALSE(fs::exists(Journal::in_flight_path(path_)));  // the batch is journaled
     EXPECT_EQ(cache.get("s3", kQ, [] { return scores(0.9); }).scores, scores(0.75));
     EXPECT_THROW(evaluate_side_by_side(3, cache, 2,
                                        [](std::size_t i, EvaluationCache&) {
@@ -131,16 +141,36 @@ TEST(SideBySide, OnThreadsTheTasksResultsAreAbsorbedInTaskOrder) {
                                        }),
                  std::logic_error);
   }
-  const auto resumed = Journal::resume(path, identity);
-  std::vector<std::string> order;
-  for (const JournalEntry& e : resumed.entries())
-    order.push_back(e.stage + (e.point == kQ ? "q" : e.point == kR ? "r" : "p"));
-  EXPECT_EQ(order,
+  const auto resumed = Journal::resume(path_, identity_);
+  EXPECT_EQ(entries_of(resumed),
             (std::vector<std::string>{"ap", "s0q", "s0r", "s1q", "s1r", "s2q", "s3q", "s3r"}));
-  fs::remove_all(dir);
 }
 
-TEST(SideBySide, OneThreadLeavesTheWorkToTheSequentialCode) {
+// A batch that never ends (task 1 fails with a bug after one evaluation, as if the process were
+// killed): its journal holds none of the batch, but resuming takes in what its tasks evaluated.
+TEST_F(SideBySide, OnThreadsAKilledBatchLosesOnlyTheEvaluationsInProgress) {
+  {
+    auto journal = Journal::create(path_, identity_);
+    EvaluationCache cache(&journal);
+    cache.get("a", kP, [] { return scores(0.1); });
+    EXPECT_THROW(evaluate_side_by_side(2, cache, 2,
+                                       [&](std::size_t i, EvaluationCache& copy) {
+                                         const std::string stage = "s" + std::to_string(i);
+                                         copy.get(stage, kQ, [] { return scores(0.3); });
+                                         if (i == 1) throw std::logic_error("killed");
+                                         copy.get(stage, kR, [] { return scores(0.5); });
+                                       }),
+                 std::logic_error);
+    EXPECT_TRUE(fs::exists(Journal::in_flight_path(path_)));
+  }
+  const auto resumed = Journal::resume(path_, identity_);
+  const std::vector<std::string> found = entries_of(resumed);
+  EXPECT_EQ(std::multiset<std::string>(found.begin(), found.end()),
+            (std::multiset<std::string>{"ap", "s0q", "s0r", "s1q"}));
+  EXPECT_EQ(resumed.entries().front().stage, "a");  // the journal's own entries first
+}
+
+TEST_F(SideBySide, OneThreadLeavesTheWorkToTheSequentialCode) {
   EvaluationCache cache;
   int tasks = 0;
   evaluate_side_by_side(4, cache, 1, [&](std::size_t, EvaluationCache&) { ++tasks; });
