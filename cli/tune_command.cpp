@@ -524,7 +524,9 @@ void add_tune_command(CLI::App& app) {
       "bootstrap interval, tuned_on, offline), params.json (a complete parameter file: `motbench "
       "track --preset P --params params.json`), tracker.json (the same as one configuration: "
       "`motbench track --preset OUT/tracker.json`), journal-<class>.jsonl "
-      "(one evaluation per line; --resume continues it), convergence.svg, summary.md and "
+      "(one evaluation per line; --resume continues it; while a pipeline search's rung runs on "
+      "threads, its evaluations wait in journal-<class>.jsonl.inflight, which --resume also "
+      "takes in), convergence.svg, summary.md and "
       "report.html (convergence, each parameter against the score; for the pipeline search the "
       "combinations tried).");
   cmd->add_option("--preset", o->preset,

@@ -198,7 +198,7 @@ TEST(SensorFidelity, AFaithfulModelsReferenceTakesEachSimulationAsTheRealRun) {
   const nlohmann::ordered_json j = fidelity_to_json(table, 0.03);
   ASSERT_EQ(j["faithful"].size(), 3u);
   EXPECT_EQ(j["faithful"][0]["class"], "car");
-  EXPECT_EQ(j["faithful"][0]["within"], nlohmann::json::array({0, 2, 0}));
+  EXPECT_EQ(j["faithful"][0]["within"], nlohmann::ordered_json::array({0, 2, 0}));
   EXPECT_EQ(j["faithful"][0]["real_within"], 1);
   EXPECT_EQ(j["faithful"][2]["share_at_most_real"].get<double>(), 2.0 / 3);
   // One seed has no others to compare with; a negative tolerance is a caller's error.
