@@ -14,6 +14,7 @@
 #include "core/eval/protocol.hpp"
 #include "core/io/input_error.hpp"
 #include "core/io/text_file.hpp"
+#include "core/sim/sample_statistics.hpp"
 #include "core/sim/sensor_fit.hpp"
 #include "results/leaderboard_run.hpp"
 #include "results/sensor_fidelity.hpp"
@@ -115,7 +116,8 @@ void print_percentile_range(const FidelityTable& table) {
 }
 
 // How often a faithful model would have every preset within the tolerance, and how the real
-// count of presets within it compares with a faithful model's (FaithfulReference).
+// count of presets within it compares with a faithful model's (FaithfulReference). Its medians
+// are upper medians (of 50 simulations, the 26th smallest).
 void print_faithful_references(const FidelityTable& table, double tolerance) {
   const std::vector<FaithfulReference> refs = faithful_references(table, tolerance);
   if (refs.empty()) return;
@@ -126,15 +128,11 @@ void print_faithful_references(const FidelityTable& table, double tolerance) {
   fmt::print(
       "class        real   faithful: median   all within   at most the real count   largest "
       "|diff|: real, faithful median\n");
-  const auto median = [](auto values) {
-    std::sort(values.begin(), values.end());
-    return values[values.size() / 2];
-  };
   for (const FaithfulReference& f : refs)
     fmt::print("{:<11}{:>6}{:>18}{:>12.0f} %{:>23.0f} %{:>19.1f}{:>8.1f}\n", category_name(f.cls),
-               fmt::format("{}/{}", f.real_within, f.presets), median(f.within),
+               fmt::format("{}/{}", f.real_within, f.presets), sim::upper_median(f.within),
                100 * f.share_all_within(), 100 * f.share_at_most_real(), 100 * f.real_largest,
-               100 * median(f.largest));
+               100 * sim::upper_median(f.largest));
 }
 
 // Preset rows, per class HOTA (points) on the real detections, on the simulations (mean ± sd)

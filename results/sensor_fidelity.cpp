@@ -118,15 +118,24 @@ double FidelityRow::real_percentile() const {
   return simulated.empty() ? 0.5 : below / static_cast<double>(simulated.size());
 }
 
+namespace {
+
+// The share of simulations whose count of presets within the tolerance satisfies `holds`.
+template <class Predicate>
+double share_of_simulations(const std::vector<std::size_t>& within, Predicate holds) {
+  if (within.empty()) return 0.0;
+  return static_cast<double>(std::count_if(within.begin(), within.end(), holds)) /
+         static_cast<double>(within.size());
+}
+
+}  // namespace
+
 double FaithfulReference::share_all_within() const {
-  const auto all = static_cast<double>(std::count(within.begin(), within.end(), presets));
-  return within.empty() ? 0.0 : all / static_cast<double>(within.size());
+  return share_of_simulations(within, [&](std::size_t n) { return n == presets; });
 }
 
 double FaithfulReference::share_at_most_real() const {
-  const auto at_most = static_cast<double>(
-      std::count_if(within.begin(), within.end(), [&](std::size_t n) { return n <= real_within; }));
-  return within.empty() ? 0.0 : at_most / static_cast<double>(within.size());
+  return share_of_simulations(within, [&](std::size_t n) { return n <= real_within; });
 }
 
 std::vector<FaithfulReference> faithful_references(const FidelityTable& table, double tolerance) {
@@ -141,13 +150,14 @@ std::vector<FaithfulReference> faithful_references(const FidelityTable& table, d
                           std::vector<std::size_t>(table.seeds, 0),
                           0,
                           std::vector<double>(table.seeds, 0.0)};
+    const auto others = static_cast<double>(table.seeds - 1);
     for (const FidelityRow& r : table.rows) {
       if (r.cls != c || r.simulated.size() != table.seeds) continue;
       ++ref.presets;
-      ref.real_within += std::abs(r.difference()) <= tolerance;
-      ref.real_largest = std::max(ref.real_largest, std::abs(r.difference()));
+      const double real_difference = std::abs(r.difference());
+      ref.real_within += real_difference <= tolerance;
+      ref.real_largest = std::max(ref.real_largest, real_difference);
       const double sum = std::accumulate(r.simulated.begin(), r.simulated.end(), 0.0);
-      const auto others = static_cast<double>(table.seeds - 1);
       for (std::size_t k = 0; k < table.seeds; ++k) {
         const double d = std::abs((sum - r.simulated[k]) / others - r.simulated[k]);
         ref.within[k] += d <= tolerance;

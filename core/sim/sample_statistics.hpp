@@ -1,10 +1,13 @@
 #pragma once
-// The mean and sample standard deviation of measured or simulated values (sensor fits, the
-// fidelity table's seeds).
+// The mean, sample standard deviation and median of measured or simulated values (sensor fits,
+// the fidelity table's seeds).
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <numeric>
 #include <span>
+#include <vector>
 
 namespace motbench::sim {
 
@@ -20,6 +23,16 @@ inline double sample_standard_deviation(std::span<const double> v) {
   double ss = 0;
   for (double x : v) ss += (x - m) * (x - m);
   return std::sqrt(ss / double(v.size() - 1));
+}
+
+// The middle value; of an even count, the upper of the two middle ones (a value of the sample,
+// found without sorting). T() for no values.
+template <class T>
+T upper_median(std::vector<T> v) {
+  if (v.empty()) return T();
+  const auto middle = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), middle, v.end());
+  return *middle;
 }
 
 }  // namespace motbench::sim

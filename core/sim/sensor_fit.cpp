@@ -304,13 +304,10 @@ Collector collect(std::span<const Sequence> sequences, const std::string& source
 // their errors (a yaw anywhere in [-pi/2, pi/2), a size of another object) would dominate it.
 double robust_sigma(const std::vector<double>& v) {
   if (v.size() < 2) return 0.0;
+  const double median = upper_median(v);
   std::vector<double> d(v);
-  const auto middle = d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2);
-  std::nth_element(d.begin(), middle, d.end());
-  const double median = *middle;
   for (double& x : d) x = std::abs(x - median);
-  std::nth_element(d.begin(), middle, d.end());
-  return 1.4826 * *middle;
+  return 1.4826 * upper_median(std::move(d));
 }
 
 double quantile(std::vector<double> v, double q) {
